@@ -1,0 +1,26 @@
+# Test suite: Catch2 2.13, one executable per stage group to keep translation units few.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(lcch_catch_main OBJECT test_main.cpp)
+target_link_libraries(lcch_catch_main PUBLIC Catch2::Catch2)
+
+# lcch_add_test(<name> <sources...>): an executable linked with the package, registered in CTest.
+function(lcch_add_test name)
+  add_executable(${name} ${ARGN} $<TARGET_OBJECTS:lcch_catch_main>)
+  target_link_libraries(${name} PRIVATE CGAL::LCCH_segmentation Catch2::Catch2)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/benchmark)
+  target_compile_definitions(${name} PRIVATE
+    LCCH_PSB_DATA_DIR="${LCCH_PSB_DATA_DIR}"
+    LCCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(${name} PROPERTIES TIMEOUT 900)
+endfunction()
+
+set(LCCH_PSB_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/psb" CACHE PATH
+    "Princeton Segmentation Benchmark folder (off/, seg/); tests that need it skip when absent")
+
+foreach(group IN ITEMS sample_shapes stage01 psb_metrics)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${group}.cpp)
+    lcch_add_test(test_${group} test_${group}.cpp)
+  endif()
+endforeach()
