@@ -1,0 +1,317 @@
+// Copyright (c) 2026 The LCCH_segmentation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Stage 1 of the method: local concave-convex relations between neighbors and the
+// local concave-convex histogram (LCCH) of every point.
+
+#ifndef CGAL_LCCH_SEGMENTATION_CONCAVE_CONVEX_FEATURES_H
+#define CGAL_LCCH_SEGMENTATION_CONCAVE_CONVEX_FEATURES_H
+
+#include <CGAL/LCCH_segmentation/internal/point_cloud.h>
+#include <CGAL/LCCH_segmentation/neighborhood_graph.h>
+#include <CGAL/LCCH_segmentation/parameters.h>
+
+#include <CGAL/for_each.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace LCCH_segmentation {
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  The five classes of the relation between a point and one of its neighbors.
+*/
+enum class Relation_class : unsigned char
+{
+  planar = 0,   ///< \f$|c| <\f$ planar threshold
+  weak_convex,  ///< planar threshold \f$\le c <\f$ convex threshold
+  convex,       ///< \f$c \ge\f$ convex threshold
+  weak_concave, ///< concave threshold \f$< c \le -\f$planar threshold
+  concave,      ///< \f$c \le\f$ concave threshold
+  undefined     ///< the neighbor coincides with the point: no direction, no relation
+};
+
+/// Number of relation classes of a histogram (`undefined` is not counted).
+constexpr std::size_t number_of_relation_classes = 5;
+
+/// Name of a relation class: "planar", "weak_convex", ...
+inline const char* to_string(Relation_class c)
+{
+  switch(c)
+  {
+    case Relation_class::planar: return "planar";
+    case Relation_class::weak_convex: return "weak_convex";
+    case Relation_class::convex: return "convex";
+    case Relation_class::weak_concave: return "weak_concave";
+    case Relation_class::concave: return "concave";
+    default: return "undefined";
+  }
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  The thresholds \f$\beta_{th}\f$ that split relation values into classes; the defaults are
+  the paper's {0.05, 0.15, -0.15}.
+*/
+struct Relation_thresholds
+{
+  double planar = 0.05;   ///< \f$|c|\f$ below this is planar
+  double convex = 0.15;   ///< \f$c\f$ at or above this is convex
+  double concave = -0.15; ///< \f$c\f$ at or below this is concave
+
+  /// The class of a relation value.
+  Relation_class classify(double c) const
+  {
+    if(std::isnan(c))
+      return Relation_class::undefined;
+    if(std::abs(c) < planar)
+      return Relation_class::planar;
+    if(c > 0.)
+      return c >= convex ? Relation_class::convex : Relation_class::weak_convex;
+    return c <= concave ? Relation_class::concave : Relation_class::weak_concave;
+  }
+};
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+
+  The result of stage 1 over a `Neighborhood_graph`: the relation value
+  \f$c_{ij} = (n_i - n_j) \cdot (c_i - c_j) / |c_i - c_j|\f$ of every graph entry (positive:
+  convex connection, negative: concave, near zero: planar), its class, and the local
+  concave-convex histogram of every point: the shares of its neighbors in each of the five
+  classes, which sum to 1 (to 0 for a point whose neighbors all coincide with it).
+
+  Later stages read it without recomputing neighborhoods: relation values are indexed by the
+  entries of the graph (`Neighborhood_graph::entry_begin()`), histograms by point index.
+*/
+class Concave_convex_features
+{
+public:
+  /// A histogram: the share of each `Relation_class` but `undefined`, in the order of the enum.
+  typedef std::array<float, number_of_relation_classes> Histogram;
+
+  Concave_convex_features() = default;
+
+  /// \cond SKIP_IN_MANUAL
+  Concave_convex_features(std::vector<float> relations, std::vector<Relation_class> classes,
+                          std::vector<Histogram> histograms, const Relation_thresholds& thresholds)
+    : m_relations(std::move(relations)), m_classes(std::move(classes)),
+      m_histograms(std::move(histograms)), m_thresholds(thresholds)
+  {}
+  /// \endcond
+
+  /// Number of points.
+  std::size_t number_of_points() const { return m_histograms.size(); }
+  /// The relation value of a graph entry; NaN for a neighbor that coincides with its point.
+  double relation(std::size_t entry) const { return m_relations[entry]; }
+  /// The class of a graph entry.
+  Relation_class relation_class(std::size_t entry) const { return m_classes[entry]; }
+  /// The histogram of point `i`.
+  const Histogram& histogram(std::size_t i) const { return m_histograms[i]; }
+  /// The share of class `c` among the neighbors of point `i`.
+  double share(std::size_t i, Relation_class c) const
+  {
+    CGAL_precondition(c != Relation_class::undefined);
+    return m_histograms[i][std::size_t(c)];
+  }
+  /// Share of concave and weak concave relations of point `i` (relation values at or below
+  /// minus the planar threshold).
+  double concave_share(std::size_t i) const
+  {
+    return m_histograms[i][std::size_t(Relation_class::weak_concave)] +
+           m_histograms[i][std::size_t(Relation_class::concave)];
+  }
+  /// Share of convex and weak convex relations of point `i`.
+  double convex_share(std::size_t i) const
+  {
+    return m_histograms[i][std::size_t(Relation_class::weak_convex)] +
+           m_histograms[i][std::size_t(Relation_class::convex)];
+  }
+  /// The class with the largest share at point `i` (the first one on ties), `undefined` for
+  /// a point without relations.
+  Relation_class dominant_class(std::size_t i) const
+  {
+    const Histogram& h = m_histograms[i];
+    std::size_t best = 0;
+    for(std::size_t c = 1; c < number_of_relation_classes; ++c)
+      if(h[c] > h[best])
+        best = c;
+    return h[best] > 0.f ? Relation_class(best) : Relation_class::undefined;
+  }
+  /// The thresholds the classes were made with.
+  const Relation_thresholds& thresholds() const { return m_thresholds; }
+
+private:
+  std::vector<float> m_relations;
+  std::vector<Relation_class> m_classes;
+  std::vector<Histogram> m_histograms;
+  Relation_thresholds m_thresholds;
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+template <typename NamedParameters>
+Relation_thresholds relation_thresholds(const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  namespace lnp = LCCH_segmentation::internal_np;
+  Relation_thresholds t;
+  t.planar = choose_parameter(get_parameter(np, lnp::planar_threshold), t.planar);
+  t.convex = choose_parameter(get_parameter(np, lnp::convex_threshold), t.convex);
+  t.concave = choose_parameter(get_parameter(np, lnp::concave_threshold), t.concave);
+  if(!(t.planar > 0.) || !(t.convex >= t.planar) || !(t.concave <= -t.planar))
+    throw Invalid_input_error("relation thresholds must satisfy 0 < planar <= convex and "
+                              "concave <= -planar; got planar " + std::to_string(t.planar) +
+                              ", convex " + std::to_string(t.convex) + ", concave " +
+                              std::to_string(t.concave));
+  return t;
+}
+
+template <typename ConcurrencyTag>
+Concave_convex_features compute_features(const std::vector<Point>& points,
+                                         const std::vector<Vector>& normals,
+                                         const Neighborhood_graph& graph,
+                                         const Relation_thresholds& thresholds,
+                                         Relation_normalization normalization)
+{
+  typedef Concave_convex_features::Histogram Histogram;
+  const std::size_t n = points.size();
+  CGAL_precondition(graph.number_of_points() == n && normals.size() == n);
+  const double mean_spacing = graph.mean_spacing();
+  std::vector<float> relations(graph.number_of_entries());
+  std::vector<Relation_class> classes(graph.number_of_entries());
+  std::vector<Histogram> histograms(n);
+
+  std::vector<std::size_t> indices(n);
+  std::iota(indices.begin(), indices.end(), std::size_t(0));
+  CGAL::for_each<ConcurrencyTag>(indices, [&](std::size_t i) {
+    Histogram h;
+    h.fill(0.f);
+    std::size_t defined = 0;
+    for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
+    {
+      const std::size_t j = graph.target(e);
+      const Vector d = points[i] - points[j];
+      const double length = std::sqrt(d.squared_length());
+      double c = std::numeric_limits<double>::quiet_NaN();
+      if(length > 0.)
+      {
+        c = ((normals[i] - normals[j]) * d) / length;
+        if(normalization == Relation_normalization::mean_spacing)
+          c *= mean_spacing / length;
+      }
+      const Relation_class cls = thresholds.classify(c);
+      relations[e] = float(c);
+      classes[e] = cls;
+      if(cls != Relation_class::undefined)
+      {
+        h[std::size_t(cls)] += 1.f;
+        ++defined;
+      }
+    }
+    if(defined > 0)
+      for(float& share : h)
+        share /= float(defined);
+    histograms[i] = h;
+    return true;
+  });
+  return Concave_convex_features(std::move(relations), std::move(classes), std::move(histograms),
+                                 thresholds);
+}
+
+template <typename NamedParameters>
+Relation_normalization relation_normalization(const NamedParameters& np)
+{
+  return CGAL::parameters::choose_parameter(
+    CGAL::parameters::get_parameter(np, LCCH_segmentation::internal_np::relation_normalization),
+    Relation_normalization::none);
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+
+  Computes stage 1 of the method: the relation value and class of every edge of `graph`
+  and the local concave-convex histogram of every point.
+
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+          `CGAL::Parallel_if_available_tag` (the default); the result does not depend on it.
+  \tparam PointRange a model of `ConstRange` whose value type is the key type of the maps.
+  \tparam NamedParameters a sequence of named parameters.
+
+  \param points the input points, with unit outward normals (see `estimate_normals()`).
+  \param graph the neighborhood graph of `points` (see `build_neighborhood_graph()`).
+  \param np named parameters among the following ones:
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{point_map}
+      \cgalParamDescription{a property map associating points to the elements of `points`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3`}
+      \cgalParamDefault{`CGAL::Identity_property_map`, or the point map of a `CGAL::Point_set_3`}
+    \cgalParamNEnd
+    \cgalParamNBegin{normal_map}
+      \cgalParamDescription{a property map associating outward normals to the elements of `points`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Vector_3`}
+      \cgalParamDefault{the normal map of a `CGAL::Point_set_3`; required for other ranges}
+      \cgalParamExtra{normals need not be unit: they are normalized; a zero normal is an error}
+    \cgalParamNEnd
+    \cgalParamNBegin{planar_threshold}
+      \cgalParamDescription{relations with \f$|c| <\f$ this are planar}
+      \cgalParamType{`double`} \cgalParamDefault{0.05}
+    \cgalParamNEnd
+    \cgalParamNBegin{convex_threshold}
+      \cgalParamDescription{relations with \f$c \ge\f$ this are convex; between the planar
+                            threshold and this, weak convex}
+      \cgalParamType{`double`} \cgalParamDefault{0.15}
+    \cgalParamNEnd
+    \cgalParamNBegin{concave_threshold}
+      \cgalParamDescription{relations with \f$c \le\f$ this are concave; between this and minus
+                            the planar threshold, weak concave}
+      \cgalParamType{`double`} \cgalParamDefault{-0.15}
+    \cgalParamNEnd
+    \cgalParamNBegin{relation_normalization}
+      \cgalParamDescription{how relation values are scaled before classification}
+      \cgalParamType{`Relation_normalization`} \cgalParamDefault{`Relation_normalization::none`}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  \throws Invalid_input_error if the graph does not match the range, a coordinate is not
+          finite, a normal is zero or not finite, or the thresholds are inconsistent.
+*/
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PointRange,
+          typename NamedParameters = parameters::Default_named_parameters>
+Concave_convex_features compute_concave_convex_features(const PointRange& points,
+                                                        const Neighborhood_graph& graph,
+                                                        const NamedParameters& np = parameters::default_values())
+{
+  typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  CGAL_static_assertion_msg(NP_helper::has_normal_map(),
+                            "compute_concave_convex_features() needs a normal_map");
+  std::vector<internal::Point> point_copy;
+  std::vector<internal::Vector> normal_copy;
+  internal::copy_points(points, NP_helper::get_const_point_map(points, np), point_copy);
+  if(!internal::range_has_normals(points, internal::has_parameter<NamedParameters, CGAL::internal_np::normal_t>()))
+    throw Invalid_input_error("the point set has no normals; call estimate_normals() first");
+  internal::copy_normals(points, NP_helper::get_normal_map(points, np), normal_copy);
+  if(graph.number_of_points() != point_copy.size())
+    throw Invalid_input_error("the neighborhood graph has " + std::to_string(graph.number_of_points()) +
+                              " points but the range has " + std::to_string(point_copy.size()));
+  return internal::compute_features<ConcurrencyTag>(point_copy, normal_copy, graph,
+                                                    internal::relation_thresholds(np),
+                                                    internal::relation_normalization(np));
+}
+
+} // namespace LCCH_segmentation
+} // namespace CGAL
+
+#endif // CGAL_LCCH_SEGMENTATION_CONCAVE_CONVEX_FEATURES_H

@@ -1,0 +1,216 @@
+// Copyright (c) 2026 The LCCH_segmentation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Stage 0 of the method: oriented normals when the input has none.
+
+#ifndef CGAL_LCCH_SEGMENTATION_ESTIMATE_NORMALS_H
+#define CGAL_LCCH_SEGMENTATION_ESTIMATE_NORMALS_H
+
+#include <CGAL/LCCH_segmentation/internal/point_cloud.h>
+#include <CGAL/LCCH_segmentation/neighborhood_graph.h>
+#include <CGAL/LCCH_segmentation/parameters.h>
+
+#include <CGAL/jet_estimate_normals.h>
+#include <CGAL/mst_orient_normals.h>
+#include <CGAL/property_map.h>
+
+#include <cstddef>
+#include <numeric>
+#include <vector>
+
+namespace CGAL {
+namespace LCCH_segmentation {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// Flips, per connected component of `graph`, all normals when they point inward. The test is
+// the divergence theorem: for a closed surface with outward normals, the integral of
+// n . (p - c) over the surface is three times the enclosed volume, positive whatever the point
+// c, so it holds for shapes whose centroid lies outside them (a torus, a "C"). Each point
+// stands for the area pi * spacing^2 around it, so uneven sampling does not bias the vote.
+inline void orient_outward(const std::vector<Point>& points, const Neighborhood_graph& graph,
+                           std::vector<Vector>& normals)
+{
+  std::vector<std::size_t> component;
+  const std::size_t count = graph.connected_components(component);
+  std::vector<double> weight(count, 0.), cx(count, 0.), cy(count, 0.), cz(count, 0.);
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    const double a = graph.spacing(i) * graph.spacing(i) + 1e-300;
+    const std::size_t c = component[i];
+    weight[c] += a;
+    cx[c] += a * points[i].x();
+    cy[c] += a * points[i].y();
+    cz[c] += a * points[i].z();
+  }
+  std::vector<double> flux(count, 0.);
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    const std::size_t c = component[i];
+    const Point centroid(cx[c] / weight[c], cy[c] / weight[c], cz[c] / weight[c]);
+    const double a = graph.spacing(i) * graph.spacing(i);
+    flux[c] += a * (normals[i] * (points[i] - centroid));
+  }
+  for(std::size_t i = 0; i < points.size(); ++i)
+    if(flux[component[i]] < 0.)
+      normals[i] = -normals[i];
+}
+
+// Jet-fitted normals, oriented by propagation along a minimum spanning tree (per connected
+// component of the Riemannian graph), then outward per component of `graph`.
+template <typename ConcurrencyTag>
+void estimate_normals(const std::vector<Point>& points, const Neighborhood_graph& graph,
+                      std::size_t k, std::vector<Vector>& normals)
+{
+  typedef Neighborhood_graph::Index Index;
+  typedef Indexed_map<Point> Point_map;
+  typedef Indexed_map<Vector> Normal_map;
+  const std::size_t n = points.size();
+  normals.assign(n, Vector(0., 0., 0.));
+  Point_map point_map(points);
+  Normal_map normal_map(normals);
+
+  std::vector<Index> indices(n);
+  std::iota(indices.begin(), indices.end(), Index(0));
+  CGAL::jet_estimate_normals<ConcurrencyTag>(
+    indices, static_cast<unsigned int>(k),
+    CGAL::parameters::point_map(point_map).normal_map(normal_map).degree_fitting(2));
+
+  // A degenerate neighborhood (collinear or coincident neighbors) can leave a normal that is
+  // not finite: take the normal of the nearest neighbor that has one.
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(is_finite(normals[i]) && normals[i].squared_length() > 0.5)
+      continue;
+    Vector replacement(0., 0., 1.);
+    double best = -1.;
+    for(Index j : graph.neighbors(i))
+    {
+      const Vector& m = normals[j];
+      if(!is_finite(m) || m.squared_length() < 0.5)
+        continue;
+      const double d = CGAL::squared_distance(points[i], points[j]);
+      if(best < 0. || d < best)
+      {
+        best = d;
+        replacement = m;
+      }
+    }
+    normals[i] = replacement;
+  }
+
+  // mst_orient_normals orients the component of the highest point and moves the points it
+  // could not reach to the end; repeat on them until every component is oriented.
+  std::vector<Index> remaining(indices.begin(), indices.end());
+  while(remaining.size() > 2)
+  {
+    auto first_unoriented = CGAL::mst_orient_normals(
+      remaining, static_cast<unsigned int>((std::min)(k, remaining.size() - 1)),
+      CGAL::parameters::point_map(point_map).normal_map(normal_map));
+    if(first_unoriented == remaining.begin())
+      break;
+    remaining.erase(remaining.begin(), first_unoriented);
+  }
+
+  orient_outward(points, graph, normals);
+}
+
+template <typename NamedParameters>
+std::size_t number_of_normal_neighbors(const NamedParameters& np)
+{
+  const int k = CGAL::parameters::choose_parameter(
+    CGAL::parameters::get_parameter(np, LCCH_segmentation::internal_np::number_of_normal_neighbors),
+    int(number_of_neighbors(np)));
+  if(k < 3)
+    throw Invalid_input_error("number_of_normal_neighbors must be at least 3, got " + std::to_string(k));
+  return std::size_t(k);
+}
+
+template <typename PointRange>
+void prepare_normal_map(PointRange&)
+{}
+
+template <typename P, typename V>
+void prepare_normal_map(CGAL::Point_set_3<P, V>& points)
+{
+  if(!points.has_normal_map())
+    points.add_normal_map();
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+
+  Estimates an outward unit normal for every point: `CGAL::jet_estimate_normals()`
+  (degree-2 jets over k neighbors), then `CGAL::mst_orient_normals()` for a consistent
+  orientation within each connected part, then one outward flip per connected component of
+  the neighborhood graph, decided by the divergence theorem: the area-weighted sum of
+  \f$n_i \cdot (p_i - c)\f$ over a closed surface is three times its volume, positive for
+  outward normals whatever the reference point \f$c\f$, so the rule holds for shapes whose
+  centroid lies outside them (a torus, a "C"). On an open surface the flip is a majority vote
+  with no guarantee.
+
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+          `CGAL::Parallel_if_available_tag` (the default).
+  \tparam PointRange a model of `Range` whose value type is the key type of the maps.
+  \tparam NamedParameters a sequence of named parameters.
+
+  \param points the input points; for a `CGAL::Point_set_3` without normals a normal map is added.
+  \param np named parameters among the following ones:
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{point_map}
+      \cgalParamDescription{a property map associating points to the elements of `points`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3`}
+      \cgalParamDefault{`CGAL::Identity_property_map`, or the point map of a `CGAL::Point_set_3`}
+    \cgalParamNEnd
+    \cgalParamNBegin{normal_map}
+      \cgalParamDescription{the property map that receives the normals}
+      \cgalParamType{a model of `WritablePropertyMap` whose value type is a `Vector_3`}
+      \cgalParamDefault{the normal map of a `CGAL::Point_set_3`; required for other ranges}
+    \cgalParamNEnd
+    \cgalParamNBegin{number_of_normal_neighbors}
+      \cgalParamDescription{the number of neighbors of the jet fitting and of the orientation graph}
+      \cgalParamType{`int`, at least 3}
+      \cgalParamDefault{the value of `number_of_neighbors`, itself 16 by default}
+    \cgalParamNEnd
+    \cgalParamNBegin{number_of_neighbors}
+      \cgalParamDescription{the k of the neighborhood graph whose components are oriented outward}
+      \cgalParamType{`int`, at least 3}
+      \cgalParamDefault{16}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  \throws Invalid_input_error on an empty range, too few points, a non-finite coordinate,
+          or points that all coincide.
+*/
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PointRange,
+          typename NamedParameters = parameters::Default_named_parameters>
+void estimate_normals(PointRange& points, const NamedParameters& np = parameters::default_values())
+{
+  typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  CGAL_static_assertion_msg(NP_helper::has_normal_map(), "estimate_normals() needs a normal_map");
+  internal::prepare_normal_map(points);
+
+  std::vector<internal::Point> copy;
+  internal::copy_points(points, NP_helper::get_const_point_map(points, np), copy);
+  const std::size_t k = internal::number_of_neighbors(np);
+  const std::size_t k_normals = internal::number_of_normal_neighbors(np);
+  internal::check_point_count(copy, (std::max)(k, k_normals));
+  const Neighborhood_graph graph = internal::build_neighborhood_graph<ConcurrencyTag>(copy, k);
+  std::vector<internal::Vector> normals;
+  internal::estimate_normals<ConcurrencyTag>(copy, graph, k_normals, normals);
+
+  typedef typename NP_helper::Geom_traits::Vector_3 User_vector;
+  auto normal_map = NP_helper::get_normal_map(points, np);
+  internal::write_per_point(points, normal_map, [&](std::size_t i) {
+    return User_vector(normals[i].x(), normals[i].y(), normals[i].z());
+  });
+}
+
+} // namespace LCCH_segmentation
+} // namespace CGAL
+
+#endif // CGAL_LCCH_SEGMENTATION_ESTIMATE_NORMALS_H

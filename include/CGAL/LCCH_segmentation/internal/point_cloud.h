@@ -1,0 +1,202 @@
+// Copyright (c) 2026 The LCCH_segmentation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Internal representation of the input: positions and normals copied into contiguous
+// double-precision arrays, checked once, so that every stage indexes points 0..n-1.
+
+#ifndef CGAL_LCCH_SEGMENTATION_INTERNAL_POINT_CLOUD_H
+#define CGAL_LCCH_SEGMENTATION_INTERNAL_POINT_CLOUD_H
+
+#include <CGAL/LCCH_segmentation/parameters.h>
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Point_set_3.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace LCCH_segmentation {
+namespace internal {
+
+// Every computation of the package runs in double precision on this kernel: the input's
+// own kernel is used only to read and write the user's property maps.
+typedef CGAL::Simple_cartesian<double> Kernel;
+typedef Kernel::Point_3 Point;
+typedef Kernel::Vector_3 Vector;
+
+inline bool is_finite(const Point& p)
+{
+  return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
+}
+
+inline bool is_finite(const Vector& v)
+{
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+template <typename P>
+Point to_internal_point(const P& p)
+{
+  return Point(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+}
+
+template <typename V>
+Vector to_internal_vector(const V& v)
+{
+  return Vector(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
+}
+
+inline std::string to_string(const Point& p)
+{
+  std::ostringstream out;
+  out << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return out.str();
+}
+
+// A property map from an index 0..n-1 to an element of an array (points, normals, ...).
+template <typename T>
+struct Indexed_map
+{
+  typedef std::uint32_t key_type;
+  typedef T value_type;
+  typedef T& reference;
+  typedef boost::lvalue_property_map_tag category;
+
+  T* data = nullptr;
+
+  Indexed_map() = default;
+  explicit Indexed_map(std::vector<T>& v) : data(v.data()) {}
+  explicit Indexed_map(const std::vector<T>& v) : data(const_cast<T*>(v.data())) {}
+
+  T& operator[](key_type i) const { return data[i]; }
+  friend T& get(const Indexed_map& map, key_type i) { return map.data[i]; }
+  friend void put(const Indexed_map& map, key_type i, const T& value) { map.data[i] = value; }
+};
+
+// Whether a range without an explicit normal map carries normals (Point_set_3 decides at run time).
+template <typename PointRange>
+bool range_has_normals(const PointRange&, bool has_normal_map_parameter)
+{
+  return has_normal_map_parameter;
+}
+
+template <typename P, typename V>
+bool range_has_normals(const CGAL::Point_set_3<P, V>& points, bool has_normal_map_parameter)
+{
+  return has_normal_map_parameter || points.has_normal_map();
+}
+
+// True when the named parameters carry the given tag.
+template <typename NamedParameters, typename Tag>
+constexpr bool has_parameter()
+{
+  return !CGAL::parameters::is_default_parameter<NamedParameters, Tag>::value;
+}
+
+// Progress reporting with CGAL's `callback` convention; `report` returns false when the user
+// asked to stop. A stage maps its own [0,1] into the window [begin, end] of the whole job.
+struct Progress
+{
+  std::function<bool(double)> callback;
+  double begin = 0.;
+  double end = 1.;
+
+  bool report(double advancement) const
+  {
+    if(!callback)
+      return true;
+    return callback(begin + (end - begin) * (std::min)(1., (std::max)(0., advancement)));
+  }
+
+  Progress window(double from, double to) const
+  {
+    Progress p;
+    p.callback = callback;
+    p.begin = begin + (end - begin) * from;
+    p.end = begin + (end - begin) * to;
+    return p;
+  }
+};
+
+// Thrown inside the package when the callback returned false; public entry points catch it.
+struct Cancelled
+{};
+
+// Copies the positions of a range into `out`, checking that every coordinate is finite.
+template <typename PointRange, typename PointMap>
+void copy_points(const PointRange& points, PointMap point_map, std::vector<Point>& out)
+{
+  out.clear();
+  out.reserve(static_cast<std::size_t>(std::distance(points.begin(), points.end())));
+  std::size_t index = 0;
+  for(auto it = points.begin(); it != points.end(); ++it, ++index)
+  {
+    const Point p = to_internal_point(get(point_map, *it));
+    if(!is_finite(p))
+      throw Invalid_input_error("point " + std::to_string(index) + " has a non-finite coordinate " +
+                                to_string(p));
+    out.push_back(p);
+  }
+}
+
+// Copies and normalizes the normals of a range; a zero or non-finite normal is an error.
+template <typename PointRange, typename NormalMap>
+void copy_normals(const PointRange& points, NormalMap normal_map, std::vector<Vector>& out)
+{
+  out.clear();
+  out.reserve(static_cast<std::size_t>(std::distance(points.begin(), points.end())));
+  std::size_t index = 0;
+  for(auto it = points.begin(); it != points.end(); ++it, ++index)
+  {
+    const Vector n = to_internal_vector(get(normal_map, *it));
+    const double length = std::sqrt(n.squared_length());
+    if(!is_finite(n))
+      throw Invalid_input_error("the normal of point " + std::to_string(index) + " is not finite");
+    if(!(length > 1e-30))
+      throw Invalid_input_error("the normal of point " + std::to_string(index) +
+                                " is zero; remove the normal map to have normals estimated");
+    out.push_back(n / length);
+  }
+}
+
+// Checks the size of a point set for a k-neighborhood and that it is not degenerate to a point.
+inline void check_point_count(const std::vector<Point>& points, std::size_t k)
+{
+  if(points.empty())
+    throw Invalid_input_error("the input point set is empty");
+  if(points.size() < k + 1)
+    throw Invalid_input_error("the input has " + std::to_string(points.size()) +
+                              " points; at least " + std::to_string(k + 1) +
+                              " are needed for neighborhoods of k = " + std::to_string(k) +
+                              " neighbors");
+  const Point& first = points.front();
+  for(const Point& p : points)
+    if(p != first)
+      return;
+  throw Invalid_input_error("all " + std::to_string(points.size()) + " input points coincide");
+}
+
+// Writes `value(i)` into the user's property map for the i-th element of the range.
+template <typename PointRange, typename OutputMap, typename ValueFunction>
+void write_per_point(PointRange& points, OutputMap output_map, const ValueFunction& value)
+{
+  std::size_t index = 0;
+  for(auto it = points.begin(); it != points.end(); ++it, ++index)
+    put(output_map, *it, value(index));
+}
+
+} // namespace internal
+} // namespace LCCH_segmentation
+} // namespace CGAL
+
+#endif // CGAL_LCCH_SEGMENTATION_INTERNAL_POINT_CLOUD_H

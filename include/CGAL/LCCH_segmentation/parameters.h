@@ -1,0 +1,160 @@
+// Copyright (c) 2026 The LCCH_segmentation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Named parameters of the package, the exception it throws on bad user data,
+// and the helper that joins CGAL's named parameters with the package's own.
+
+#ifndef CGAL_LCCH_SEGMENTATION_PARAMETERS_H
+#define CGAL_LCCH_SEGMENTATION_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace CGAL {
+namespace LCCH_segmentation {
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+
+  Exception thrown by every function of the package when the user's data cannot be
+  processed: an empty point set, too few points, a non-finite coordinate, a zero normal,
+  an unreadable file, an output map shorter than the input. `what()` names the problem and,
+  where there is one, the index of the offending point.
+
+  Programming errors (violated documented preconditions) are checked with `CGAL_precondition`.
+*/
+class Invalid_input_error : public std::invalid_argument
+{
+public:
+  explicit Invalid_input_error(const std::string& what)
+    : std::invalid_argument("LCCH_segmentation: " + what)
+  {}
+};
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  How the relation values \f$c_{ij}\f$ of stage 1 are scaled before they are classified.
+*/
+enum class Relation_normalization
+{
+  /// \f$c_{ij} = (n_i - n_j) \cdot d_{ij}\f$ as in the paper: it grows with the distance between
+  /// neighbors, so with the sampling density relative to curvature.
+  none,
+  /// \f$c_{ij}\f$ multiplied by \f$\bar h / |c_i - c_j|\f$, with \f$\bar h\f$ the mean neighbor
+  /// spacing of the whole cloud: every neighbor is measured as if it were at the mean spacing,
+  /// so far and near neighbors of one point are compared on the same footing.
+  mean_spacing
+};
+
+namespace internal_np {
+
+// Own tags (CGAL's named-parameter lookup accepts any tag type).
+enum number_of_neighbors_t { number_of_neighbors };
+enum number_of_normal_neighbors_t { number_of_normal_neighbors };
+enum planar_threshold_t { planar_threshold };
+enum convex_threshold_t { convex_threshold };
+enum concave_threshold_t { concave_threshold };
+enum relation_normalization_t { relation_normalization };
+
+} // namespace internal_np
+
+namespace parameters {
+
+// CGAL's own named parameters and helpers, reachable from this namespace too.
+using CGAL::parameters::Default_named_parameters;
+using CGAL::parameters::default_values;
+using CGAL::parameters::point_map;
+using CGAL::parameters::normal_map;
+using CGAL::parameters::geom_traits;
+using CGAL::parameters::callback;
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// Appends the chain `b` on top of the chain `a`.
+template <typename NPA, typename T, typename Tag>
+CGAL::Named_function_parameters<T, Tag, NPA>
+append(const NPA& a, const CGAL::Named_function_parameters<T, Tag, CGAL::internal_np::No_property>& b)
+{
+  return CGAL::Named_function_parameters<T, Tag, NPA>(b.v, a);
+}
+
+template <typename NPA>
+NPA append(const NPA& a,
+           const CGAL::Named_function_parameters<bool, CGAL::internal_np::all_default_t,
+                                                 CGAL::internal_np::No_property>&)
+{
+  return a;
+}
+
+template <typename NPA, typename T, typename Tag, typename Base>
+auto append(const NPA& a, const CGAL::Named_function_parameters<T, Tag, Base>& b)
+{
+  auto inner = append(a, static_cast<const Base&>(b));
+  return CGAL::Named_function_parameters<T, Tag, decltype(inner)>(b.v, inner);
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+
+  Joins named-parameter chains into one. CGAL 5.5 offers no member functions for the tags
+  of an external package, so the package's own parameters are built with the free functions
+  of this namespace and joined with CGAL's own (`point_map`, `normal_map`, `callback`, ...):
+  \code
+  namespace LP = CGAL::LCCH_segmentation::parameters;
+  auto np = LP::combine(CGAL::parameters::point_map(pm).normal_map(nm),
+                        LP::number_of_neighbors(16), LP::planar_threshold(0.05));
+  \endcode
+  When a tag appears twice, the later occurrence wins.
+*/
+template <typename NP>
+NP combine(const NP& np)
+{
+  return np;
+}
+
+template <typename NP1, typename NP2, typename... NPs>
+auto combine(const NP1& np1, const NP2& np2, const NPs&... nps)
+{
+  return combine(internal::append(np1, np2), nps...);
+}
+
+#define CGAL_LCCH_ADD_NAMED_PARAMETER(NAME)                                                  \
+  template <typename T>                                                                      \
+  CGAL::Named_function_parameters<T, internal_np::NAME##_t> NAME(const T& value)             \
+  {                                                                                          \
+    return CGAL::Named_function_parameters<T, internal_np::NAME##_t>(value);                 \
+  }
+
+/// \name Stage 0: neighborhoods and normals
+/// @{
+/// Number k of nearest neighbors of each point in the neighborhood graph (default 16).
+CGAL_LCCH_ADD_NAMED_PARAMETER(number_of_neighbors)
+/// Number of neighbors for jet fitting and orientation of normals (default: `number_of_neighbors`).
+CGAL_LCCH_ADD_NAMED_PARAMETER(number_of_normal_neighbors)
+/// @}
+
+/// \name Stage 1: relation classes
+/// @{
+/// \f$|c_{ij}|\f$ below this is a planar relation (default 0.05).
+CGAL_LCCH_ADD_NAMED_PARAMETER(planar_threshold)
+/// \f$c_{ij}\f$ at or above this is a convex relation, between planar and this a weak convex one (default 0.15).
+CGAL_LCCH_ADD_NAMED_PARAMETER(convex_threshold)
+/// \f$c_{ij}\f$ at or below this is a concave relation, between this and minus the planar threshold a weak concave one (default -0.15).
+CGAL_LCCH_ADD_NAMED_PARAMETER(concave_threshold)
+/// A `Relation_normalization` (default `Relation_normalization::none`).
+CGAL_LCCH_ADD_NAMED_PARAMETER(relation_normalization)
+/// @}
+
+#undef CGAL_LCCH_ADD_NAMED_PARAMETER
+
+} // namespace parameters
+} // namespace LCCH_segmentation
+} // namespace CGAL
+
+#endif // CGAL_LCCH_SEGMENTATION_PARAMETERS_H
