@@ -1,0 +1,171 @@
+// psb_score: scores segmentations on the Princeton Segmentation Benchmark.
+//
+//   psb_score --data DIR --human [--models SEL] --out DIR
+//       every human segmentation against the other human ones of its model
+//   psb_score --data DIR --seg-folder DIR --method NAME [--models SEL] --out DIR
+//       an existing folder of <N>.seg files (one per model) against the human segmentations
+//
+// --human and several "--seg-folder DIR --method NAME" pairs can be combined in one run; each
+// becomes a column group / column of the outputs:
+//   OUT/per_model.csv  one row per model: model, category, then per method CD, Rm, Rf, HD, GCE,
+//                      LCE, 1-RI, number of segments, number of comparisons
+//   OUT/summary.md     one table per metric, categories as rows plus "All" (mean over models)
+// SEL: all (default), or a comma-separated list of ids, ranges (1-5) and category names (Cup).
+#include "psb/dataset.h"
+#include "psb/evaluate.h"
+#include "psb/mesh.h"
+#include "psb/metrics.h"
+#include "psb/report.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+void usage(std::ostream& os) {
+  os << "usage:\n"
+        "  psb_score --data DIR --human [--models SEL] --out DIR\n"
+        "  psb_score --data DIR --seg-folder DIR --method NAME [--models SEL] --out DIR\n"
+        "options:\n"
+        "  --data DIR        benchmark folder holding off/<N>.off and seg/<N>/<N>_<k>.seg\n"
+        "  --human           score every human segmentation against the other ones of its model\n"
+        "  --seg-folder DIR  folder of <N>.seg files to score against the humans (repeatable)\n"
+        "  --method NAME     name of the preceding --seg-folder (default: the folder's name)\n"
+        "  --models SEL      all (default) | ids, ranges and categories, comma separated: 1-5,Cup,301\n"
+        "  --out DIR         output folder (created): per_model.csv, summary.md\n"
+        "  --threads N       worker threads over models (default: all cores)\n"
+        "  -h, --help        this text\n";
+}
+
+struct Folder {
+  std::string dir, name;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string data_dir, out_dir, selection = "all";
+  bool human = false;
+  std::vector<Folder> folders;
+  unsigned threads = 0;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      const auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw std::invalid_argument("missing value after " + a);
+        return argv[++i];
+      };
+      if (a == "-h" || a == "--help") {
+        usage(std::cout);
+        return 0;
+      } else if (a == "--data") {
+        data_dir = value();
+      } else if (a == "--out") {
+        out_dir = value();
+      } else if (a == "--models") {
+        selection = value();
+      } else if (a == "--human") {
+        human = true;
+      } else if (a == "--seg-folder") {
+        const std::string d = value();
+        folders.push_back({d, std::filesystem::path(d).lexically_normal().filename().string()});
+        if (folders.back().name.empty() || folders.back().name == ".")
+          folders.back().name = std::filesystem::path(d).lexically_normal().parent_path().filename().string();
+      } else if (a == "--method") {
+        const std::string n = value();
+        if (folders.empty()) throw std::invalid_argument("--method must follow a --seg-folder");
+        folders.back().name = n;
+      } else if (a == "--threads") {
+        threads = static_cast<unsigned>(std::stoul(value()));
+      } else {
+        throw std::invalid_argument("unknown argument '" + a + "'");
+      }
+    }
+    if (data_dir.empty()) throw std::invalid_argument("--data is required");
+    if (out_dir.empty()) throw std::invalid_argument("--out is required");
+    if (!human && folders.empty()) throw std::invalid_argument("give --human and/or --seg-folder DIR");
+  } catch (const std::exception& e) {
+    std::cerr << "psb_score: " << e.what() << "\n";
+    usage(std::cerr);
+    return 2;
+  }
+
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<int> available = psb::available_models(data_dir);
+    if (available.empty()) throw std::runtime_error("no meshes in '" + data_dir + "/off'");
+    const std::vector<int> models = psb::select_models(selection, available);
+    if (models.empty()) throw std::runtime_error("the selection '" + selection + "' matches no model in '" + data_dir + "'");
+
+    // Per model: one load of the mesh and human segmentations, scores for every method.
+    struct PerModel {
+      std::optional<psb::ModelScores> human;
+      std::vector<std::optional<psb::ModelScores>> folders;
+      std::vector<std::string> warnings;
+    };
+    const auto per_model = psb::for_each_model(
+        models,
+        [&](int id) {
+          PerModel r;
+          const psb::ModelData d = psb::load_model(data_dir, id);
+          if (d.humans.empty()) r.warnings.push_back("model " + std::to_string(id) + ": no human segmentation");
+          if (human) r.human = psb::score_humans(d);
+          for (const auto& f : folders) {
+            const std::string path = (std::filesystem::path(f.dir) / (std::to_string(id) + ".seg")).string();
+            if (!std::filesystem::exists(path)) {
+              r.warnings.push_back(f.name + ": no " + path);
+              r.folders.emplace_back();
+              continue;
+            }
+            r.folders.emplace_back(psb::score_against_humans(d, psb::read_seg(path, d.context.num_faces)));
+          }
+          return r;
+        },
+        threads);
+
+    std::vector<psb::MethodResults> methods;
+    if (human) methods.push_back({"Human", {}});
+    for (const auto& f : folders) methods.push_back({f.name, {}});
+    std::size_t warnings = 0;
+    for (const auto& r : per_model) {
+      std::size_t k = 0;
+      if (human) methods[k++].models.push_back(*r.human);
+      for (const auto& s : r.folders) {
+        if (s) methods[k].models.push_back(*s);
+        ++k;
+      }
+      for (const auto& w : r.warnings) {
+        std::cerr << "psb_score: warning: " << w << "\n";
+        ++warnings;
+      }
+    }
+
+    std::filesystem::create_directories(out_dir);
+    const std::string csv = (std::filesystem::path(out_dir) / "per_model.csv").string();
+    const std::string md = (std::filesystem::path(out_dir) / "summary.md").string();
+    psb::write_csv(csv, methods);
+    psb::write_markdown(md, methods);
+
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%zu models scored in %.2f s (%zu warnings); wrote %s and %s\n", models.size(), seconds, warnings,
+                csv.c_str(), md.c_str());
+    std::printf("%-10s", "All");
+    for (const auto& m : methods) {
+      const auto ri = psb::category_mean(m.models, "All", psb::Metric::RI);
+      std::printf("  %s 1-RI %.4f", m.name.c_str(), ri ? *ri : -1.0);
+    }
+    std::printf("\n");
+  } catch (const std::exception& e) {
+    std::cerr << "psb_score: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
