@@ -155,6 +155,25 @@ private:
   Relation_thresholds m_thresholds;
 };
 
+/*!
+  \ingroup PkgLCCHSegmentationRef
+
+  Whether point `i` is a saddle feature point in the sense of the paper's Algorithm 1: its
+  concave share (relations at or below minus the planar threshold) is at least
+  `minimum_concave_share`, its planar share is below `maximum_planar_share`, and it has convex
+  relations. The last condition separates a boundary between parts, where concave relations
+  across the crease meet convex ones along each part, from the inside of a cup, which holds
+  only concave and planar relations. The defaults are the paper's {0.48, 0.15}.
+*/
+inline bool is_saddle_feature_point(const Concave_convex_features& features, std::size_t i,
+                                    double minimum_concave_share = 0.48,
+                                    double maximum_planar_share = 0.15)
+{
+  return features.concave_share(i) >= minimum_concave_share &&
+         features.share(i, Relation_class::planar) < maximum_planar_share &&
+         features.convex_share(i) > 0.;
+}
+
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
