@@ -19,8 +19,16 @@ endfunction()
 set(LCCH_PSB_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/psb" CACHE PATH
     "Princeton Segmentation Benchmark folder (off/, seg/); tests that need it skip when absent")
 
-foreach(group IN ITEMS sample_shapes stage01 psb_metrics)
+foreach(group IN ITEMS sample_shapes stage01 stage23 stage4 stage5 pipeline robustness psb_metrics psb_runner)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${group}.cpp)
     lcch_add_test(test_${group} test_${group}.cpp)
   endif()
 endforeach()
+
+# find_package(LCCH_segmentation) from an installed copy, as another project would use it.
+add_test(NAME find_package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(find_package_consumer PROPERTIES TIMEOUT 600)

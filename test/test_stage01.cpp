@@ -673,3 +673,90 @@ TEST_CASE("combine joins CGAL's and the package's named parameters; the later va
   CHECK(!CGAL::parameters::is_default_parameter<decltype(np), CGAL::internal_np::point_t>::value);
   CHECK(CGAL::parameters::is_default_parameter<decltype(np), CGAL::internal_np::normal_t>::value);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Reading files
+// ---------------------------------------------------------------------------------------------
+
+#include <CGAL/LCCH_segmentation/io.h>
+
+#include <cstdio>
+#include <fstream>
+
+namespace {
+
+std::string write_temporary(const std::string& name, const std::string& content)
+{
+  const std::string path = "lcch_test_" + name;
+  std::ofstream out(path, std::ios::binary);
+  out << content;
+  return path;
+}
+
+std::string read_error(const std::string& path)
+{
+  CGAL::Point_set_3<Point> ps;
+  try
+  {
+    LS::read_point_set(path, ps);
+  }
+  catch(const LS::Invalid_input_error& e)
+  {
+    return e.what();
+  }
+  return "no error";
+}
+
+} // namespace
+
+TEST_CASE("read_point_set names the problem of unreadable files", "[io][bad_input]")
+{
+  const auto contains = [](const std::string& text, const std::string& word) {
+    INFO(text);
+    return text.find(word) != std::string::npos;
+  };
+  CHECK(contains(read_error("does_not_exist.ply"), "cannot open"));
+  CHECK(contains(read_error(write_temporary("empty.ply", "")), "is empty"));
+  CHECK(contains(read_error(write_temporary("points.txt", "0 0 0\n")), "unknown format"));
+  CHECK(contains(read_error(write_temporary("header_only.ply",
+                                            "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
+                                            "property float y\nproperty float z\nend_header\n")),
+                 "holds no point"));
+  // A binary PLY announcing 100 vertices but holding 3.
+  std::string truncated = "ply\nformat binary_little_endian 1.0\nelement vertex 100\nproperty float x\n"
+                          "property float y\nproperty float z\nend_header\n";
+  truncated += std::string(36, '\0');
+  CHECK(contains(read_error(write_temporary("truncated.ply", truncated)), "cannot parse"));
+  CHECK(contains(read_error(write_temporary("garbage.ply", "ply\nthis is not a header\n")), "cannot parse"));
+  // Text readers reject "nan"; a binary PLY can carry one.
+  CHECK(contains(read_error(write_temporary("nan.xyz", "0 0 0\n1 0 0\nnan 1 0\n")), "cannot parse"));
+  std::string with_nan = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                         "property float y\nproperty float z\nend_header\n";
+  const float coordinates[9] = {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, std::numeric_limits<float>::quiet_NaN(), 1.f, 0.f};
+  with_nan.append(reinterpret_cast<const char*>(coordinates), sizeof(coordinates));
+  CHECK(contains(read_error(write_temporary("nan.ply", with_nan)), "point 2 has a non-finite coordinate"));
+  CHECK(contains(read_error(write_temporary("text.xyz", "hello world\n")), "'lcch_test_text.xyz'"));
+}
+
+TEST_CASE("read_point_set keeps the label property of the shipped samples", "[io]")
+{
+  CGAL::Point_set_3<Point> ps;
+  LS::read_point_set(std::string(LCCH_SOURCE_DIR) + "/data/table.ply", ps);
+  CHECK(ps.size() == 20000);
+  CHECK(ps.has_normal_map());
+  auto label = ps.property_map<int>("label");
+  REQUIRE(label.second);
+  std::set<int> labels;
+  for(auto idx : ps)
+    labels.insert(label.first[idx]);
+  CHECK(labels == std::set<int>{0, 1, 2, 3, 4});
+
+  // Zero normals everywhere are dropped so that normals get estimated.
+  CHECK(!ps.empty());
+  const std::string zero_normals = write_temporary(
+    "zero_normals.xyz", "0 0 0 0 0 0\n1 0 0 0 0 0\n0 1 0 0 0 0\n");
+  CGAL::Point_set_3<Point> z;
+  LS::read_point_set(zero_normals, z);
+  CHECK(z.size() == 3);
+  CHECK(!z.has_normal_map());
+}
