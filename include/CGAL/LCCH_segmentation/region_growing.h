@@ -1,0 +1,327 @@
+// Copyright (c) 2026 The LCCH_segmentation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The region-growing engine of stage 2 and the regions it produces. The engine knows nothing
+// of region kinds: it asks a small `RegionKind` object where to seed and whether a neighbor
+// may join (see semantic_clustering.h for the kinds of the method).
+
+#ifndef CGAL_LCCH_SEGMENTATION_REGION_GROWING_H
+#define CGAL_LCCH_SEGMENTATION_REGION_GROWING_H
+
+#include <CGAL/LCCH_segmentation/neighborhood_graph.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace LCCH_segmentation {
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  The kind of a region of the semantic clustering.
+*/
+enum class Region_kind : unsigned char
+{
+  boundary,     ///< saddle region between parts (Algorithm 1 of the paper)
+  planar,       ///< grown through planar relations
+  convex,       ///< grown through convex and weak convex relations
+  weak_concave, ///< grown through weak concave relations
+  unclassified  ///< a connected set of points that no grown region reached
+};
+
+/// Name of a region kind: "boundary", "planar", ...
+inline const char* to_string(Region_kind kind)
+{
+  switch(kind)
+  {
+    case Region_kind::boundary: return "boundary";
+    case Region_kind::planar: return "planar";
+    case Region_kind::convex: return "convex";
+    case Region_kind::weak_concave: return "weak_concave";
+    default: return "unclassified";
+  }
+}
+
+/// Region id of a point that belongs to no region yet.
+constexpr std::size_t no_region = (std::numeric_limits<std::size_t>::max)();
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  A partition of the points into regions: the region id of every point (`0..R-1`, or
+  `no_region` while a stage is still assigning) and the kind of every region.
+*/
+struct Regions
+{
+  std::vector<std::size_t> region_of_point; ///< region id per point
+  std::vector<Region_kind> region_kind;     ///< kind per region
+
+  /// Number of regions.
+  std::size_t number_of_regions() const { return region_kind.size(); }
+  /// Number of points in each region.
+  std::vector<std::size_t> region_sizes() const
+  {
+    std::vector<std::size_t> sizes(number_of_regions(), 0);
+    for(std::size_t r : region_of_point)
+      if(r != no_region)
+        ++sizes[r];
+    return sizes;
+  }
+};
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  The region adjacency graph: regions `a != b` are adjacent when a graph edge joins a point
+  of `a` to a point of `b`; the weight of the pair is the number of such edges.
+*/
+class Region_adjacency_graph
+{
+public:
+  /// A neighbor region and the number of kNN edges between the two.
+  typedef std::pair<std::size_t, std::size_t> Neighbor;
+
+  Region_adjacency_graph() = default;
+
+  /// Builds the adjacency of `regions` over `graph`.
+  Region_adjacency_graph(const Neighborhood_graph& graph, const std::vector<std::size_t>& region_of_point,
+                         std::size_t number_of_regions)
+    : m_neighbors(number_of_regions)
+  {
+    std::vector<std::pair<std::size_t, std::size_t> > pairs;
+    for(std::size_t i = 0; i < graph.number_of_points(); ++i)
+    {
+      const std::size_t a = region_of_point[i];
+      if(a == no_region)
+        continue;
+      for(auto j : graph.neighbors(i))
+      {
+        const std::size_t b = region_of_point[j];
+        if(b != no_region && a < b)
+          pairs.emplace_back(a, b);
+      }
+    }
+    std::sort(pairs.begin(), pairs.end());
+    for(std::size_t p = 0; p < pairs.size();)
+    {
+      std::size_t q = p;
+      while(q < pairs.size() && pairs[q] == pairs[p])
+        ++q;
+      // Each undirected kNN edge is counted once, from its end in the smaller region.
+      const std::size_t count = q - p;
+      m_neighbors[pairs[p].first].emplace_back(pairs[p].second, count);
+      m_neighbors[pairs[p].second].emplace_back(pairs[p].first, count);
+      p = q;
+    }
+    for(auto& row : m_neighbors)
+      std::sort(row.begin(), row.end());
+  }
+
+  /// Number of regions.
+  std::size_t number_of_regions() const { return m_neighbors.size(); }
+  /// The neighbors of region `r` with their edge counts, by increasing region id.
+  const std::vector<Neighbor>& neighbors(std::size_t r) const { return m_neighbors[r]; }
+  /// Number of kNN edges between regions `a` and `b` (0 if they are not adjacent).
+  std::size_t edges_between(std::size_t a, std::size_t b) const
+  {
+    const auto& row = m_neighbors[a];
+    auto it = std::lower_bound(row.begin(), row.end(), Neighbor(b, 0));
+    return it != row.end() && it->first == b ? it->second : 0;
+  }
+  /// Number of adjacent region pairs.
+  std::size_t number_of_adjacencies() const
+  {
+    std::size_t count = 0;
+    for(const auto& row : m_neighbors)
+      count += row.size();
+    return count / 2;
+  }
+
+private:
+  std::vector<std::vector<Neighbor> > m_neighbors;
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// Renumbers region ids by first appearance in point order and drops empty regions.
+inline void compact_regions(Regions& regions)
+{
+  std::vector<std::size_t> new_id(regions.number_of_regions(), no_region);
+  std::vector<Region_kind> kinds;
+  for(std::size_t& r : regions.region_of_point)
+  {
+    if(r == no_region)
+      continue;
+    if(new_id[r] == no_region)
+    {
+      new_id[r] = kinds.size();
+      kinds.push_back(regions.region_kind[r]);
+    }
+    r = new_id[r];
+  }
+  regions.region_kind.swap(kinds);
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+
+  The region-growing engine. Seeds are the unassigned points for which `kind.is_seed(i)`
+  holds, taken in decreasing order of `kind.seed_priority(i)` (ties by index, so the result is
+  deterministic). From a seed, a region grows breadth-first through graph entries `e` from a
+  region point `i` to an unassigned neighbor `j` with `kind.may_join(i, j, e)`. A region with
+  fewer than `kind.minimum_region_size()` points is dissolved: its points return to the pool,
+  and they are not tried as seeds again by this call.
+
+  \tparam RegionKind a model of the `RegionKind` concept: `is_seed(i)`, `seed_priority(i)`,
+          `may_join(i, j, entry)`, `minimum_region_size()` and `kind()`.
+
+  \param graph the neighborhood graph.
+  \param kind the region kind.
+  \param regions the partition so far; new regions are appended, only `no_region` points change.
+  \return the number of regions added.
+*/
+template <typename RegionKind>
+std::size_t grow_regions(const Neighborhood_graph& graph, const RegionKind& kind, Regions& regions)
+{
+  const std::size_t n = graph.number_of_points();
+  CGAL_precondition(regions.region_of_point.size() == n);
+  std::vector<std::pair<double, std::size_t> > seeds;
+  for(std::size_t i = 0; i < n; ++i)
+    if(regions.region_of_point[i] == no_region && kind.is_seed(i))
+      seeds.emplace_back(-kind.seed_priority(i), i);
+  std::sort(seeds.begin(), seeds.end());
+
+  std::size_t added = 0;
+  std::vector<std::size_t> members;
+  std::vector<char> tried(n, 0);
+  for(const auto& seed : seeds)
+  {
+    const std::size_t s = seed.second;
+    if(regions.region_of_point[s] != no_region || tried[s])
+      continue;
+    const std::size_t id = regions.number_of_regions();
+    members.assign(1, s);
+    regions.region_of_point[s] = id;
+    for(std::size_t head = 0; head < members.size(); ++head)
+    {
+      const std::size_t i = members[head];
+      for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
+      {
+        const std::size_t j = graph.target(e);
+        if(regions.region_of_point[j] == no_region && !tried[j] && kind.may_join(i, j, e))
+        {
+          regions.region_of_point[j] = id;
+          members.push_back(j);
+        }
+      }
+    }
+    if(members.size() < kind.minimum_region_size())
+    {
+      for(std::size_t i : members)
+      {
+        regions.region_of_point[i] = no_region;
+        tried[i] = 1;
+      }
+      continue;
+    }
+    regions.region_kind.push_back(kind.kind());
+    ++added;
+  }
+  return added;
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+
+  Regional competition: every unassigned point takes the region most frequent among its
+  assigned neighbors (ties to the smallest id). All points of a round decide from the state
+  of the previous round, so the result does not depend on the order of the points; rounds
+  repeat until no point changes. Each connected set of points that no region reaches becomes
+  a region of kind `Region_kind::unclassified`. Afterwards every point has a region.
+
+  \return the number of rounds.
+*/
+inline std::size_t compete_for_unassigned_points(const Neighborhood_graph& graph, Regions& regions)
+{
+  const std::size_t n = graph.number_of_points();
+  std::vector<std::size_t>& label = regions.region_of_point;
+  std::vector<std::size_t> pending;
+  for(std::size_t i = 0; i < n; ++i)
+    if(label[i] == no_region)
+      pending.push_back(i);
+
+  std::size_t rounds = 0;
+  std::vector<std::pair<std::size_t, std::size_t> > decided;
+  std::vector<std::size_t> candidates;
+  while(!pending.empty())
+  {
+    ++rounds;
+    decided.clear();
+    std::vector<std::size_t> still;
+    for(std::size_t i : pending)
+    {
+      candidates.clear();
+      for(auto j : graph.neighbors(i))
+        if(label[j] != no_region)
+          candidates.push_back(label[j]);
+      if(candidates.empty())
+      {
+        still.push_back(i);
+        continue;
+      }
+      std::sort(candidates.begin(), candidates.end());
+      std::size_t best = candidates.front(), best_count = 0;
+      for(std::size_t a = 0; a < candidates.size();)
+      {
+        std::size_t b = a;
+        while(b < candidates.size() && candidates[b] == candidates[a])
+          ++b;
+        if(b - a > best_count)
+        {
+          best_count = b - a;
+          best = candidates[a];
+        }
+        a = b;
+      }
+      decided.emplace_back(i, best);
+    }
+    if(decided.empty())
+      break;
+    for(const auto& d : decided)
+      label[d.first] = d.second;
+    pending.swap(still);
+  }
+
+  // What no region reached: one region per connected component.
+  for(std::size_t s : pending)
+  {
+    if(label[s] != no_region)
+      continue;
+    const std::size_t id = regions.number_of_regions();
+    regions.region_kind.push_back(Region_kind::unclassified);
+    std::vector<std::size_t> stack(1, s);
+    label[s] = id;
+    while(!stack.empty())
+    {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      for(auto j : graph.neighbors(i))
+        if(label[j] == no_region)
+        {
+          label[j] = id;
+          stack.push_back(j);
+        }
+    }
+  }
+  return rounds;
+}
+
+} // namespace LCCH_segmentation
+} // namespace CGAL
+
+#endif // CGAL_LCCH_SEGMENTATION_REGION_GROWING_H

@@ -1,0 +1,263 @@
+// Copyright (c) 2026 The LCCH_segmentation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Stage 2 of the method: semantic clustering. Boundary (saddle) regions first, then planar,
+// convex and weak-concave regions grown over the kNN graph, then regional competition.
+
+#ifndef CGAL_LCCH_SEGMENTATION_SEMANTIC_CLUSTERING_H
+#define CGAL_LCCH_SEGMENTATION_SEMANTIC_CLUSTERING_H
+
+#include <CGAL/LCCH_segmentation/concave_convex_features.h>
+#include <CGAL/LCCH_segmentation/internal/named_parameter.h>
+#include <CGAL/LCCH_segmentation/neighborhood_graph.h>
+#include <CGAL/LCCH_segmentation/region_growing.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <string>
+
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(saddle_concave_share)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(saddle_planar_share)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(minimum_boundary_size)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(planar_share)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(convex_share)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(weak_concave_share)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(minimum_region_size)
+
+namespace CGAL {
+namespace LCCH_segmentation {
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  The thresholds of the semantic clustering (stage 2), with their defaults.
+*/
+struct Semantic_clustering_options
+{
+  /// A saddle feature point has at least this share of concave and weak concave relations
+  /// (the paper's 0.48).
+  double saddle_concave_share = 0.48;
+  /// ... and less than this share of planar relations (the paper's 0.15).
+  double saddle_planar_share = 0.15;
+  /// Boundary components with fewer points are dropped (the paper's step 4 of Algorithm 1).
+  std::size_t minimum_boundary_size = 8;
+  /// A point meets the planar attribute when its planar share is at least this.
+  double planar_share = 0.7;
+  /// A point meets the convex attribute when its convex and weak convex share is at least this.
+  double convex_share = 0.5;
+  /// A point meets the weak-concave attribute when its weak concave share is at least this.
+  double weak_concave_share = 0.3;
+  /// Planar, convex and weak-concave regions with fewer points are dissolved and their points
+  /// left to the competition; 0 means the default rule max(10, n / 1000).
+  std::size_t minimum_region_size = 0;
+
+  /// The minimum region size for `n` points.
+  std::size_t minimum_region_size_for(std::size_t n) const
+  {
+    return minimum_region_size > 0 ? minimum_region_size : (std::max)(std::size_t(10), n / 1000);
+  }
+};
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  \cgalModels `RegionKind`
+
+  Boundary (saddle) regions, the paper's Algorithm 1: seeds are saddle feature points (see
+  `is_saddle_feature_point()`), by decreasing concave share; a region grows breadth-first
+  through neighbors that are saddle feature points themselves.
+*/
+class Boundary_region_kind
+{
+public:
+  Boundary_region_kind(const Concave_convex_features& features, const Semantic_clustering_options& options)
+    : m_features(features), m_options(options)
+  {}
+  bool is_seed(std::size_t i) const { return is_saddle(i); }
+  double seed_priority(std::size_t i) const { return m_features.concave_share(i); }
+  bool may_join(std::size_t, std::size_t j, std::size_t) const { return is_saddle(j); }
+  std::size_t minimum_region_size() const { return m_options.minimum_boundary_size; }
+  Region_kind kind() const { return Region_kind::boundary; }
+
+private:
+  bool is_saddle(std::size_t i) const
+  {
+    return is_saddle_feature_point(m_features, i, m_options.saddle_concave_share, m_options.saddle_planar_share);
+  }
+  const Concave_convex_features& m_features;
+  const Semantic_clustering_options& m_options;
+};
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  \cgalModels `RegionKind`
+
+  Planar regions: seeds are points of the planar attribute (planar share at least
+  `Semantic_clustering_options::planar_share`), by decreasing planar share; a region grows
+  through planar relations to neighbors of the planar attribute.
+*/
+class Planar_region_kind
+{
+public:
+  Planar_region_kind(const Concave_convex_features& features, const Semantic_clustering_options& options,
+                     std::size_t minimum_size)
+    : m_features(features), m_options(options), m_minimum_size(minimum_size)
+  {}
+  bool is_seed(std::size_t i) const { return attribute(i) >= m_options.planar_share; }
+  double seed_priority(std::size_t i) const { return attribute(i); }
+  bool may_join(std::size_t, std::size_t j, std::size_t entry) const
+  {
+    return m_features.relation_class(entry) == Relation_class::planar && is_seed(j);
+  }
+  std::size_t minimum_region_size() const { return m_minimum_size; }
+  Region_kind kind() const { return Region_kind::planar; }
+
+private:
+  double attribute(std::size_t i) const { return m_features.share(i, Relation_class::planar); }
+  const Concave_convex_features& m_features;
+  const Semantic_clustering_options& m_options;
+  std::size_t m_minimum_size;
+};
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  \cgalModels `RegionKind`
+
+  Convex regions: seeds are points of the convex attribute (convex and weak convex share at
+  least `Semantic_clustering_options::convex_share`), by decreasing share; a region grows
+  through relations that are not concave (convex, weak convex or planar: along the axis of a
+  cylinder relations are planar) to neighbors of the convex attribute.
+*/
+class Convex_region_kind
+{
+public:
+  Convex_region_kind(const Concave_convex_features& features, const Semantic_clustering_options& options,
+                     std::size_t minimum_size)
+    : m_features(features), m_options(options), m_minimum_size(minimum_size)
+  {}
+  bool is_seed(std::size_t i) const { return m_features.convex_share(i) >= m_options.convex_share; }
+  double seed_priority(std::size_t i) const { return m_features.convex_share(i); }
+  bool may_join(std::size_t, std::size_t j, std::size_t entry) const
+  {
+    const Relation_class c = m_features.relation_class(entry);
+    return (c == Relation_class::planar || c == Relation_class::weak_convex || c == Relation_class::convex) &&
+           is_seed(j);
+  }
+  std::size_t minimum_region_size() const { return m_minimum_size; }
+  Region_kind kind() const { return Region_kind::convex; }
+
+private:
+  const Concave_convex_features& m_features;
+  const Semantic_clustering_options& m_options;
+  std::size_t m_minimum_size;
+};
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  \cgalModels `RegionKind`
+
+  Weak-concave regions, where regions of other kinds meet planar ones: seeds are points whose
+  weak concave share is at least `Semantic_clustering_options::weak_concave_share`; a region
+  grows through weak concave or planar relations to neighbors of that attribute.
+*/
+class Weak_concave_region_kind
+{
+public:
+  Weak_concave_region_kind(const Concave_convex_features& features, const Semantic_clustering_options& options,
+                           std::size_t minimum_size)
+    : m_features(features), m_options(options), m_minimum_size(minimum_size)
+  {}
+  bool is_seed(std::size_t i) const { return attribute(i) >= m_options.weak_concave_share; }
+  double seed_priority(std::size_t i) const { return attribute(i); }
+  bool may_join(std::size_t, std::size_t j, std::size_t entry) const
+  {
+    const Relation_class c = m_features.relation_class(entry);
+    return (c == Relation_class::weak_concave || c == Relation_class::planar) && is_seed(j);
+  }
+  std::size_t minimum_region_size() const { return m_minimum_size; }
+  Region_kind kind() const { return Region_kind::weak_concave; }
+
+private:
+  double attribute(std::size_t i) const { return m_features.share(i, Relation_class::weak_concave); }
+  const Concave_convex_features& m_features;
+  const Semantic_clustering_options& m_options;
+  std::size_t m_minimum_size;
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+template <typename NamedParameters>
+Semantic_clustering_options semantic_clustering_options(const NamedParameters& np)
+{
+  Semantic_clustering_options o;
+  o.saddle_concave_share = CGAL_LCCH_GET_PARAMETER(np, saddle_concave_share, o.saddle_concave_share);
+  o.saddle_planar_share = CGAL_LCCH_GET_PARAMETER(np, saddle_planar_share, o.saddle_planar_share);
+  o.minimum_boundary_size = std::size_t(CGAL_LCCH_GET_PARAMETER(np, minimum_boundary_size, int(o.minimum_boundary_size)));
+  o.planar_share = CGAL_LCCH_GET_PARAMETER(np, planar_share, o.planar_share);
+  o.convex_share = CGAL_LCCH_GET_PARAMETER(np, convex_share, o.convex_share);
+  o.weak_concave_share = CGAL_LCCH_GET_PARAMETER(np, weak_concave_share, o.weak_concave_share);
+  o.minimum_region_size = std::size_t(CGAL_LCCH_GET_PARAMETER(np, minimum_region_size, int(o.minimum_region_size)));
+  for(double share : {o.saddle_concave_share, o.saddle_planar_share, o.planar_share, o.convex_share,
+                      o.weak_concave_share})
+    if(!(share >= 0. && share <= 1.))
+      throw Invalid_input_error("semantic clustering shares must lie in [0, 1], got " + std::to_string(share));
+  return o;
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+
+  Stage 2 of the method, semantic clustering, on the results of stages 0 and 1:
+  1. boundary regions (`Boundary_region_kind`), components smaller than
+     `minimum_boundary_size` dropped;
+  2. planar regions (`Planar_region_kind`), then convex regions (`Convex_region_kind`), then
+     weak-concave regions (`Weak_concave_region_kind`), each grown by `grow_regions()` over the
+     points not yet assigned, regions smaller than the minimum region size dissolved;
+  3. regional competition (`compete_for_unassigned_points()`).
+
+  Every point ends in a region; ids are contiguous, in order of first appearance by point index.
+
+  \param graph the neighborhood graph (stage 0).
+  \param features the concave-convex features over `graph` (stage 1).
+  \param options the thresholds.
+*/
+inline Regions semantic_clustering(const Neighborhood_graph& graph, const Concave_convex_features& features,
+                                   const Semantic_clustering_options& options = Semantic_clustering_options())
+{
+  const std::size_t n = graph.number_of_points();
+  if(features.number_of_points() != n)
+    throw Invalid_input_error("the features have " + std::to_string(features.number_of_points()) +
+                              " points but the graph has " + std::to_string(n));
+  Regions regions;
+  regions.region_of_point.assign(n, no_region);
+  const std::size_t minimum_size = options.minimum_region_size_for(n);
+  grow_regions(graph, Boundary_region_kind(features, options), regions);
+  grow_regions(graph, Planar_region_kind(features, options, minimum_size), regions);
+  grow_regions(graph, Convex_region_kind(features, options, minimum_size), regions);
+  grow_regions(graph, Weak_concave_region_kind(features, options, minimum_size), regions);
+  compete_for_unassigned_points(graph, regions);
+  internal::compact_regions(regions);
+  return regions;
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  The same, with the thresholds given as named parameters: `saddle_concave_share`,
+  `saddle_planar_share`, `minimum_boundary_size`, `planar_share`, `convex_share`,
+  `weak_concave_share`, `minimum_region_size` (see `Semantic_clustering_options` for their
+  meaning and defaults), built with the functions of `CGAL::LCCH_segmentation::parameters`.
+  \throws Invalid_input_error if a share lies outside [0, 1] or the features do not match the graph.
+*/
+template <typename NamedParameters>
+Regions semantic_clustering(const Neighborhood_graph& graph, const Concave_convex_features& features,
+                            const NamedParameters& np)
+{
+  return semantic_clustering(graph, features, internal::semantic_clustering_options(np));
+}
+
+} // namespace LCCH_segmentation
+} // namespace CGAL
+
+#endif // CGAL_LCCH_SEGMENTATION_SEMANTIC_CLUSTERING_H

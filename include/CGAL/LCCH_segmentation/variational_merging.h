@@ -1,0 +1,313 @@
+// Copyright (c) 2026 The LCCH_segmentation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Stage 3 of the method: variational merging of over-segmented regions with quadric proxies,
+// on the narrow band of adjacent regions, with a global priority queue.
+
+#ifndef CGAL_LCCH_SEGMENTATION_VARIATIONAL_MERGING_H
+#define CGAL_LCCH_SEGMENTATION_VARIATIONAL_MERGING_H
+
+#include <CGAL/LCCH_segmentation/internal/named_parameter.h>
+#include <CGAL/LCCH_segmentation/internal/point_cloud.h>
+#include <CGAL/LCCH_segmentation/neighborhood_graph.h>
+#include <CGAL/LCCH_segmentation/quadric_proxy.h>
+#include <CGAL/LCCH_segmentation/region_growing.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <queue>
+#include <tuple>
+#include <vector>
+
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(merging_quantile)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(merging_error_floor)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(merging_error_ceiling)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(merging_noise_factor)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(merging_threshold)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(merging_pair_cost)
+
+namespace CGAL {
+namespace LCCH_segmentation {
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  How stage 3 prices the merge of two adjacent regions (the paper does not say).
+*/
+enum class Merging_pair_cost
+{
+  /// The mean squared distance of the points of both regions to a proxy fitted to their union.
+  union_fit,
+  /// \f$\max(E(R_j, Q_i), E(R_i, Q_j))\f$: the error of each region's points to the other's proxy.
+  cross_error
+};
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  The parameters of the variational merging (stage 3).
+*/
+struct Variational_merging_options
+{
+  /// The adaptive threshold is the value at this quantile of the non-zero initial pair costs,
+  /// after dropping the outliers above Q3 + 3 IQR (the paper's "lowest 20 %").
+  double quantile = 0.2;
+  /// A floor under the adaptive threshold, as a relative RMS error: a union that one quadric
+  /// fits within this fraction of its size is one surface, whatever the cost distribution.
+  /// Without it, a shape made only of well-fitting pieces (an over-segmented ellipsoid) would
+  /// stop merging at its 20 % quantile.
+  double error_floor = 0.003;
+  /// A ceiling over the adaptive threshold, as a relative RMS error: a union that no quadric
+  /// fits within this fraction of its size is not one surface. With few regions the quantile
+  /// of a handful of pair costs is one of those costs, and the cheapest pair would always
+  /// merge, even two spheres of a snowman; the ceiling stops that.
+  double error_ceiling = 0.015;
+  /// Noise allowance: a union also merges when its mean squared error is at most this factor
+  /// times the squared noise level of the samples (the median squared distance of points to
+  /// the plane of their neighborhood), which is absolute, not relative to size.
+  double noise_factor = 4.;
+  /// A fixed threshold on the relative RMS error instead of the adaptive one; negative means
+  /// adaptive (default).
+  double threshold = -1.;
+  /// How pairs are priced.
+  Merging_pair_cost pair_cost = Merging_pair_cost::union_fit;
+};
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  What stage 3 did: the threshold it used, the number of merges and of proxy fits.
+*/
+struct Variational_merging_report
+{
+  double threshold = 0.;            ///< threshold on the relative RMS error of a union
+  double noise = 0.;                ///< noise level of the samples (RMS distance to local planes)
+  std::size_t merges = 0;           ///< number of merges
+  std::size_t proxy_fits = 0;       ///< number of quadric fits
+  std::size_t initial_pairs = 0;    ///< adjacent mergeable pairs at the start
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+template <typename NamedParameters>
+Variational_merging_options variational_merging_options(const NamedParameters& np)
+{
+  Variational_merging_options o;
+  o.quantile = CGAL_LCCH_GET_PARAMETER(np, merging_quantile, o.quantile);
+  o.error_floor = CGAL_LCCH_GET_PARAMETER(np, merging_error_floor, o.error_floor);
+  o.error_ceiling = CGAL_LCCH_GET_PARAMETER(np, merging_error_ceiling, o.error_ceiling);
+  o.noise_factor = CGAL_LCCH_GET_PARAMETER(np, merging_noise_factor, o.noise_factor);
+  o.threshold = CGAL_LCCH_GET_PARAMETER(np, merging_threshold, o.threshold);
+  o.pair_cost = CGAL_LCCH_GET_PARAMETER(np, merging_pair_cost, o.pair_cost);
+  if(!(o.quantile >= 0. && o.quantile <= 1.))
+    throw Invalid_input_error("merging_quantile must lie in [0, 1]");
+  if(!(o.error_floor >= 0.) || !(o.error_ceiling >= o.error_floor))
+    throw Invalid_input_error("merging error floor and ceiling must satisfy 0 <= floor <= ceiling");
+  if(!(o.noise_factor >= 0.))
+    throw Invalid_input_error("merging_noise_factor must be non-negative");
+  return o;
+}
+
+// The value at quantile q of the non-zero costs after dropping those above Q3 + 3 IQR.
+inline double adaptive_threshold(std::vector<double> costs, double q)
+{
+  costs.erase(std::remove_if(costs.begin(), costs.end(), [](double c) { return !(c > 0.); }), costs.end());
+  if(costs.empty())
+    return 0.;
+  std::sort(costs.begin(), costs.end());
+  const auto at = [&](double t) { return costs[std::size_t(t * double(costs.size() - 1) + 0.5)]; };
+  const double fence = at(0.75) + 3. * (at(0.75) - at(0.25));
+  costs.erase(std::upper_bound(costs.begin(), costs.end(), fence), costs.end());
+  return at(q);
+}
+
+// The noise of the samples: the median, over every 8th point, of the mean squared distance of
+// the point and its neighbors to their least-squares plane. On a clean smooth surface it is the
+// tiny curvature term (kappa h^2 / 2)^2; region fits cannot measure it, as they include misfit.
+inline double squared_noise_level(const std::vector<Point>& points, const Neighborhood_graph& graph)
+{
+  std::vector<double> residuals;
+  for(std::size_t i = 0; i < points.size(); i += 8)
+  {
+    std::vector<std::size_t> local(1, i);
+    for(auto j : graph.neighbors(i))
+      local.push_back(j);
+    Quadric_proxy plane;
+    plane.fit(points, local, 1e30); // a plane preference so large that the plane is kept
+    residuals.push_back(plane.mean_squared_distance(points, local));
+  }
+  if(residuals.empty())
+    return 0.;
+  std::nth_element(residuals.begin(), residuals.begin() + std::ptrdiff_t(residuals.size() / 2), residuals.end());
+  return residuals[residuals.size() / 2];
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+
+  Stage 3 of the method: merges adjacent regions that one quadric describes as well as two.
+
+  Every region but the boundary ones gets a `Quadric_proxy`. Only adjacent regions are
+  candidates (the narrow band): each adjacent pair of non-boundary regions is priced (see
+  `Merging_pair_cost`; the cost is the mean squared Sampson distance divided by the squared
+  size of the union, a relative error, so it does not depend on the scale of the input) and
+  pushed on a global priority queue. The cheapest pair is popped; if its cost is below the
+  threshold (the adaptive quantile clamped to [floor, ceiling]), or below what the noise of
+  the samples explains, the two merge, the merged region's proxy is refitted, and
+  only the pairs of the merged region are priced again; entries of regions that changed are
+  invalidated lazily (a version number per region). This repeats until no pair is below the
+  threshold. A pass costs O(r_num * r_neigh) fits, not O(r_num^2).
+
+  Boundary (saddle) regions separate parts and are never merged here.
+
+  \param points the positions (indexed like the graph).
+  \param graph the neighborhood graph.
+  \param regions the regions of stage 2, merged in place; ids stay contiguous.
+  \param options the parameters.
+  \return what was done.
+*/
+inline Variational_merging_report variational_merging(const std::vector<internal::Point>& points,
+                                                      const Neighborhood_graph& graph, Regions& regions,
+                                                      const Variational_merging_options& options =
+                                                        Variational_merging_options())
+{
+  Variational_merging_report report;
+  const std::size_t R = regions.number_of_regions();
+  if(R < 2)
+    return report;
+
+  std::vector<std::vector<std::size_t> > members(R);
+  for(std::size_t i = 0; i < regions.region_of_point.size(); ++i)
+    members[regions.region_of_point[i]].push_back(i);
+  const auto mergeable = [&](std::size_t r) { return regions.region_kind[r] != Region_kind::boundary; };
+
+  std::vector<Quadric_proxy> proxy(R);
+  for(std::size_t r = 0; r < R; ++r)
+    if(mergeable(r))
+    {
+      proxy[r].fit(points, members[r]);
+      ++report.proxy_fits;
+    }
+  const double noise2 = internal::squared_noise_level(points, graph);
+  report.noise = std::sqrt(noise2);
+
+  // Region adjacency as sorted lists that follow the merges.
+  const Region_adjacency_graph adjacency(graph, regions.region_of_point, R);
+  std::vector<std::vector<std::size_t> > neighbors(R);
+  for(std::size_t r = 0; r < R; ++r)
+    for(const auto& nb : adjacency.neighbors(r))
+      neighbors[r].push_back(nb.first);
+
+  // The cost of a pair is its mean squared error relative to the squared size of the union;
+  // `allowance` is the relative cost the noise alone explains.
+  std::vector<std::size_t> merged_members;
+  const auto price = [&](std::size_t a, std::size_t b, double& allowance) -> double {
+    merged_members.assign(members[a].begin(), members[a].end());
+    merged_members.insert(merged_members.end(), members[b].begin(), members[b].end());
+    Quadric_proxy q;
+    q.fit(points, merged_members);
+    ++report.proxy_fits;
+    const double size2 = q.scale() * q.scale();
+    allowance = options.noise_factor * noise2 / size2;
+    if(options.pair_cost == Merging_pair_cost::cross_error)
+      return (std::max)(proxy[a].mean_squared_distance(points, members[b]),
+                        proxy[b].mean_squared_distance(points, members[a])) / size2;
+    return q.mean_squared_distance(points, merged_members) / size2;
+  };
+
+  // cost, allowance, a, b, version of a, version of b
+  typedef std::tuple<double, double, std::size_t, std::size_t, std::size_t, std::size_t> Entry;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+  std::vector<std::size_t> version(R, 0);
+  std::vector<char> alive(R, 1);
+  std::vector<double> initial_costs;
+  for(std::size_t a = 0; a < R; ++a)
+    for(std::size_t b : neighbors[a])
+      if(a < b && mergeable(a) && mergeable(b))
+      {
+        double allowance = 0.;
+        const double c = price(a, b, allowance);
+        initial_costs.push_back(c);
+        queue.emplace(c, allowance, a, b, 0, 0);
+      }
+  report.initial_pairs = initial_costs.size();
+  double threshold2 = 0.;
+  if(options.threshold >= 0.)
+    threshold2 = options.threshold * options.threshold;
+  else
+    threshold2 = (std::min)((std::max)(internal::adaptive_threshold(initial_costs, options.quantile),
+                                       options.error_floor * options.error_floor),
+                            options.error_ceiling * options.error_ceiling);
+  report.threshold = std::sqrt(threshold2);
+
+  while(!queue.empty())
+  {
+    const Entry top = queue.top();
+    queue.pop();
+    const double cost = std::get<0>(top);
+    const std::size_t a = std::get<2>(top), b = std::get<3>(top);
+    if(!alive[a] || !alive[b] || version[a] != std::get<4>(top) || version[b] != std::get<5>(top))
+      continue;
+    if(cost > (std::max)(threshold2, std::get<1>(top)))
+      continue;
+    // Merge b into a; the larger region gives its kind.
+    if(members[b].size() > members[a].size())
+      regions.region_kind[a] = regions.region_kind[b];
+    members[a].insert(members[a].end(), members[b].begin(), members[b].end());
+    std::sort(members[a].begin(), members[a].end());
+    std::vector<std::size_t>().swap(members[b]);
+    alive[b] = 0;
+    ++version[a];
+    ++report.merges;
+    proxy[a].fit(points, members[a]);
+    ++report.proxy_fits;
+    std::vector<std::size_t> joined;
+    std::set_union(neighbors[a].begin(), neighbors[a].end(), neighbors[b].begin(), neighbors[b].end(),
+                   std::back_inserter(joined));
+    joined.erase(std::remove_if(joined.begin(), joined.end(),
+                                [&](std::size_t r) { return r == a || r == b || !alive[r]; }),
+                 joined.end());
+    neighbors[a] = joined;
+    for(std::size_t r : joined)
+    {
+      auto& row = neighbors[r];
+      row.erase(std::remove(row.begin(), row.end(), b), row.end());
+      if(!std::binary_search(row.begin(), row.end(), a))
+        row.insert(std::lower_bound(row.begin(), row.end(), a), a);
+      if(mergeable(r))
+      {
+        const std::size_t lo = (std::min)(a, r), hi = (std::max)(a, r);
+        double allowance = 0.;
+        const double c = price(lo, hi, allowance);
+        queue.emplace(c, allowance, lo, hi, version[lo], version[hi]);
+      }
+    }
+  }
+
+  for(std::size_t r = 0; r < R; ++r)
+    for(std::size_t i : members[r])
+      regions.region_of_point[i] = r;
+  internal::compact_regions(regions);
+  return report;
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  The same with the parameters as named parameters: `merging_quantile`, `merging_error_floor`,
+  `merging_error_ceiling`, `merging_threshold`, `merging_pair_cost` (see `Variational_merging_options`).
+*/
+template <typename NamedParameters>
+Variational_merging_report variational_merging(const std::vector<internal::Point>& points,
+                                               const Neighborhood_graph& graph, Regions& regions,
+                                               const NamedParameters& np)
+{
+  return variational_merging(points, graph, regions, internal::variational_merging_options(np));
+}
+
+} // namespace LCCH_segmentation
+} // namespace CGAL
+
+#endif // CGAL_LCCH_SEGMENTATION_VARIATIONAL_MERGING_H
