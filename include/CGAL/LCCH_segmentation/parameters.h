@@ -157,4 +157,78 @@ CGAL_LCCH_ADD_NAMED_PARAMETER(relation_normalization)
 } // namespace LCCH_segmentation
 } // namespace CGAL
 
+// =============================================================================================
+// Stage 4: shape diameter function and SDF remerging
+// (shape_diameter_function.h, sdf_merging.h; the enums they take are defined there)
+// =============================================================================================
+
+namespace CGAL {
+namespace LCCH_segmentation {
+namespace internal_np {
+
+enum sdf_cone_angle_t { sdf_cone_angle };
+enum sdf_number_of_rays_t { sdf_number_of_rays };
+enum sdf_weighting_t { sdf_weighting };
+enum sdf_order_relation_ratio_t { sdf_order_relation_ratio };
+enum sdf_disc_radius_factor_t { sdf_disc_radius_factor };
+enum sdf_outlier_factor_t { sdf_outlier_factor };
+enum sdf_minimum_valid_ray_share_t { sdf_minimum_valid_ray_share };
+enum sdf_keep_opposite_neighbors_t { sdf_keep_opposite_neighbors };
+enum sdf_sample_stride_t { sdf_sample_stride };
+enum sdf_number_of_bins_t { sdf_number_of_bins };
+enum sdf_histogram_normalization_t { sdf_histogram_normalization };
+enum sdf_range_quantile_t { sdf_range_quantile };
+enum sdf_merging_threshold_t { sdf_merging_threshold };
+
+} // namespace internal_np
+
+namespace parameters {
+
+#define CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(NAME)                                           \
+  template <typename T>                                                                      \
+  CGAL::Named_function_parameters<T, internal_np::NAME##_t> NAME(const T& value)             \
+  {                                                                                          \
+    return CGAL::Named_function_parameters<T, internal_np::NAME##_t>(value);                 \
+  }
+
+/// \name Stage 4: shape diameter function
+/// @{
+/// Full apex angle of the cone of rays, in radians (default \f$2\pi/18\f$).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_cone_angle)
+/// Number of rays per point (default 30).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_number_of_rays)
+/// A `Sdf_weighting` (default `Sdf_weighting::order_relation`).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_weighting)
+/// Order-relation ratio \f$\gamma\f$ between the weights of consecutive ranked rays (default 1.2).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_order_relation_ratio)
+/// Disc (splat) radius in multiples of the point's spacing (default 1).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_disc_radius_factor)
+/// Ray lengths farther than this many MAD from their median are dropped (default 3).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_outlier_factor)
+/// Share of valid rays below which a point gets `no_sdf_value` (default 0.25).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_minimum_valid_ray_share)
+/// Whether rays may hit the discs of opposite-facing neighbors (default `true`).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_keep_opposite_neighbors)
+/// Compute the SDF of every s-th point only (default 1: every point).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_sample_stride)
+/// @}
+
+/// \name Stage 4: SDF remerging
+/// @{
+/// Number of bins of the SDF histogram of a region (default 20).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_number_of_bins)
+/// A `Sdf_histogram_normalization` (default `Sdf_histogram_normalization::global`).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_histogram_normalization)
+/// Share of the SDF values ignored at each end when the histogram range is taken (default 0.01).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_range_quantile)
+/// Adjacent regions merge while the earth mover's distance of their histograms is below this.
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_merging_threshold)
+/// @}
+
+#undef CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER
+
+} // namespace parameters
+} // namespace LCCH_segmentation
+} // namespace CGAL
+
 #endif // CGAL_LCCH_SEGMENTATION_PARAMETERS_H

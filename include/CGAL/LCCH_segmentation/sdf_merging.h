@@ -1,0 +1,324 @@
+// Copyright (c) 2026 The LCCH_segmentation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Stage 4 of the method, second half: adjacent regions whose histograms of shape diameter
+// function values are alike (earth mover's distance below a threshold) are merged.
+
+#ifndef CGAL_LCCH_SEGMENTATION_SDF_MERGING_H
+#define CGAL_LCCH_SEGMENTATION_SDF_MERGING_H
+
+#include <CGAL/LCCH_segmentation/internal/point_cloud.h>
+#include <CGAL/LCCH_segmentation/neighborhood_graph.h>
+#include <CGAL/LCCH_segmentation/parameters.h>
+#include <CGAL/LCCH_segmentation/shape_diameter_function.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <set>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace LCCH_segmentation {
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  Which range of SDF values the bins of a region's histogram span.
+*/
+enum class Sdf_histogram_normalization
+{
+  /// One range for the whole shape: the values of all its points, from the low to the high
+  /// quantile (`Sdf_merging_options::range_quantile`). Regions of different thickness fill
+  /// different bins, so their histograms differ. The default.
+  global,
+  /// The paper's eq. (14): each region's own range, from its low to its high quantile. Only
+  /// the shape of the distribution is compared: a thin part and a thick part whose values are
+  /// spread alike look the same, which is why this is not the default.
+  per_region
+};
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+
+  The parameters of the SDF remerging of stage 4 (see `internal::merge_regions_by_sdf()`,
+  used by the segmentation pipeline).
+
+  The distance of two regions is the earth mover's distance of their normalized histograms:
+  in one dimension, the L1 distance between the cumulative histograms divided by the number
+  of bins, that is the Wasserstein distance between the two distributions measured in units
+  of the histogram range. It lies in [0, 1): 0 for equal histograms, the distance between the
+  means when the histograms do not overlap.
+*/
+struct Sdf_merging_options
+{
+  /// Number of bins of a histogram, at least 1. Default 20: a resolution of 5% of the range
+  /// (a third of the default threshold), and about five values per bin in a region of a
+  /// hundred points.
+  std::size_t number_of_bins = 20;
+
+  /// The range of the bins.
+  Sdf_histogram_normalization normalization = Sdf_histogram_normalization::global;
+
+  /// The share of values ignored at each end when the range is taken, in [0, 0.5); values
+  /// beyond the range go into the end bins. Default 0.01: a handful of extreme values (points
+  /// on sharp edges, rays that slipped through a gap) would otherwise stretch the global range
+  /// and squeeze every region into a few bins. 0 is the plain min-max of eq. (14).
+  double range_quantile = 0.01;
+
+  /// Adjacent regions merge while their distance is below this, in [0, 1]. Default 0.15, for
+  /// the global normalization. The distance of histograms that do not overlap is the
+  /// difference of their mean thickness in units of the range, and the range spans the
+  /// shape's thinnest to its thickest part: two parts of distinct thickness are a large part
+  /// of the range apart, while two pieces of one part differ only by sampling noise and, on a
+  /// part that thickens smoothly (a cone, a limb), by the difference of their mean thickness.
+  /// 0.15 keeps apart parts whose thicknesses differ by more than 15% of the shape's
+  /// thickness range, and merges pieces of one part, whose distributions mostly overlap.
+  /// Measured on the generator's shapes (`generate_sample_shape()`, 10,000 points, exact
+  /// normals, or estimated ones with noise 0.002): halves of one part are 0.000-0.015 apart;
+  /// the snowman's head and middle spheres (radii 0.25 and 0.35) 0.18-0.19, its middle and
+  /// bottom spheres 0.28-0.30; the dumbbell's bar and spheres 0.91-0.95. The benchmark may
+  /// tune it.
+  double threshold = 0.15;
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+inline void check_sdf_merging_options(const Sdf_merging_options& o)
+{
+  if(o.number_of_bins < 1)
+    throw Invalid_input_error("the SDF histograms need at least one bin");
+  if(!(o.range_quantile >= 0. && o.range_quantile < 0.5))
+    throw Invalid_input_error("the SDF range quantile must lie in [0, 0.5), got " +
+                              std::to_string(o.range_quantile));
+  if(!(o.threshold >= 0. && o.threshold <= 1.))
+    throw Invalid_input_error("the SDF merging threshold must lie in [0, 1], got " + std::to_string(o.threshold));
+}
+
+// The low and high quantiles of non-empty values (reordered): the values at ranks
+// floor(q (N-1)) and ceil((1-q) (N-1)).
+inline std::pair<double, double> quantile_range(std::vector<double>& values, double q)
+{
+  CGAL_precondition(!values.empty());
+  const double last = double(values.size() - 1);
+  const std::size_t low = std::size_t(std::floor(q * last));
+  const std::size_t high = std::size_t(std::ceil((1. - q) * last));
+  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(low), values.end());
+  const double a = values[low];
+  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(high), values.end());
+  const double b = values[high];
+  return std::make_pair(a, b);
+}
+
+// The cumulative normalized histogram of `values` (not empty) over [low, high], values outside
+// clamped into the end bins; a degenerate range puts every value into the middle bin.
+inline std::vector<double> cumulative_sdf_histogram(const std::vector<double>& values, double low,
+                                                    double high, std::size_t bins)
+{
+  std::vector<double> histogram(bins, 0.);
+  for(double v : values)
+  {
+    std::size_t b = bins / 2;
+    if(high > low)
+    {
+      const double x = (v - low) / (high - low) * double(bins);
+      b = x <= 0. ? 0 : (x >= double(bins) ? bins - 1 : (std::min)(bins - 1, std::size_t(x)));
+    }
+    histogram[b] += 1.;
+  }
+  double cumulative = 0.;
+  for(double& h : histogram)
+  {
+    cumulative += h;
+    h = cumulative / double(values.size());
+  }
+  return histogram;
+}
+
+// The 1D earth mover's distance of two histograms given as cumulative histograms: the L1
+// distance of the cumulative histograms divided by the number of bins, in [0, 1).
+inline double earth_movers_distance(const std::vector<double>& cumulative_a,
+                                    const std::vector<double>& cumulative_b)
+{
+  CGAL_precondition(cumulative_a.size() == cumulative_b.size() && !cumulative_a.empty());
+  double sum = 0.;
+  for(std::size_t k = 0; k < cumulative_a.size(); ++k)
+    sum += std::abs(cumulative_a[k] - cumulative_b[k]);
+  return sum / double(cumulative_a.size());
+}
+
+// Relabels region ids contiguously, in the order of first appearance by point index.
+inline std::vector<std::size_t> relabel_by_first_appearance(const std::vector<std::size_t>& ids,
+                                                            std::size_t number_of_ids)
+{
+  std::vector<std::size_t> map(number_of_ids, std::size_t(-1));
+  std::vector<std::size_t> out(ids.size());
+  std::size_t next = 0;
+  for(std::size_t i = 0; i < ids.size(); ++i)
+  {
+    std::size_t& m = map[ids[i]];
+    if(m == std::size_t(-1))
+      m = next++;
+    out[i] = m;
+  }
+  return out;
+}
+
+// Stage 4 remerging. `region_of_point[i]` in 0..number_of_regions-1; `mergeable[r] == 0` for
+// regions that never merge (the boundary regions); `sdf` may hold `no_sdf_value`. Repeatedly
+// merges the adjacent pair of mergeable regions (adjacent: some graph edge joins them) whose
+// histograms are closest, while that distance is below the threshold; ties go to the pair
+// of smallest ids. Regions without any SDF value never merge. Returns the new region of every
+// point, ids contiguous in the order of first appearance by point index.
+inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size_t>& region_of_point,
+                                                     std::size_t number_of_regions,
+                                                     const std::vector<char>& mergeable,
+                                                     const Neighborhood_graph& graph,
+                                                     const std::vector<double>& sdf,
+                                                     const Sdf_merging_options& options)
+{
+  check_sdf_merging_options(options);
+  const std::size_t n = region_of_point.size();
+  const std::size_t R = number_of_regions;
+  CGAL_precondition(graph.number_of_points() == n && sdf.size() == n && mergeable.size() == R);
+  for(std::size_t r : region_of_point)
+    CGAL_precondition(r < R);
+
+  const auto is_value = [](double s) { return s != no_sdf_value && std::isfinite(s); };
+  std::vector<std::vector<double>> values(R);
+  std::vector<double> all;
+  for(std::size_t i = 0; i < n; ++i)
+    if(is_value(sdf[i]))
+    {
+      values[region_of_point[i]].push_back(sdf[i]);
+      all.push_back(sdf[i]);
+    }
+  if(all.empty())
+    return relabel_by_first_appearance(region_of_point, R);
+  const std::pair<double, double> global_range = quantile_range(all, options.range_quantile);
+
+  const std::size_t bins = options.number_of_bins;
+  std::vector<std::vector<double>> cumulative(R);
+  const auto update_histogram = [&](std::size_t r) {
+    if(values[r].empty())
+      return;
+    std::pair<double, double> range = global_range;
+    if(options.normalization == Sdf_histogram_normalization::per_region)
+    {
+      std::vector<double> copy = values[r];
+      range = quantile_range(copy, options.range_quantile);
+    }
+    cumulative[r] = cumulative_sdf_histogram(values[r], range.first, range.second, bins);
+  };
+  for(std::size_t r = 0; r < R; ++r)
+    update_histogram(r);
+
+  // Region adjacency through graph edges.
+  std::vector<std::set<std::size_t>> adjacent(R);
+  for(std::size_t i = 0; i < n; ++i)
+    for(Neighborhood_graph::Index j : graph.neighbors(i))
+    {
+      const std::size_t a = region_of_point[i], b = region_of_point[j];
+      if(a != b)
+      {
+        adjacent[a].insert(b);
+        adjacent[b].insert(a);
+      }
+    }
+
+  const auto candidate = [&](std::size_t r) { return mergeable[r] != 0 && !values[r].empty(); };
+  typedef std::tuple<double, std::size_t, std::size_t> Entry; // (distance, smaller id, larger id)
+  std::set<Entry> queue;
+  std::map<std::pair<std::size_t, std::size_t>, double> distance_of;
+  const auto push = [&](std::size_t a, std::size_t b) {
+    if(a > b)
+      std::swap(a, b);
+    const double d = earth_movers_distance(cumulative[a], cumulative[b]);
+    queue.insert(Entry(d, a, b));
+    distance_of[std::make_pair(a, b)] = d;
+  };
+  const auto erase = [&](std::size_t a, std::size_t b) {
+    if(a > b)
+      std::swap(a, b);
+    const auto it = distance_of.find(std::make_pair(a, b));
+    if(it == distance_of.end())
+      return;
+    queue.erase(Entry(it->second, a, b));
+    distance_of.erase(it);
+  };
+  for(std::size_t a = 0; a < R; ++a)
+    if(candidate(a))
+      for(std::size_t b : adjacent[a])
+        if(b > a && candidate(b))
+          push(a, b);
+
+  std::vector<std::size_t> merged_into(R);
+  for(std::size_t r = 0; r < R; ++r)
+    merged_into[r] = r;
+  while(!queue.empty() && std::get<0>(*queue.begin()) < options.threshold)
+  {
+    const std::size_t a = std::get<1>(*queue.begin()), b = std::get<2>(*queue.begin());
+    // b goes into a: a's pairs and b's pairs are stale.
+    for(std::size_t x : adjacent[a])
+      erase(a, x);
+    for(std::size_t x : adjacent[b])
+    {
+      erase(b, x);
+      adjacent[x].erase(b);
+      if(x != a)
+      {
+        adjacent[x].insert(a);
+        adjacent[a].insert(x);
+      }
+    }
+    adjacent[a].erase(b);
+    adjacent[b].clear();
+    values[a].insert(values[a].end(), values[b].begin(), values[b].end());
+    std::vector<double>().swap(values[b]);
+    update_histogram(a);
+    merged_into[b] = a;
+    for(std::size_t x : adjacent[a])
+      if(candidate(x))
+        push(a, x);
+  }
+
+  std::vector<std::size_t> result(n);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    std::size_t r = region_of_point[i];
+    while(merged_into[r] != r)
+      r = merged_into[r];
+    result[i] = r;
+  }
+  return relabel_by_first_appearance(result, R);
+}
+
+template <typename NamedParameters>
+Sdf_merging_options sdf_merging_options_from(const NamedParameters& np,
+                                             Sdf_merging_options o = Sdf_merging_options())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  namespace lnp = LCCH_segmentation::internal_np;
+  const int bins = choose_parameter(get_parameter(np, lnp::sdf_number_of_bins), int(o.number_of_bins));
+  if(bins < 1)
+    throw Invalid_input_error("sdf_number_of_bins must be at least 1, got " + std::to_string(bins));
+  o.number_of_bins = std::size_t(bins);
+  o.normalization = choose_parameter(get_parameter(np, lnp::sdf_histogram_normalization), o.normalization);
+  o.range_quantile = choose_parameter(get_parameter(np, lnp::sdf_range_quantile), o.range_quantile);
+  o.threshold = choose_parameter(get_parameter(np, lnp::sdf_merging_threshold), o.threshold);
+  check_sdf_merging_options(o);
+  return o;
+}
+
+} // namespace internal
+/// \endcond
+
+} // namespace LCCH_segmentation
+} // namespace CGAL
+
+#endif // CGAL_LCCH_SEGMENTATION_SDF_MERGING_H
