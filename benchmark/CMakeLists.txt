@@ -2,9 +2,44 @@
 #
 # psb_score: scoring half of the Princeton Segmentation Benchmark runner (headers in psb/,
 # standard library only, no dependency on the package so that it compiles fast).
+# psb_benchmark: the runner (sampling, our method and its peers, scores, reports, charts);
+# needs the package (CGAL), libpng, and optionally PCL 1.13 for the pcl_lccp / pcl_cpc peers.
 find_package(Threads REQUIRED)
 
 add_executable(psb_score psb_score.cpp)
 target_include_directories(psb_score PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(psb_score PRIVATE cxx_std_17)
 target_link_libraries(psb_score PRIVATE Threads::Threads)
+
+find_package(PNG REQUIRED)
+option(LCCH_WITH_PCL "Build the PCL peers (LCCP, CPC) of psb_benchmark when PCL is found" OFF)
+
+add_executable(psb_benchmark psb_benchmark.cpp)
+target_include_directories(psb_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(psb_benchmark PRIVATE cxx_std_17)
+target_link_libraries(psb_benchmark PRIVATE CGAL::LCCH_segmentation PNG::PNG Threads::Threads)
+
+if(LCCH_WITH_PCL)
+  # PCL's config looks for VTK as an optional dependency of its 2d component (pulled in by
+  # segmentation -> features); Debian's VTK config then fails on a missing MPI target. No PCL
+  # part used here needs VTK: keep it out of the search.
+  set(_lcch_disable_vtk ${CMAKE_DISABLE_FIND_PACKAGE_VTK})
+  set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
+  find_package(PCL 1.13 QUIET COMPONENTS common octree segmentation)
+  set(CMAKE_DISABLE_FIND_PACKAGE_VTK ${_lcch_disable_vtk})
+  if(PCL_FOUND)
+    # Its own object library: PCL's flags and headers stay out of the CGAL translation unit.
+    add_library(psb_pcl_methods OBJECT psb/pcl_methods.cpp)
+    target_include_directories(psb_pcl_methods PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PCL_INCLUDE_DIRS})
+    target_compile_definitions(psb_pcl_methods PRIVATE ${PCL_DEFINITIONS})
+    target_compile_features(psb_pcl_methods PRIVATE cxx_std_17)
+    target_sources(psb_benchmark PRIVATE $<TARGET_OBJECTS:psb_pcl_methods>)
+    target_compile_definitions(psb_benchmark PRIVATE LCCH_HAVE_PCL)
+    target_link_libraries(psb_benchmark PRIVATE ${PCL_LIBRARIES})
+    message(STATUS "psb_benchmark: PCL ${PCL_VERSION} peers pcl_lccp, pcl_cpc ON")
+  else()
+    message(WARNING "psb_benchmark: LCCH_WITH_PCL is ON but PCL 1.13 was not found; building without the PCL peers")
+  endif()
+else()
+  message(STATUS "psb_benchmark: PCL peers OFF (-DLCCH_WITH_PCL=ON to build pcl_lccp, pcl_cpc)")
+endif()

@@ -1,0 +1,549 @@
+// Tests of the Princeton Segmentation Benchmark runner (benchmark/psb/runner.h and friends):
+// the sampler, the transfer of point labels to faces, the shard selection, the result CSV and
+// its merge, the command line, and an end-to-end run on one model per category (skipped when
+// the data folder is absent).
+#include <catch2/catch.hpp>
+
+#include "psb/chart.h"
+#include "psb/dataset.h"
+#include "psb/label_transfer.h"
+#include "psb/mesh.h"
+#include "psb/methods.h"
+#include "psb/results.h"
+#include "psb/runner.h"
+#include "psb/sampling.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef LCCH_PSB_DATA_DIR
+#define LCCH_PSB_DATA_DIR ""
+#endif
+
+namespace fs = std::filesystem;
+using Catch::Detail::Approx;
+
+namespace {
+
+// Three separate right triangles in the z = 0 plane with legs 1, sqrt(10), sqrt(1000) (areas
+// 0.5, 5, 500), and a zero-area face (three collinear vertices) between them.
+psb::Mesh uneven_mesh() {
+  psb::Mesh m;
+  const double legs[3] = {1.0, std::sqrt(10.0), std::sqrt(1000.0)};
+  double x = 0;
+  for (double l : legs) {
+    const int b = static_cast<int>(m.vertices.size());
+    m.vertices.push_back({x, 0, 0});
+    m.vertices.push_back({x + l, 0, 0});
+    m.vertices.push_back({x, l, 0});
+    m.faces.push_back({b, b + 1, b + 2});
+    x += l + 1;
+    if (m.faces.size() == 1) {  // the degenerate face, second in order
+      const int d = static_cast<int>(m.vertices.size());
+      m.vertices.push_back({0, -1, 0});
+      m.vertices.push_back({1, -1, 0});
+      m.vertices.push_back({2, -1, 0});
+      m.faces.push_back({d, d + 1, d + 2});
+    }
+  }
+  return m;
+}
+
+// Barycentric coordinates of p in face f (p assumed in its plane), by areas.
+std::array<double, 3> barycentric(const psb::Mesh& m, int f, const psb::Point3& p) {
+  const auto& a = m.vertices[m.faces[f][0]];
+  const auto& b = m.vertices[m.faces[f][1]];
+  const auto& c = m.vertices[m.faces[f][2]];
+  const auto cross_norm = [](const psb::Point3& u, const psb::Point3& v, const psb::Point3& w) {
+    const double e[3] = {v[0] - u[0], v[1] - u[1], v[2] - u[2]}, g[3] = {w[0] - u[0], w[1] - u[1], w[2] - u[2]};
+    const double x = e[1] * g[2] - e[2] * g[1], y = e[2] * g[0] - e[0] * g[2], z = e[0] * g[1] - e[1] * g[0];
+    return std::sqrt(x * x + y * y + z * z);
+  };
+  const double total = cross_norm(a, b, c);
+  return {cross_norm(p, b, c) / total, cross_norm(a, p, c) / total, cross_norm(a, b, p) / total};
+}
+
+// A unit cube with 12 faces (two per side), vertex index x + 2y + 4z.
+psb::Mesh cube() {
+  psb::Mesh m;
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 2; ++x) m.vertices.push_back({double(x), double(y), double(z)});
+  const int quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  for (const auto& q : quads) {
+    m.faces.push_back({q[0], q[1], q[2]});
+    m.faces.push_back({q[0], q[2], q[3]});
+  }
+  return m;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("lcch_test_psb_runner_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+psb::Result_row make_row(int model, const std::string& method, double ri) {
+  psb::Result_row r;
+  r.model = model;
+  r.category = psb::category_of(model);
+  r.method = method;
+  r.scores.model = model;
+  r.scores.category = r.category;
+  r.scores.comparisons = 3;
+  r.scores.ri = ri;
+  r.scores.hd = ri / 2;
+  r.scores.gce = ri / 3;
+  r.scores.lce = ri / 4;
+  r.scores.num_segments = 4;
+  if (method != psb::human_method_name()) {
+    r.scores.cd = ri * 2;
+    r.scores.cd_comparisons = 3;
+    r.points = 2000;
+    r.stage_times = {{"segment", 0.5}, {"transfer", 0.25}};
+    r.total_time = 0.75;
+    r.peak_rss_mb = 42;
+  }
+  r.faces = 100;
+  return r;
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------------------------------
+// Sampler
+// ------------------------------------------------------------------------------------------
+
+TEST_CASE("sampler: count, faces, every sample on its face", "[psb_runner][sampling]") {
+  const psb::Mesh m = cube();
+  const psb::Samples s = psb::sample_uniform(m, 5000, 7);
+  REQUIRE(s.size() == 5000);
+  REQUIRE(s.faces.size() == 5000);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const int f = s.faces[i];
+    REQUIRE(f >= 0);
+    REQUIRE(f < static_cast<int>(m.faces.size()));
+    const auto w = barycentric(m, f, s.points[i]);
+    // In the face's plane: the three sub-areas add up to the face's area, each in [0, 1].
+    REQUIRE(w[0] + w[1] + w[2] == Approx(1.0).epsilon(1e-9));
+    for (double x : w) {
+      REQUIRE(x >= -1e-12);
+      REQUIRE(x <= 1 + 1e-12);
+    }
+    // A cube side is axis-aligned: one coordinate is exactly 0 or 1, as its vertices'.
+    const psb::Point3 n = psb::face_normal(m, f);
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(n[k]) > 0.5) REQUIRE(s.points[i][k] == Approx(m.vertices[m.faces[f][0]][k]).margin(1e-12));
+  }
+  REQUIRE(psb::sample_uniform(m, 0, 7).size() == 0);
+  psb::Mesh flat;
+  flat.vertices = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  flat.faces = {{0, 1, 2}};
+  REQUIRE_THROWS_AS(psb::sample_uniform(flat, 10, 1), std::invalid_argument);
+}
+
+TEST_CASE("sampler: uniform by area over faces of very different areas", "[psb_runner][sampling]") {
+  const psb::Mesh m = uneven_mesh();
+  const std::vector<double> areas = psb::face_areas(m);
+  REQUIRE(areas[1] == 0.0);
+  const double total = areas[0] + areas[2] + areas[3];
+  const std::size_t n = 400000;
+  const psb::Samples s = psb::sample_uniform(m, n, 12345);
+  std::vector<std::size_t> count(m.faces.size(), 0);
+  for (int f : s.faces) ++count[f];
+  CHECK(count[1] == 0);  // the zero-area face never gets a sample
+  for (std::size_t f : {0u, 2u, 3u}) {
+    const double p = areas[f] / total;  // 0.001, 0.01, 0.989
+    const double expected = p * n, sigma = std::sqrt(n * p * (1 - p));
+    INFO("face " << f << ": " << count[f] << " samples, expected " << expected << " +- " << sigma);
+    CHECK(std::abs(static_cast<double>(count[f]) - expected) < 5 * sigma);
+  }
+  // Uniform inside a face: the midpoints cut the big triangle into 4 triangles of equal area.
+  std::size_t corner[3] = {0, 0, 0}, inner = 0, in_face = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.faces[i] != 3) continue;
+    ++in_face;
+    const auto w = barycentric(m, 3, s.points[i]);
+    if (w[0] > 0.5) ++corner[0];
+    else if (w[1] > 0.5) ++corner[1];
+    else if (w[2] > 0.5) ++corner[2];
+    else ++inner;
+  }
+  const double q = in_face / 4.0, sq = std::sqrt(in_face * 0.25 * 0.75);
+  for (std::size_t c : corner) CHECK(std::abs(static_cast<double>(c) - q) < 5 * sq);
+  CHECK(std::abs(static_cast<double>(inner) - q) < 5 * sq);
+}
+
+TEST_CASE("sampler: deterministic for a seed and a model", "[psb_runner][sampling]") {
+  const psb::Mesh m = cube();
+  const psb::Samples a = psb::sample_uniform(m, 1000, psb::model_seed(1, 42));
+  const psb::Samples b = psb::sample_uniform(m, 1000, psb::model_seed(1, 42));
+  CHECK(a.points == b.points);
+  CHECK(a.faces == b.faces);
+  const psb::Samples c = psb::sample_uniform(m, 1000, psb::model_seed(2, 42));
+  const psb::Samples d = psb::sample_uniform(m, 1000, psb::model_seed(1, 43));
+  CHECK(a.points != c.points);
+  CHECK(a.points != d.points);
+  // The stream does not depend on the count: a shorter run is a prefix of a longer one.
+  const psb::Samples e = psb::sample_uniform(m, 10, psb::model_seed(1, 42));
+  CHECK(std::equal(e.points.begin(), e.points.end(), a.points.begin()));
+  // Pinned values: xoshiro256** seeded by splitmix64 (checked against an independent
+  // implementation), the same on every platform.
+  psb::Random_generator rng(1);
+  CHECK(rng.next() == 12966619160104079557ull);
+  CHECK(rng.next() == 9600361134598540522ull);
+  CHECK(psb::model_seed(1, 1) == 2569293373224866520ull);
+  std::set<std::uint64_t> seeds;
+  for (int model = 1; model <= 400; ++model) seeds.insert(psb::model_seed(1, model));
+  CHECK(seeds.size() == 400);
+}
+
+// ------------------------------------------------------------------------------------------
+// Label transfer
+// ------------------------------------------------------------------------------------------
+
+TEST_CASE("label transfer: majority, ties to the smallest label, faces without samples", "[psb_runner][transfer]") {
+  const psb::Mesh m = cube();  // faces 0,1 side -x; 2,3 +x; 4,5 -y; 6,7 +y; 8,9 -z; 10,11 +z
+  psb::Samples s;
+  std::vector<int> labels;
+  std::map<int, int> on_face;
+  const auto add = [&](int face, int label) {
+    // Distinct points inside the face: the centroid moved toward one vertex, a bit more each
+    // time, so that "the nearest sample" is never a tie.
+    const int k = on_face[face]++;
+    const auto c = psb::face_centroid(m, face);
+    const auto& v = m.vertices[m.faces[face][k % 3]];
+    const double t = 0.1 + 0.13 * k;
+    s.points.push_back({c[0] + t * (v[0] - c[0]), c[1] + t * (v[1] - c[1]), c[2] + t * (v[2] - c[2])});
+    s.faces.push_back(face);
+    labels.push_back(label);
+  };
+  // face 0: majority 2 among {2, 5, 2}
+  add(0, 2);
+  add(0, 5);
+  add(0, 2);
+  // face 1: tie {3, 1, 3, 1} -> 1
+  add(1, 3);
+  add(1, 1);
+  add(1, 3);
+  add(1, 1);
+  // face 2: three-way tie {9, 7, 8} -> 7
+  add(2, 9);
+  add(2, 7);
+  add(2, 8);
+  // faces 3, 6: single samples
+  add(3, 4);
+  add(6, 6);
+  std::size_t empty = 0;
+  const std::vector<int> f = psb::transfer_labels_to_faces(m, s, labels, &empty);
+  REQUIRE(f.size() == m.faces.size());
+  CHECK(f[0] == 2);
+  CHECK(f[1] == 1);
+  CHECK(f[2] == 7);
+  CHECK(f[3] == 4);
+  CHECK(f[6] == 6);
+  CHECK(empty == 7);  // faces 4, 5, 7, 8, 9, 10, 11
+  // A face without samples takes the label of the sample nearest to its centroid.
+  for (std::size_t face = 0; face < m.faces.size(); ++face) {
+    if (face <= 3 || face == 6) continue;
+    const auto c = psb::face_centroid(m, face);
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < s.size(); ++i)
+      if (psb::distance(s.points[i], c) < psb::distance(s.points[best], c)) best = i;
+    INFO("face " << face);
+    CHECK(f[face] == labels[best]);
+  }
+  for (int l : f) CHECK(l >= 0);
+
+  std::vector<int> bad = labels;
+  bad[0] = -1;
+  CHECK_THROWS_AS(psb::transfer_labels_to_faces(m, s, bad), std::invalid_argument);
+  CHECK_THROWS_AS(psb::transfer_labels_to_faces(m, s, std::vector<int>(3, 0)), std::invalid_argument);
+}
+
+TEST_CASE("label transfer: unlabelled points take the nearest labelled point's label", "[psb_runner][transfer]") {
+  const psb::Point_list pts = {{0, 0, 0}, {1, 0, 0}, {10, 0, 0}, {11, 0, 0}, {0.4, 0, 0}, {10.6, 0, 0}};
+  std::vector<int> labels = {3, -1, 8, -1, -5, -1};
+  CHECK(psb::fill_unlabelled(pts, labels) == 4);
+  CHECK(labels == std::vector<int>{3, 3, 8, 8, 3, 8});
+  std::vector<int> none(pts.size(), -1);
+  CHECK_THROWS_AS(psb::fill_unlabelled(pts, none), std::invalid_argument);
+  std::vector<int> all(pts.size(), 0);
+  CHECK(psb::fill_unlabelled(pts, all) == 0);
+}
+
+// ------------------------------------------------------------------------------------------
+// Shards, command line, results and merge
+// ------------------------------------------------------------------------------------------
+
+TEST_CASE("shards: positions i mod n, a partition of the selection", "[psb_runner][shard]") {
+  std::vector<int> models;
+  for (const auto& c : psb::categories())
+    for (int k = 0; k < 5; ++k) models.push_back(c.first + k);
+  REQUIRE(models.size() == 95);
+  for (int n : {1, 2, 3, 8, 95, 100}) {
+    std::vector<int> all;
+    for (int i = 0; i < n; ++i) {
+      const std::vector<int> part = psb::shard_models(models, {i, n});
+      for (std::size_t k = 0; k < part.size(); ++k) CHECK(part[k] == models[i + k * n]);
+      all.insert(all.end(), part.begin(), part.end());
+    }
+    std::sort(all.begin(), all.end());
+    CHECK(all == models);  // every model once
+  }
+  const psb::Shard s = psb::parse_shard("3/8");
+  CHECK(s.index == 3);
+  CHECK(s.count == 8);
+  for (const char* bad : {"8/8", "-1/4", "1", "a/b", "1/0", "1/2x", ""})
+    CHECK_THROWS_AS(psb::parse_shard(bad), std::invalid_argument);
+  CHECK(psb::results_csv_name({}) == "results.csv");
+  CHECK(psb::results_csv_name({2, 5}) == "results.shard-2-of-5.csv");
+}
+
+TEST_CASE("command line", "[psb_runner][options]") {
+  const psb::Runner_options o = psb::parse_arguments(
+      {"--data", "D", "--out", "O", "--models", "Cup,1-3", "--points", "500", "--seed", "9", "--methods",
+       "one_segment,cgal_sdf", "--threads", "2", "--shard", "1/4", "--face-normals", "--param", "k=16", "--param",
+       "threshold=0.5=x"});
+  CHECK(o.data_dir == "D");
+  CHECK(o.out_dir == "O");
+  CHECK(o.models == "Cup,1-3");
+  CHECK(o.points == 500);
+  CHECK(o.seed == 9);
+  CHECK(o.methods == std::vector<std::string>{"one_segment", "cgal_sdf"});
+  CHECK(o.threads == 2);
+  CHECK(o.shard.index == 1);
+  CHECK(o.shard.count == 4);
+  CHECK(o.face_normals);
+  CHECK(o.params == psb::Method_parameters{{"k", "16"}, {"threshold", "0.5=x"}});
+  const psb::Runner_options d = psb::parse_arguments({"--data", "D", "--out", "O"});
+  CHECK(d.points == 20000);
+  CHECK(d.seed == 1);
+  CHECK(d.methods == std::vector<std::string>{"lcch", "cgal_sdf", "one_segment"});
+  CHECK_FALSE(d.face_normals);
+  const psb::Runner_options m = psb::parse_arguments({"--merge", "A", "B", "--out", "O"});
+  CHECK(m.merge);
+  CHECK(m.merge_inputs == std::vector<std::string>{"A", "B"});
+  using V = std::vector<std::string>;
+  CHECK_THROWS_AS(psb::parse_arguments(V{"--data", "D"}), std::invalid_argument);
+  CHECK_THROWS_AS(psb::parse_arguments(V{"--data", "D", "--out", "O", "--methods", "magic"}), std::invalid_argument);
+  CHECK_THROWS_AS(psb::parse_arguments(V{"--data", "D", "--out", "O", "--methods", "lcch,lcch"}), std::invalid_argument);
+  CHECK_THROWS_AS(psb::parse_arguments(V{"--data", "D", "--out", "O", "--param", "novalue"}), std::invalid_argument);
+  CHECK_THROWS_AS(psb::parse_arguments(V{"--data", "D", "--out", "O", "--points", "-5"}), std::invalid_argument);
+  CHECK_THROWS_AS(psb::parse_arguments(V{"--data", "D", "--out", "O", "--bogus"}), std::invalid_argument);
+  CHECK_THROWS_AS(psb::parse_arguments(V{"--merge", "--out", "O"}), std::invalid_argument);
+#ifndef LCCH_HAVE_PCL
+  CHECK_THROWS_AS(psb::parse_arguments(V{"--data", "D", "--out", "O", "--methods", "pcl_lccp"}), std::invalid_argument);
+#endif
+}
+
+TEST_CASE("results CSV: round trip", "[psb_runner][results]") {
+  std::vector<psb::Result_row> rows = {make_row(1, "Human", 0.1), make_row(1, "one_segment", 0.6),
+                                       make_row(21, "Human", 0.12), make_row(21, "one_segment", 0.3)};
+  rows[3].stage_times.push_back({"normals", 0.125});
+  rows[3].scores.cd.reset();
+  psb::Result_row failed = make_row(41, "one_segment", 0);
+  failed.scores = psb::ModelScores{};
+  failed.error = "it broke, \"badly\"";
+  rows.push_back(failed);
+  std::stringstream ss;
+  psb::write_results_csv(ss, rows);
+  const std::string header = ss.str().substr(0, ss.str().find('\n'));
+  CHECK(header ==
+        "model,category,method,CD,Rm,Rf,HD,GCE,LCE,1-RI,segments,points,time_segment,time_transfer,time_normals,"
+        "total_time,peak_rss_mb,faces,comparisons,error");
+  const std::vector<psb::Result_row> back = psb::read_results_csv(ss, "test");
+  REQUIRE(back.size() == rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    INFO("row " << i);
+    CHECK(back[i].model == rows[i].model);
+    CHECK(back[i].category == rows[i].category);
+    CHECK(back[i].method == rows[i].method);
+    CHECK(back[i].scores.ri == Approx(rows[i].scores.ri));
+    CHECK(back[i].scores.cd.has_value() == rows[i].scores.cd.has_value());
+    CHECK(back[i].scores.comparisons == rows[i].scores.comparisons);
+    CHECK(back[i].points == rows[i].points);
+    CHECK(back[i].stage_times.size() == rows[i].stage_times.size());
+    CHECK(back[i].total_time.has_value() == rows[i].total_time.has_value());
+    CHECK(back[i].error == rows[i].error);
+  }
+}
+
+TEST_CASE("merge: shard CSVs give back the whole run, summary and charts", "[psb_runner][merge]") {
+  const fs::path dir = fresh_dir("merge");
+  const std::vector<int> models = {1, 2, 21, 22, 41};
+  std::vector<psb::Result_row> whole;
+  for (int id : models)
+    for (const char* method : {"Human", "one_segment", "cgal_sdf"}) whole.push_back(make_row(id, method, 0.01 * id));
+  // Two shards in one folder, as a Slurm array writes them.
+  for (int i = 0; i < 2; ++i) {
+    std::vector<psb::Result_row> part;
+    for (int id : psb::shard_models(models, {i, 2}))
+      for (const auto& r : whole)
+        if (r.model == id) part.push_back(r);
+    psb::write_results_csv((dir / psb::results_csv_name({i, 2})).string(), part);
+  }
+  // A third folder repeating model 41: its rows are dropped as duplicates.
+  const fs::path extra = fresh_dir("merge_extra");
+  psb::write_results_csv((extra / "results.csv").string(), {make_row(41, "one_segment", 0.99)});
+
+  psb::Runner_options o = psb::parse_arguments({"--merge", dir.string(), extra.string(), "--out", (dir / "merged").string()});
+  std::ostringstream log;
+  const psb::Merge_result m = psb::run_merge(o, log);
+  CHECK(m.files.size() == 3);
+  CHECK(m.duplicates == 1);
+  REQUIRE(m.rows.size() == whole.size());
+  psb::sort_rows(whole);
+  for (std::size_t i = 0; i < whole.size(); ++i) {
+    CHECK(m.rows[i].model == whole[i].model);
+    CHECK(m.rows[i].method == whole[i].method);
+    CHECK(m.rows[i].scores.ri == Approx(whole[i].scores.ri));
+  }
+  const std::vector<psb::Result_row> back = psb::read_results_csv((dir / "merged" / "results.csv").string());
+  CHECK(back.size() == whole.size());
+  CHECK(psb::method_order(back) == std::vector<std::string>{"Human", "one_segment", "cgal_sdf"});
+  for (const char* f : {"summary.md", "chart_cd.png", "chart_ce.png", "chart_hd.png", "chart_ri.png", "fig10.png"})
+    CHECK(fs::file_size(dir / "merged" / f) > 100);
+  std::ifstream md(dir / "merged" / "summary.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  CHECK(text.find("| category | models | Human | one_segment | cgal_sdf |") != std::string::npos);
+  CHECK(text.find("## 1 - Rand Index (1-RI)") != std::string::npos);
+  CHECK(text.find("| All | 5 |") != std::string::npos);
+  // A folder without results is an error, not an empty merge.
+  const fs::path empty = fresh_dir("merge_empty");
+  o.merge_inputs = {empty.string()};
+  CHECK_THROWS_AS(psb::run_merge(o, log), std::runtime_error);
+}
+
+TEST_CASE("charts: PNG files with the expected size", "[psb_runner][chart]") {
+  const fs::path dir = fresh_dir("chart");
+  psb::chart::Bar_chart c;
+  c.title = "test";
+  c.groups = {"Human", "lcch", "cgal_sdf"};
+  c.series = {{"1-RI", {0.1, std::nullopt, 0.2}}};
+  const psb::chart::Image img = psb::chart::render_bar_chart(c);
+  psb::chart::write_png((dir / "c.png").string(), img);
+  std::ifstream f(dir / "c.png", std::ios::binary);
+  unsigned char sig[8] = {};
+  f.read(reinterpret_cast<char*>(sig), 8);
+  const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  CHECK(std::equal(sig, sig + 8, png));
+  CHECK(psb::chart::text_width("abc", 2) == (3 * 6 - 1) * 2);
+  CHECK_THROWS_AS(psb::chart::write_png((dir / "no" / "such" / "x.png").string(), img), std::runtime_error);
+}
+
+// ------------------------------------------------------------------------------------------
+// End to end on the data
+// ------------------------------------------------------------------------------------------
+
+TEST_CASE("end to end: one model per category, one_segment on all, cgal_sdf on three", "[psb_runner][data]") {
+  const std::string data = LCCH_PSB_DATA_DIR;
+  if (data.empty() || psb::available_models(data).empty()) {
+    WARN("SKIPPED: no Princeton benchmark data in '" << data << "' (set LCCH_PSB_DATA_DIR)");
+    return;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string first_of_each;
+  for (const auto& c : psb::categories()) first_of_each += (first_of_each.empty() ? "" : ",") + std::to_string(c.first);
+  const fs::path out = fresh_dir("e2e");
+
+  // Run A: the 19 models, one_segment, in parallel. Run B: three small meshes with cgal_sdf.
+  std::ostringstream log_a, log_b;
+  psb::Runner_options a = psb::parse_arguments({"--data", data, "--out", (out / "a").string(), "--models",
+                                                first_of_each, "--points", "2000", "--methods", "one_segment",
+                                                "--threads", "2", "--progress", "lines"});
+  const psb::Run_result ra = psb::run_benchmark(a, log_a);
+  psb::Runner_options b = psb::parse_arguments({"--data", data, "--out", (out / "b").string(), "--models",
+                                                "341,241,1", "--points", "2000", "--methods", "cgal_sdf,one_segment",
+                                                "--threads", "2", "--progress", "lines"});
+  const psb::Run_result rb = psb::run_benchmark(b, log_b);
+  INFO(log_a.str() << log_b.str());
+
+  REQUIRE(ra.models.size() == 19);
+  CHECK(ra.failures == 0);
+  CHECK(rb.failures == 0);
+  REQUIRE(ra.rows.size() == 19 * 2);  // Human + one_segment per model
+  REQUIRE(rb.rows.size() == 3 * 3);
+  // One progress line per model when stderr is not a terminal.
+  CHECK(std::count(log_a.str().begin(), log_a.str().end(), '\n') >= 19);
+
+  // Every .seg file is there, has one label per face, every face labelled.
+  const auto check_segs = [&](const fs::path& dir, const psb::Run_result& r, const std::string& method) {
+    for (int id : r.models) {
+      const psb::Mesh mesh = psb::read_off(psb::off_path(data, id));
+      const fs::path seg = dir / method / (std::to_string(id) + ".seg");
+      INFO(seg);
+      REQUIRE(fs::exists(seg));
+      const std::vector<int> labels = psb::read_seg(seg.string(), mesh.faces.size());  // throws on a wrong count
+      for (int l : labels) REQUIRE(l >= 0);
+      if (method == "one_segment") CHECK(*std::max_element(labels.begin(), labels.end()) == 0);
+    }
+  };
+  check_segs(out / "a", ra, "one_segment");
+  check_segs(out / "b", rb, "cgal_sdf");
+  check_segs(out / "b", rb, "one_segment");
+
+  for (const auto& r : ra.rows) {
+    INFO(r.model << " " << r.method);
+    CHECK(r.error.empty());
+    CHECK(r.scores.comparisons > 0);
+    if (r.method == "one_segment") {
+      CHECK(r.scores.num_segments == 1);
+      CHECK_FALSE(r.scores.cd.has_value());  // no cut
+      CHECK(r.points == 2000);
+      CHECK(r.total_time.has_value());
+      CHECK(r.peak_rss_mb.value_or(0) > 0);
+    }
+  }
+  for (const auto& r : rb.rows)
+    if (r.method == "cgal_sdf") {
+      INFO(r.model);
+      CHECK(r.scores.num_segments > 1);
+      CHECK(r.scores.cd.has_value());
+      // The row scores the .seg file it wrote.
+      const psb::ModelData d = psb::load_model(data, r.model);
+      const psb::ModelScores direct = psb::score_against_humans(
+          d, psb::read_seg((out / "b" / "cgal_sdf" / (std::to_string(r.model) + ".seg")).string(), d.mesh.faces.size()));
+      CHECK(direct.ri == Approx(r.scores.ri));
+      CHECK(direct.hd == Approx(r.scores.hd));
+      CHECK(*direct.cd == Approx(*r.scores.cd));
+    }
+
+  // The same model and seed give the same samples, hence the same one_segment scores, in both runs.
+  for (const auto& x : ra.rows)
+    for (const auto& y : rb.rows)
+      if (x.model == y.model && x.method == y.method) CHECK(x.scores.ri == y.scores.ri);
+
+  // Files of a whole run; a merge of both runs has every method.
+  for (const auto& dir : {out / "a", out / "b"})
+    for (const char* f : {"results.csv", "summary.md", "fig10.png", "chart_ri.png"}) CHECK(fs::exists(dir / f));
+  CHECK(psb::read_results_csv((out / "a" / "results.csv").string()).size() == ra.rows.size());
+  const psb::Merge_result m = psb::run_merge(
+      psb::parse_arguments({"--merge", (out / "a").string(), (out / "b").string(), "--out", (out / "m").string()}),
+      log_a);
+  CHECK(m.rows.size() == 19 * 2 + 3);  // b's Human and one_segment rows repeat a's
+  CHECK(m.duplicates == 6);
+  CHECK(psb::method_order(m.rows) == std::vector<std::string>{"Human", "one_segment", "cgal_sdf"});
+
+  // A shard writes only its share and its own CSV.
+  psb::Runner_options s = a;
+  s.shard = {1, 4};
+  s.out_dir = (out / "s").string();
+  const psb::Run_result rs = psb::run_benchmark(s, log_a);
+  CHECK(rs.models == psb::shard_models(ra.models, {1, 4}));
+  CHECK(fs::exists(out / "s" / "results.shard-1-of-4.csv"));
+  CHECK_FALSE(fs::exists(out / "s" / "summary.md"));
+
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "test_psb_runner end to end: " << seconds << " s\n";
+}
