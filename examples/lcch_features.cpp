@@ -184,8 +184,7 @@ int main(int argc, char** argv)
       std::cout << " " << LS::to_string(LS::Relation_class(c)) << " " << dominant[c];
     std::cout << "\nsaddle feature points: " << saddle_count << "\n";
 
-    std::ofstream out(output, std::ios::binary);
-    if(!out || !CGAL::IO::write_PLY(out, points, CGAL::parameters::use_binary_mode(true)))
+    if(!CGAL::IO::write_PLY(output, points, CGAL::parameters::use_binary_mode(true)))
     {
       std::cerr << "lcch_features: cannot write '" << output << "'\n";
       return EXIT_FAILURE;

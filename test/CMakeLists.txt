@@ -24,6 +24,11 @@ foreach(group IN ITEMS sample_shapes stage01 stage23 stage4 stage5 pipeline robu
     lcch_add_test(test_${group} test_${group}.cpp)
   endif()
 endforeach()
+# The runner's charts are PNG files.
+if(TARGET test_psb_runner)
+  find_package(PNG REQUIRED)
+  target_link_libraries(test_psb_runner PRIVATE PNG::PNG)
+endif()
 
 # find_package(LCCH_segmentation) from an installed copy, as another project would use it.
 add_test(NAME find_package_consumer

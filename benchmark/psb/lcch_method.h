@@ -1,43 +1,126 @@
-// Princeton Segmentation Benchmark runner: our method, "lcch".
-//
-// THE ONLY PLACE TO CHANGE to put the package's pipeline on the benchmark: the body of
-// Lcch_method::segment() below, and lcch_method_is_placeholder.
-//
-// TODO(issue 5): the package's one-call pipeline, CGAL::LCCH_segmentation::segment_point_set(),
-// does not exist yet. Until it does, "lcch" returns ONE SEGMENT for every model (the same labels
-// as "one_segment"), and psb_benchmark prints a warning whenever it runs it. To wire it:
-//   1. include <CGAL/LCCH_segmentation/segment_point_set.h> (or whatever the header is called);
-//   2. copy `points` (and `*normals` when not null) into the package's input range, e.g. a
-//      std::vector<std::pair<Point_3, Vector_3>> with First_of_pair / Second_of_pair maps;
-//      without normals, let the pipeline estimate them (its stage 0);
-//   3. turn `params` (the --param key=value strings, e.g. "number_of_neighbors" -> "16") into
-//      named parameters; reject unknown keys with std::invalid_argument so that a typo on the
-//      command line does not silently run the defaults;
-//   4. report the pipeline's stages in `times` (e.g. times.add("stage1_lcch", seconds), or wrap
-//      calls in times.time("normals", [&] { ... })): each becomes a CSV column time_<stage>;
-//   5. return one label per point (>= 0; negative = unlabelled, filled by the runner);
-//   6. set lcch_method_is_placeholder to false.
+// Princeton Segmentation Benchmark runner: our method, "lcch", the package's whole pipeline
+// (CGAL::LCCH_segmentation::segment_point_set) with its defaults, or with --param key=value
+// overrides of the parameters listed in `known_keys` below.
 #ifndef LCCH_PSB_LCCH_METHOD_H
 #define LCCH_PSB_LCCH_METHOD_H
 
 #include "psb/methods.h"
 
+#include <CGAL/LCCH_segmentation/segment_point_set.h>
+
+#include <CGAL/Simple_cartesian.h>
+
+#include <cstdlib>
 #include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace psb {
 
-/// True while "lcch" is the one-segment placeholder below (the runner warns when it runs it).
-constexpr bool lcch_method_is_placeholder = true;
+// Read-only maps from an index to the point or normal of a vector of (point, normal) pairs.
+template <typename Pwn>
+struct Lcch_point_map {
+  typedef std::size_t key_type;
+  typedef typename Pwn::first_type value_type;
+  typedef const value_type& reference;
+  typedef boost::readable_property_map_tag category;
+  const std::vector<Pwn>* data;
+  friend reference get(const Lcch_point_map& m, std::size_t i) { return (*m.data)[i].first; }
+};
+template <typename Pwn>
+struct Lcch_normal_map {
+  typedef std::size_t key_type;
+  typedef typename Pwn::second_type value_type;
+  typedef const value_type& reference;
+  typedef boost::readable_property_map_tag category;
+  const std::vector<Pwn>* data;
+  friend reference get(const Lcch_normal_map& m, std::size_t i) { return (*m.data)[i].second; }
+};
+
+/// True while "lcch" is a placeholder (the runner warns when it runs it).
+constexpr bool lcch_method_is_placeholder = false;
 
 struct Lcch_method : Point_method {
   std::vector<int> segment(const Point_list& points, const Point_list* normals, const Method_parameters& params,
                            Stage_times& times) override {
-    // TODO(issue 5): CGAL::LCCH_segmentation::segment_point_set(...) goes here.
-    (void)normals;
-    (void)params;
-    (void)times;
-    return std::vector<int>(points.size(), 0);
+    namespace LS = CGAL::LCCH_segmentation;
+    namespace LP = CGAL::LCCH_segmentation::parameters;
+    typedef CGAL::Simple_cartesian<double> K;
+    typedef std::pair<K::Point_3, K::Vector_3> Pwn;
+
+    const std::vector<std::string> known_keys = {
+      "number_of_neighbors", "planar_threshold", "convex_threshold", "concave_threshold",
+      "relation_normalization", "saddle_concave_share", "saddle_planar_share", "planar_share", "convex_share",
+      "weak_concave_share", "merging_error_floor", "merging_error_ceiling", "merging_noise_factor",
+      "sdf_merging_threshold", "sdf_number_of_rays", "last_stage"};
+    for (const auto& kv : params) {
+      bool known = false;
+      for (const auto& key : known_keys) known = known || key == kv.first;
+      if (!known) throw std::invalid_argument("lcch: unknown parameter '" + kv.first + "'");
+    }
+    // Defaults come from the package's own option structs, so they cannot drift.
+    const LS::Relation_thresholds relation;
+    const LS::Semantic_clustering_options clustering;
+    const LS::Variational_merging_options merging;
+    const LS::Sdf_merging_options sdf_merging;
+    const LS::Sdf_options sdf;
+    const auto number = [&](const std::string& key, double fallback) {
+      auto it = params.find(key);
+      if (it == params.end()) return fallback;
+      char* end = nullptr;
+      const double v = std::strtod(it->second.c_str(), &end);
+      if (end == it->second.c_str() || *end != '\0')
+        throw std::invalid_argument("lcch: parameter " + key + " expects a number, got '" + it->second + "'");
+      return v;
+    };
+    LS::Relation_normalization normalization = LS::Relation_normalization::none;
+    if (params.count("relation_normalization")) {
+      const std::string& m = params.at("relation_normalization");
+      if (m == "mean_spacing") normalization = LS::Relation_normalization::mean_spacing;
+      else if (m != "none") throw std::invalid_argument("lcch: relation_normalization is none or mean_spacing");
+    }
+
+    std::vector<Pwn> pwn(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      pwn[i].first = K::Point_3(points[i][0], points[i][1], points[i][2]);
+      if (normals) pwn[i].second = K::Vector_3((*normals)[i][0], (*normals)[i][1], (*normals)[i][2]);
+    }
+    std::vector<int> labels(points.size(), -1);
+    std::vector<std::size_t> indices(points.size());
+    for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = i;
+    LS::Segmentation_report report;
+    const auto np = LP::combine(
+      LP::number_of_neighbors(int(number("number_of_neighbors", 16))),
+      LP::planar_threshold(number("planar_threshold", relation.planar)),
+      LP::convex_threshold(number("convex_threshold", relation.convex)),
+      LP::concave_threshold(number("concave_threshold", relation.concave)),
+      LP::relation_normalization(normalization),
+      LP::saddle_concave_share(number("saddle_concave_share", clustering.saddle_concave_share)),
+      LP::saddle_planar_share(number("saddle_planar_share", clustering.saddle_planar_share)),
+      LP::planar_share(number("planar_share", clustering.planar_share)),
+      LP::convex_share(number("convex_share", clustering.convex_share)),
+      LP::weak_concave_share(number("weak_concave_share", clustering.weak_concave_share)),
+      LP::merging_error_floor(number("merging_error_floor", merging.error_floor)),
+      LP::merging_error_ceiling(number("merging_error_ceiling", merging.error_ceiling)),
+      LP::merging_noise_factor(number("merging_noise_factor", merging.noise_factor)),
+      LP::sdf_merging_threshold(number("sdf_merging_threshold", sdf_merging.threshold)),
+      LP::sdf_number_of_rays(int(number("sdf_number_of_rays", double(sdf.number_of_rays)))),
+      LP::last_stage(int(number("last_stage", 5))), LP::segmentation_report(&report));
+    // An index range with maps into the copy: the labels land in `labels` by index.
+    if (normals)
+      LS::segment_point_set(indices, CGAL::make_property_map(labels),
+                            LP::combine(CGAL::parameters::point_map(Lcch_point_map<Pwn>{&pwn})
+                                          .normal_map(Lcch_normal_map<Pwn>{&pwn}),
+                                        np));
+    else
+      LS::segment_point_set(indices, CGAL::make_property_map(labels),
+                            LP::combine(CGAL::parameters::point_map(Lcch_point_map<Pwn>{&pwn}), np));
+    for (std::size_t s = 0; s < report.seconds.size(); ++s)
+      times.add(std::string("stage") + std::to_string(s) + "_" + LS::Segmentation_report::stage_names[s],
+                report.seconds[s]);
+    return labels;
   }
   bool takes_parameters() const override { return true; }
 };

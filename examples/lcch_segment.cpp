@@ -1,0 +1,300 @@
+// lcch_segment: segments a point cloud (or a mesh, sampled) into parts and writes a PLY with an
+// int `label` property and a colour per segment, every input point in input order.
+//
+//   lcch_segment INPUT -o OUTPUT.ply [options]      (lcch_segment --help for the options)
+
+#include <CGAL/LCCH_segmentation/io.h>
+#include <CGAL/LCCH_segmentation/rand_index.h>
+#include <CGAL/LCCH_segmentation/segment_point_set.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Point_set_3.h>
+#include <CGAL/Point_set_3/IO.h>
+#include <CGAL/Real_timer.h>
+
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef Kernel::Point_3 Point;
+typedef Kernel::Vector_3 Vector;
+typedef CGAL::Point_set_3<Point> Point_set;
+
+namespace LS = CGAL::LCCH_segmentation;
+namespace LP = CGAL::LCCH_segmentation::parameters;
+
+namespace {
+
+void usage(std::ostream& out)
+{
+  out << "usage: lcch_segment INPUT -o OUTPUT.ply [options]\n"
+         "Segments INPUT (a point set in PLY, XYZ, PWN or OFF; an OFF or PLY mesh is sampled) into parts\n"
+         "and writes OUTPUT.ply with every point in input order, an int property `label` (the segment)\n"
+         "and a colour per segment. Normals are estimated when the input has none. When the input has an\n"
+         "int property `label` (ground truth), its Rand index against the result is printed.\n"
+         "options:\n"
+         "  -o FILE                 output PLY (required)\n"
+         "  -k K                    neighbors per point (default 16)\n"
+         "  --last-stage S          stop after stage S (2 clustering, 3 variational merging,\n"
+         "                          4 SDF merging, 5 graph cut; default 5) and write its regions\n"
+         "  --mesh-samples N        points sampled on a mesh input (default 20000)\n"
+         "  --estimate-normals      estimate normals even if the input has some\n"
+         "  --sdf-threshold T       SDF merging threshold in [0,1] (default 0.15)\n"
+         "  --sequential            run on one thread\n"
+         "  --seed S                seed of the mesh sampling (default 1)\n"
+         "  -q, --quiet             no progress bar\n"
+         "  -h, --help              this help\n"
+         "exit status: 0 success, 1 bad input or output error, 2 bad command line\n";
+}
+
+double parse_number(const std::string& flag, const char* text)
+{
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if(end == text || *end != '\0' || !std::isfinite(v))
+    throw std::invalid_argument(flag + " expects a number, got '" + text + "'");
+  return v;
+}
+
+// Samples `n` points uniformly by area on a triangle soup (polygons fanned), with the face normals.
+bool sample_mesh(const std::string& filename, std::size_t n, unsigned int seed, Point_set& out)
+{
+  std::vector<Point> vertices;
+  std::vector<std::vector<std::size_t> > polygons;
+  if(!CGAL::IO::read_polygon_soup(filename, vertices, polygons) || polygons.empty())
+    return false;
+  std::vector<std::array<std::size_t, 3> > triangles;
+  for(const auto& p : polygons)
+    for(std::size_t a = 1; a + 1 < p.size(); ++a)
+      if(p[0] < vertices.size() && p[a] < vertices.size() && p[a + 1] < vertices.size())
+        triangles.push_back({p[0], p[a], p[a + 1]});
+  std::vector<double> cumulative;
+  double total = 0.;
+  for(const auto& t : triangles)
+  {
+    total += std::sqrt(CGAL::squared_area(vertices[t[0]], vertices[t[1]], vertices[t[2]]));
+    cumulative.push_back(total);
+  }
+  if(!(total > 0.) || !std::isfinite(total))
+    throw LS::Invalid_input_error("the mesh '" + filename + "' has no area to sample");
+  std::mt19937 rng(seed);
+  const auto uniform = [&]() { return (double(rng()) + 0.5) / 4294967296.; };
+  out.clear();
+  out.add_normal_map();
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const double r = uniform() * total;
+    const std::size_t f = std::size_t(std::lower_bound(cumulative.begin(), cumulative.end(), r) - cumulative.begin());
+    const auto& t = triangles[(std::min)(f, triangles.size() - 1)];
+    double u = uniform(), v = uniform();
+    if(u + v > 1.)
+    {
+      u = 1. - u;
+      v = 1. - v;
+    }
+    const Point& a = vertices[t[0]];
+    const Point p = a + u * (vertices[t[1]] - a) + v * (vertices[t[2]] - a);
+    const Vector normal = CGAL::cross_product(vertices[t[1]] - a, vertices[t[2]] - a);
+    out.insert(p, normal / std::sqrt((std::max)(normal.squared_length(), 1e-300)));
+  }
+  return true;
+}
+
+bool has_faces(const std::string& filename)
+{
+  const std::string ext = LS::internal::lower_extension(filename);
+  if(ext != "off" && ext != "ply")
+    return false;
+  std::vector<Point> vertices;
+  std::vector<std::vector<std::size_t> > polygons;
+  std::ifstream probe(filename);
+  if(!probe)
+    return false;
+  std::cerr.setstate(std::ios::failbit); // CGAL's readers print on failure: silence the probe
+  const bool ok = CGAL::IO::read_polygon_soup(filename, vertices, polygons);
+  std::cerr.clear();
+  return ok && !polygons.empty();
+}
+
+// A qualitative palette (Glasbey-like), repeated with a shade for many segments.
+std::array<unsigned char, 3> colour(std::size_t s)
+{
+  static const unsigned char palette[12][3] = {{228, 26, 28},  {55, 126, 184}, {77, 175, 74},  {152, 78, 163},
+                                               {255, 127, 0},  {255, 255, 51}, {166, 86, 40},  {247, 129, 191},
+                                               {153, 153, 153}, {102, 194, 165}, {141, 160, 203}, {231, 138, 195}};
+  const unsigned char* c = palette[s % 12];
+  const double shade = 1. - 0.25 * double((s / 12) % 3);
+  return {(unsigned char)(c[0] * shade), (unsigned char)(c[1] * shade), (unsigned char)(c[2] * shade)};
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string input, output;
+  int k = 16, last_stage = 5;
+  std::size_t mesh_samples = 20000;
+  unsigned int seed = 1;
+  double sdf_threshold = -1.;
+  bool force_normals = false, sequential = false, quiet = false;
+  try
+  {
+    for(int a = 1; a < argc; ++a)
+    {
+      const std::string arg = argv[a];
+      const auto value = [&]() -> const char* {
+        if(a + 1 >= argc)
+          throw std::invalid_argument(arg + " needs a value");
+        return argv[++a];
+      };
+      if(arg == "-h" || arg == "--help")
+      {
+        usage(std::cout);
+        return EXIT_SUCCESS;
+      }
+      else if(arg == "-o")
+        output = value();
+      else if(arg == "-k")
+        k = int(parse_number(arg, value()));
+      else if(arg == "--last-stage")
+        last_stage = int(parse_number(arg, value()));
+      else if(arg == "--mesh-samples")
+        mesh_samples = std::size_t(parse_number(arg, value()));
+      else if(arg == "--sdf-threshold")
+        sdf_threshold = parse_number(arg, value());
+      else if(arg == "--seed")
+        seed = (unsigned int)(parse_number(arg, value()));
+      else if(arg == "--estimate-normals")
+        force_normals = true;
+      else if(arg == "--sequential")
+        sequential = true;
+      else if(arg == "-q" || arg == "--quiet")
+        quiet = true;
+      else if(!arg.empty() && arg[0] == '-')
+        throw std::invalid_argument("unknown option " + arg);
+      else if(input.empty())
+        input = arg;
+      else
+        throw std::invalid_argument("more than one input given: " + arg);
+    }
+    if(input.empty())
+      throw std::invalid_argument("no input file given");
+    if(output.empty())
+      throw std::invalid_argument("no output file given (-o OUTPUT.ply)");
+    if(last_stage < 2 || last_stage > 5)
+      throw std::invalid_argument("--last-stage expects 2, 3, 4 or 5");
+    if(mesh_samples < 1)
+      throw std::invalid_argument("--mesh-samples expects a positive count");
+  }
+  catch(const std::invalid_argument& e)
+  {
+    std::cerr << "lcch_segment: " << e.what() << "\n\n";
+    usage(std::cerr);
+    return 2;
+  }
+
+  try
+  {
+    Point_set points;
+    if(has_faces(input))
+    {
+      sample_mesh(input, mesh_samples, seed, points);
+      std::cout << "sampled " << points.size() << " points on the mesh " << input << "\n";
+    }
+    else
+    {
+      LS::read_point_set(input, points);
+      std::cout << "read " << points.size() << " points from " << input << "\n";
+    }
+    if(force_normals && points.has_normal_map())
+      points.remove_normal_map();
+    auto truth = points.property_map<int>("label");
+
+    const bool show_progress = !quiet && isatty(STDERR_FILENO);
+    std::function<bool(double)> progress = [&](double t) {
+      if(show_progress)
+      {
+        const int width = 40, done = int(t * width + 0.5);
+        std::fprintf(stderr, "\r[%.*s%*s] %3d%%", done, "########################################",
+                     width - done, "", int(t * 100. + 0.5));
+        std::fflush(stderr);
+      }
+      return true;
+    };
+
+    auto label = points.add_property_map<int>("segment", -1).first;
+    LS::Segmentation_report report;
+    const auto np = LP::combine(LP::callback(progress), LP::number_of_neighbors(k), LP::last_stage(last_stage),
+                                LP::segmentation_report(&report),
+                                LP::sdf_merging_threshold(sdf_threshold >= 0. ? sdf_threshold : 0.15));
+    CGAL::Real_timer timer;
+    timer.start();
+    const std::size_t K = sequential ? LS::segment_point_set<CGAL::Sequential_tag>(points, label, np)
+                                     : LS::segment_point_set<CGAL::Parallel_if_available_tag>(points, label, np);
+    if(show_progress)
+      std::fprintf(stderr, "\n");
+    std::cout << "segments: " << K << " (after stage " << last_stage << ")"
+              << (report.normals_estimated ? ", normals estimated" : ", normals from the input") << "\n";
+    if(report.distinct_points < report.input_points)
+      std::cout << "exact duplicates: " << report.input_points - report.distinct_points
+                << " points share the label of their first occurrence\n";
+    for(int s = 0; s <= last_stage; ++s)
+    {
+      std::cout << "  stage " << s << " " << LS::Segmentation_report::stage_names[std::size_t(s)] << ": "
+                << report.seconds[std::size_t(s)] << " s";
+      if(s >= 2)
+        std::cout << ", " << report.regions[std::size_t(s)] << " regions";
+      std::cout << "\n";
+    }
+    std::cout << "total: " << timer.time() << " s\n";
+
+    if(truth.second)
+    {
+      std::vector<int> a, b;
+      for(auto idx : points)
+      {
+        a.push_back(truth.first[idx]);
+        b.push_back(label[idx]);
+      }
+      std::cout << "Rand index against the input's label property: " << LS::rand_index(a, b) << "\n";
+      points.remove_property_map(truth.first);
+    }
+
+    // Output: `label` holds the segment.
+    auto out_label = points.add_property_map<int>("label", -1).first;
+    auto red = points.add_property_map<unsigned char>("red", 0).first;
+    auto green = points.add_property_map<unsigned char>("green", 0).first;
+    auto blue = points.add_property_map<unsigned char>("blue", 0).first;
+    for(auto idx : points)
+    {
+      out_label[idx] = label[idx];
+      const auto c = colour(std::size_t(label[idx]));
+      red[idx] = c[0];
+      green[idx] = c[1];
+      blue[idx] = c[2];
+    }
+    points.remove_property_map(label);
+    if(!CGAL::IO::write_PLY(output, points, CGAL::parameters::use_binary_mode(true)))
+    {
+      std::cerr << "lcch_segment: cannot write '" << output << "'\n";
+      return EXIT_FAILURE;
+    }
+    std::cout << "wrote " << points.size() << " labelled points to " << output << "\n";
+  }
+  catch(const LS::Invalid_input_error& e)
+  {
+    std::cerr << "lcch_segment: " << e.what() << "\n";
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
+}

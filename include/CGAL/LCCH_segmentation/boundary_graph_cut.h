@@ -1,0 +1,354 @@
+// Copyright (c) 2026 The LCCH_segmentation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Stage 5 of the method: boundary optimization by an alpha-expansion graph cut over the
+// kNN graph, restricted to a band along region borders.
+
+#ifndef CGAL_LCCH_SEGMENTATION_BOUNDARY_GRAPH_CUT_H
+#define CGAL_LCCH_SEGMENTATION_BOUNDARY_GRAPH_CUT_H
+
+#include <CGAL/LCCH_segmentation/concave_convex_features.h>
+#include <CGAL/LCCH_segmentation/internal/point_cloud.h>
+#include <CGAL/LCCH_segmentation/neighborhood_graph.h>
+#include <CGAL/LCCH_segmentation/quadric_proxy.h>
+#include <CGAL/LCCH_segmentation/region_growing.h>
+
+#include <CGAL/boost/graph/alpha_expansion_graphcut.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace LCCH_segmentation {
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  The parameters of the graph-cut boundary optimization (stage 5).
+*/
+struct Graph_cut_options
+{
+  /// Points within this many graph rings of a border between part regions (and every point
+  /// of a boundary region) are relabelled; the others keep their region.
+  std::size_t band_rings = 3;
+  /// Weight of the smoothness term against the data term.
+  double smoothness = 1.;
+  /// Concavity scale: an edge with relation value c costs
+  /// smoothness * exp(-(max(0, -c) / concavity_scale)^2) when cut, so cuts along concave
+  /// creases are cheap and cuts across convex or planar surface dear (the minima rule).
+  double concavity_scale = 0.05;
+  /// The data term of a point for a label is its squared Sampson distance to the label's
+  /// quadric proxy in units of the squared mean spacing, capped at this value.
+  double data_cap = 4.;
+  /// Connected pieces of a segment smaller than this many points (0: the default rule
+  /// max(10, n / 1000)) are given to the neighboring segment they share most edges with;
+  /// larger pieces become segments of their own.
+  std::size_t minimum_segment_size = 0;
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// Splits every label into its connected components; components smaller than `minimum_size`
+// join the neighboring label they share most edges with (repeated until stable), the others
+// get ids of their own. Returns contiguous ids in order of first appearance.
+inline std::vector<std::size_t> split_disconnected_segments(const Neighborhood_graph& graph,
+                                                            std::vector<std::size_t> label,
+                                                            std::size_t minimum_size)
+{
+  const std::size_t n = graph.number_of_points();
+  for(int round = 0; round < 8; ++round)
+  {
+    // Components of equal label.
+    std::vector<std::size_t> component(n, no_region);
+    std::vector<std::size_t> component_size;
+    for(std::size_t s = 0; s < n; ++s)
+    {
+      if(component[s] != no_region)
+        continue;
+      const std::size_t id = component_size.size();
+      std::vector<std::size_t> stack(1, s);
+      component[s] = id;
+      std::size_t size = 0;
+      while(!stack.empty())
+      {
+        const std::size_t i = stack.back();
+        stack.pop_back();
+        ++size;
+        for(auto j : graph.neighbors(i))
+          if(component[j] == no_region && label[j] == label[i])
+          {
+            component[j] = id;
+            stack.push_back(j);
+          }
+      }
+      component_size.push_back(size);
+    }
+    // Small components: the most connected neighboring component of another label.
+    std::vector<std::vector<std::pair<std::size_t, std::size_t> > > contacts(component_size.size());
+    for(std::size_t i = 0; i < n; ++i)
+      if(component_size[component[i]] < minimum_size)
+        for(auto j : graph.neighbors(i))
+          if(component[j] != component[i])
+            contacts[component[i]].emplace_back(component[j], 1);
+    bool changed = false;
+    std::vector<std::size_t> target(component_size.size(), no_region);
+    for(std::size_t c = 0; c < component_size.size(); ++c)
+    {
+      if(component_size[c] >= minimum_size || contacts[c].empty())
+        continue;
+      auto& row = contacts[c];
+      std::sort(row.begin(), row.end());
+      std::size_t best = no_region, best_count = 0;
+      for(std::size_t a = 0; a < row.size();)
+      {
+        std::size_t b = a;
+        while(b < row.size() && row[b].first == row[a].first)
+          ++b;
+        // Prefer the larger neighbor on ties, then the smaller id.
+        if(b - a > best_count ||
+           (b - a == best_count && component_size[row[a].first] > component_size[best]))
+        {
+          best_count = b - a;
+          best = row[a].first;
+        }
+        a = b;
+      }
+      target[c] = best;
+    }
+    std::vector<std::size_t> new_label = label;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const std::size_t t = target[component[i]];
+      if(t == no_region)
+        continue;
+      // The label of any point of the target component.
+      for(auto j : graph.neighbors(i))
+        if(component[j] == t)
+        {
+          new_label[i] = label[j];
+          changed = true;
+          break;
+        }
+    }
+    // Points of a small component not touching the target directly follow their neighbors
+    // next round; stop when nothing changes.
+    label.swap(new_label);
+    if(!changed)
+    {
+      // Final ids: one per component.
+      Regions r;
+      r.region_of_point = component;
+      r.region_kind.assign(component_size.size(), Region_kind::unclassified);
+      compact_regions(r);
+      return r.region_of_point;
+    }
+  }
+  // Did not settle (pathological): one id per component of the current labelling.
+  std::vector<std::size_t> component(n, no_region);
+  std::size_t count = 0;
+  for(std::size_t s = 0; s < n; ++s)
+  {
+    if(component[s] != no_region)
+      continue;
+    std::vector<std::size_t> stack(1, s);
+    component[s] = count;
+    while(!stack.empty())
+    {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      for(auto j : graph.neighbors(i))
+        if(component[j] == no_region && label[j] == label[i])
+        {
+          component[j] = count;
+          stack.push_back(j);
+        }
+    }
+    ++count;
+  }
+  return component;
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+
+  Stage 5 of the method: the final segment of every point.
+
+  The labels are the part regions (every region that is not a boundary region; if there are
+  none, all regions). Boundary-region points first take the label of the nearest part region
+  along the graph; then the points of a band of `band_rings` rings along every border between
+  labels are relabelled by an alpha expansion (`CGAL::alpha_expansion_graphcut()` with its
+  Boost backend, each expansion a max-flow) over the symmetric kNN graph restricted to the
+  band, with
+  - a data term: the squared Sampson distance of the point to the label's `Quadric_proxy`,
+    in squared mean spacings, capped at `data_cap`; labels absent from the point's 2-ring are
+    forbidden;
+  - a smoothness term on each cut edge: `smoothness * exp(-(max(0, -c_ij)/concavity_scale)^2)`,
+    cheap across concave edges and dear across convex or planar ones (the minima rule); an
+    edge to a point outside the band adds its cost to the data term.
+
+  Afterwards segments split into connected components (small ones join a neighbor, see
+  `Graph_cut_options::minimum_segment_size`) and ids are made contiguous `0..K-1`.
+
+  \return the segment of every point.
+*/
+inline std::vector<std::size_t> boundary_graph_cut(const std::vector<internal::Point>& points,
+                                                   const Neighborhood_graph& graph,
+                                                   const Concave_convex_features& features,
+                                                   const Regions& regions,
+                                                   const Graph_cut_options& options = Graph_cut_options())
+{
+  const std::size_t n = graph.number_of_points();
+  const std::size_t R = regions.number_of_regions();
+  const std::size_t minimum_size = options.minimum_segment_size > 0 ? options.minimum_segment_size
+                                                                     : (std::max)(std::size_t(10), n / 1000);
+  // Part labels.
+  std::vector<std::size_t> label_of_region(R, no_region);
+  std::size_t K = 0;
+  bool any_part = false;
+  for(std::size_t r = 0; r < R; ++r)
+    any_part = any_part || regions.region_kind[r] != Region_kind::boundary;
+  for(std::size_t r = 0; r < R; ++r)
+    if(!any_part || regions.region_kind[r] != Region_kind::boundary)
+      label_of_region[r] = K++;
+
+  // Initial labels: boundary points take the nearest part label along the graph.
+  std::vector<std::size_t> label(n, no_region);
+  std::vector<std::size_t> frontier;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    label[i] = label_of_region[regions.region_of_point[i]];
+    if(label[i] != no_region)
+      frontier.push_back(i);
+  }
+  while(!frontier.empty())
+  {
+    std::vector<std::size_t> next;
+    for(std::size_t i : frontier)
+      for(auto j : graph.neighbors(i))
+        if(label[j] == no_region)
+        {
+          label[j] = label[i];
+          next.push_back(j);
+        }
+    frontier.swap(next);
+  }
+  for(std::size_t& l : label) // a component made only of boundary points
+    if(l == no_region)
+      l = 0;
+
+  if(K > 1)
+  {
+    // The band: boundary points and points within band_rings of a label border.
+    std::vector<int> ring(n, -1);
+    frontier.clear();
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      bool border = label_of_region[regions.region_of_point[i]] == no_region;
+      for(auto j : graph.neighbors(i))
+        border = border || label[j] != label[i];
+      if(border)
+      {
+        ring[i] = 0;
+        frontier.push_back(i);
+      }
+    }
+    for(int r = 1; r <= int(options.band_rings) && !frontier.empty(); ++r)
+    {
+      std::vector<std::size_t> next;
+      for(std::size_t i : frontier)
+        for(auto j : graph.neighbors(i))
+          if(ring[j] < 0)
+          {
+            ring[j] = r;
+            next.push_back(j);
+          }
+      frontier.swap(next);
+    }
+    std::vector<std::size_t> band, band_index(n, no_region);
+    for(std::size_t i = 0; i < n; ++i)
+      if(ring[i] >= 0)
+      {
+        band_index[i] = band.size();
+        band.push_back(i);
+      }
+
+    // Proxies of the labels, fitted on their points outside the band (all of them if few).
+    std::vector<std::vector<std::size_t> > members(K), core(K);
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      members[label[i]].push_back(i);
+      if(ring[i] < 0)
+        core[label[i]].push_back(i);
+    }
+    std::vector<Quadric_proxy> proxy(K);
+    for(std::size_t l = 0; l < K; ++l)
+      if(!members[l].empty())
+        proxy[l].fit(points, core[l].size() >= 20 ? core[l] : members[l]);
+
+    const double unit = (std::max)(graph.mean_spacing() * graph.mean_spacing(), 1e-300);
+    const double forbidden = 1e6;
+    const auto edge_cost = [&](std::size_t entry) {
+      const double concave = (std::max)(0., -features.relation(entry));
+      const double c = std::isfinite(concave) ? concave / options.concavity_scale : 0.;
+      return options.smoothness * std::exp(-c * c);
+    };
+
+    std::vector<std::vector<double> > cost(K, std::vector<double>(band.size(), forbidden));
+    std::vector<std::pair<std::size_t, std::size_t> > edges;
+    std::vector<double> edge_costs;
+    std::vector<std::size_t> band_labels(band.size());
+    std::vector<char> allowed(K, 0);
+    for(std::size_t b = 0; b < band.size(); ++b)
+    {
+      const std::size_t i = band[b];
+      band_labels[b] = label[i];
+      // Allowed labels: those of the 2-ring.
+      std::vector<std::size_t> near(1, label[i]);
+      for(auto j : graph.neighbors(i))
+      {
+        near.push_back(label[j]);
+        for(auto k : graph.neighbors(j))
+          near.push_back(label[k]);
+      }
+      std::sort(near.begin(), near.end());
+      near.erase(std::unique(near.begin(), near.end()), near.end());
+      for(std::size_t l : near)
+        cost[l][b] = (std::min)(proxy[l].squared_distance(points[i]) / unit, options.data_cap);
+      for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
+      {
+        const std::size_t j = graph.target(e);
+        const double w = edge_cost(e);
+        if(band_index[j] != no_region)
+        {
+          if(i < j)
+          {
+            edges.emplace_back(b, band_index[j]);
+            edge_costs.push_back(w);
+          }
+        }
+        else
+          for(std::size_t l : near)
+            if(l != label[j])
+              cost[l][b] += w;
+      }
+    }
+    if(!band.empty())
+    {
+      CGAL::alpha_expansion_graphcut(edges, edge_costs, cost, band_labels);
+      for(std::size_t b = 0; b < band.size(); ++b)
+        label[band[b]] = band_labels[b];
+    }
+  }
+  return internal::split_disconnected_segments(graph, label, minimum_size);
+}
+
+} // namespace LCCH_segmentation
+} // namespace CGAL
+
+#endif // CGAL_LCCH_SEGMENTATION_BOUNDARY_GRAPH_CUT_H

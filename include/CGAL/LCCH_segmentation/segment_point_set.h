@@ -1,0 +1,280 @@
+// Copyright (c) 2026 The LCCH_segmentation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The whole method in one call: stages 0 to 5.
+
+#ifndef CGAL_LCCH_SEGMENTATION_SEGMENT_POINT_SET_H
+#define CGAL_LCCH_SEGMENTATION_SEGMENT_POINT_SET_H
+
+#include <CGAL/LCCH_segmentation/boundary_graph_cut.h>
+#include <CGAL/LCCH_segmentation/concave_convex_features.h>
+#include <CGAL/LCCH_segmentation/estimate_normals.h>
+#include <CGAL/LCCH_segmentation/internal/named_parameter.h>
+#include <CGAL/LCCH_segmentation/internal/point_cloud.h>
+#include <CGAL/LCCH_segmentation/neighborhood_graph.h>
+#include <CGAL/LCCH_segmentation/sdf_merging.h>
+#include <CGAL/LCCH_segmentation/semantic_clustering.h>
+#include <CGAL/LCCH_segmentation/shape_diameter_function.h>
+#include <CGAL/LCCH_segmentation/variational_merging.h>
+
+#include <CGAL/Real_timer.h>
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <numeric>
+#include <string>
+#include <vector>
+
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(last_stage)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(segmentation_report)
+
+namespace CGAL {
+namespace LCCH_segmentation {
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+  What `segment_point_set()` did, stage by stage.
+*/
+struct Segmentation_report
+{
+  /// Names of the stages, index = stage number.
+  static constexpr std::array<const char*, 6> stage_names = {
+    {"neighborhoods_and_normals", "features", "semantic_clustering", "variational_merging", "sdf_merging",
+     "graph_cut"}};
+  std::array<double, 6> seconds{};          ///< wall time of each stage
+  std::array<std::size_t, 6> regions{};     ///< number of regions (segments) after each stage (0 for 0-1)
+  std::size_t input_points = 0;             ///< points of the input
+  std::size_t distinct_points = 0;          ///< points left after merging exact duplicates
+  bool normals_estimated = false;           ///< whether normals were estimated
+  std::size_t number_of_segments = 0;       ///< segments of the output
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// Exact duplicates collapse onto one representative (the first in input order): every stage
+// works on distinct positions, and duplicates get the label of their representative.
+inline std::vector<std::size_t> representatives(const std::vector<Point>& points, std::vector<std::size_t>& kept)
+{
+  const std::size_t n = points.size();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return points[a] < points[b]; });
+  std::vector<std::size_t> representative(n);
+  for(std::size_t a = 0; a < n;)
+  {
+    std::size_t b = a;
+    std::size_t first = order[a];
+    while(b < n && points[order[b]] == points[order[a]])
+    {
+      first = (std::min)(first, order[b]);
+      ++b;
+    }
+    for(std::size_t c = a; c < b; ++c)
+      representative[order[c]] = first;
+    a = b;
+  }
+  kept.clear();
+  std::vector<std::size_t> kept_index(n, no_region);
+  for(std::size_t i = 0; i < n; ++i)
+    if(representative[i] == i)
+    {
+      kept_index[i] = kept.size();
+      kept.push_back(i);
+    }
+  for(std::size_t i = 0; i < n; ++i)
+    representative[i] = kept_index[representative[i]];
+  return representative;
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationRef
+
+  Segments a point set into parts with the whole method: neighborhoods and normals (stage 0),
+  concave-convex features (1), semantic clustering (2), variational merging (3), shape
+  diameter function and SDF remerging (4), graph-cut boundaries (5). Every stage is also
+  callable alone (see their headers).
+
+  Every input point gets a label `0..K-1`, written to `label_map` in the order of the range;
+  exact duplicates get the label of their first occurrence. The result is the same whatever the
+  `ConcurrencyTag`.
+
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+          `CGAL::Parallel_if_available_tag` (the default).
+  \tparam PointRange a model of `ConstRange` whose value type is the key type of the maps.
+  \tparam LabelMap a model of `WritablePropertyMap` with the range's value type as key and an
+          integer type as value.
+  \tparam NamedParameters a sequence of named parameters.
+
+  \param points the input points.
+  \param label_map receives the segment of every point; left untouched when the callback stops
+         the computation or an exception is thrown.
+  \param np named parameters: `point_map`, `normal_map` (optional: normals are estimated when
+         absent; a zero normal is an error), `callback` (advancement in [0,1]; returning false
+         stops cleanly), `last_stage` (`int` 2..5, default 5: stop after that stage and write its
+         regions, to look at each stage), `segmentation_report` (a `Segmentation_report*`
+         filled with times and counts), and the parameters of every stage
+         (`number_of_neighbors`, thresholds, ...) as their headers list them.
+
+  \return the number of segments K, or 0 when the callback stopped the computation.
+  \throws Invalid_input_error on bad input (empty range, fewer than k+1 distinct points,
+          non-finite coordinates, zero normals, bad parameters).
+*/
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PointRange, typename LabelMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
+                              const NamedParameters& np = CGAL::parameters::default_values())
+{
+  typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  const internal::Progress progress = internal::progress_from(np);
+  Segmentation_report report;
+  const int last_stage = CGAL_LCCH_GET_PARAMETER(np, last_stage, 5);
+  if(last_stage < 2 || last_stage > 5)
+    throw Invalid_input_error("last_stage must be 2, 3, 4 or 5, got " + std::to_string(last_stage));
+  const std::size_t k = internal::number_of_neighbors(np);
+
+  // Input.
+  std::vector<internal::Point> all_points;
+  internal::copy_points(points, NP_helper::get_const_point_map(points, np), all_points);
+  report.input_points = all_points.size();
+  if(all_points.empty())
+    throw Invalid_input_error("the input point set is empty");
+  std::vector<internal::Vector> all_normals;
+  const bool has_normals =
+    internal::range_has_normals(points, internal::has_parameter<NamedParameters, CGAL::internal_np::normal_t>());
+  if(has_normals)
+    internal::copy_normals(points, NP_helper::get_normal_map(points, np), all_normals);
+
+  std::vector<std::size_t> kept;
+  const std::vector<std::size_t> representative = internal::representatives(all_points, kept);
+  std::vector<internal::Point> pts(kept.size());
+  for(std::size_t a = 0; a < kept.size(); ++a)
+    pts[a] = all_points[kept[a]];
+  report.distinct_points = pts.size();
+  if(pts.size() < all_points.size() && pts.size() < k + 1)
+    throw Invalid_input_error("the input has " + std::to_string(pts.size()) +
+                              " distinct points; at least " + std::to_string(k + 1) +
+                              " are needed for neighborhoods of k = " + std::to_string(k) + " neighbors");
+
+  std::vector<std::size_t> segment;
+  try
+  {
+    CGAL::Real_timer timer;
+    // Stage 0.
+    timer.start();
+    const Neighborhood_graph graph =
+      internal::build_neighborhood_graph<ConcurrencyTag>(pts, k, progress.window(0., 0.1));
+    std::vector<internal::Vector> normals;
+    if(has_normals)
+    {
+      normals.resize(pts.size());
+      for(std::size_t a = 0; a < kept.size(); ++a)
+        normals[a] = all_normals[kept[a]];
+    }
+    else
+    {
+      internal::estimate_normals<ConcurrencyTag>(pts, graph, internal::number_of_normal_neighbors(np), normals);
+      report.normals_estimated = true;
+    }
+    report.seconds[0] = timer.time();
+    if(!progress.report(0.3))
+      throw internal::Cancelled();
+
+    // Stage 1.
+    timer.reset();
+    const Concave_convex_features features = internal::compute_features<ConcurrencyTag>(
+      pts, normals, graph, internal::relation_thresholds(np), internal::relation_normalization(np));
+    report.seconds[1] = timer.time();
+    if(!progress.report(0.35))
+      throw internal::Cancelled();
+
+    // Stage 2.
+    timer.reset();
+    Regions regions = semantic_clustering(graph, features, internal::semantic_clustering_options(np));
+    report.seconds[2] = timer.time();
+    report.regions[2] = regions.number_of_regions();
+    if(!progress.report(0.4))
+      throw internal::Cancelled();
+
+    // Stage 3.
+    if(last_stage >= 3)
+    {
+      timer.reset();
+      variational_merging(pts, graph, regions, internal::variational_merging_options(np));
+      report.seconds[3] = timer.time();
+      report.regions[3] = regions.number_of_regions();
+      if(!progress.report(0.5))
+        throw internal::Cancelled();
+    }
+
+    // Stage 4.
+    if(last_stage >= 4)
+    {
+      timer.reset();
+      std::vector<double> sdf;
+      internal::shape_diameter_function<ConcurrencyTag>(pts, normals, graph, internal::sdf_options_from(np), sdf,
+                                                        progress.window(0.5, 0.85));
+      std::vector<char> mergeable(regions.number_of_regions());
+      for(std::size_t r = 0; r < mergeable.size(); ++r)
+        mergeable[r] = regions.region_kind[r] != Region_kind::boundary;
+      const std::vector<std::size_t> merged = internal::merge_regions_by_sdf(
+        regions.region_of_point, regions.number_of_regions(), mergeable, graph, sdf,
+        internal::sdf_merging_options_from(np));
+      // Kinds follow: a merged region is a boundary only if all its parts were.
+      std::size_t count = 0;
+      for(std::size_t m : merged)
+        count = (std::max)(count, m + 1);
+      std::vector<Region_kind> kinds(count, Region_kind::boundary);
+      for(std::size_t i = 0; i < merged.size(); ++i)
+      {
+        const Region_kind old = regions.region_kind[regions.region_of_point[i]];
+        if(kinds[merged[i]] == Region_kind::boundary || old != Region_kind::boundary)
+          kinds[merged[i]] = old;
+      }
+      regions.region_of_point = merged;
+      regions.region_kind = kinds;
+      report.seconds[4] = timer.time();
+      report.regions[4] = regions.number_of_regions();
+      if(!progress.report(0.9))
+        throw internal::Cancelled();
+    }
+
+    // Stage 5.
+    if(last_stage >= 5)
+    {
+      timer.reset();
+      segment = boundary_graph_cut(pts, graph, features, regions);
+      report.seconds[5] = timer.time();
+    }
+    else
+      segment = regions.region_of_point;
+    if(!progress.report(1.))
+      throw internal::Cancelled();
+  }
+  catch(const internal::Cancelled&)
+  {
+    return 0;
+  }
+
+  std::size_t K = 0;
+  for(std::size_t s : segment)
+    K = (std::max)(K, s + 1);
+  report.regions[std::size_t(last_stage)] = K;
+  report.number_of_segments = K;
+  typedef typename boost::property_traits<LabelMap>::value_type Label;
+  internal::write_per_point(points, label_map,
+                            [&](std::size_t i) { return static_cast<Label>(segment[representative[i]]); });
+  Segmentation_report* out = CGAL_LCCH_GET_PARAMETER(np, segmentation_report, static_cast<Segmentation_report*>(nullptr));
+  if(out != nullptr)
+    *out = report;
+  return K;
+}
+
+} // namespace LCCH_segmentation
+} // namespace CGAL
+
+#endif // CGAL_LCCH_SEGMENTATION_SEGMENT_POINT_SET_H

@@ -1,0 +1,261 @@
+// Stage 5 and the whole pipeline: segment_point_set on the generator's shapes, determinism,
+// invariance, cancellation and bad input.
+
+#include <catch2/catch.hpp>
+
+#include <CGAL/LCCH_segmentation/rand_index.h>
+#include <CGAL/LCCH_segmentation/sample_shapes.h>
+#include <CGAL/LCCH_segmentation/segment_point_set.h>
+
+#include <CGAL/Aff_transformation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Point_set_3.h>
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <set>
+#include <vector>
+
+namespace LS = CGAL::LCCH_segmentation;
+namespace LP = CGAL::LCCH_segmentation::parameters;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef K::Vector_3 Vector;
+
+namespace {
+
+struct Result
+{
+  std::size_t segments = 0;
+  std::vector<int> labels;
+  LS::Segmentation_report report;
+};
+
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag>
+Result segment(const std::vector<Point>& points, int last_stage = 5)
+{
+  Result r;
+  std::vector<std::size_t> indices(points.size());
+  std::iota(indices.begin(), indices.end(), std::size_t(0));
+  r.labels.assign(points.size(), -1);
+  r.segments = LS::segment_point_set<ConcurrencyTag>(
+    indices, CGAL::make_property_map(r.labels),
+    LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(const_cast<std::vector<Point>&>(points))),
+                LP::segmentation_report(&r.report), LP::last_stage(last_stage)));
+  return r;
+}
+
+// Every id in 0..K-1 is used, and the points of one id are connected in the kNN graph.
+void check_segments(const std::vector<Point>& points, const Result& r)
+{
+  REQUIRE(r.labels.size() == points.size());
+  std::set<int> used(r.labels.begin(), r.labels.end());
+  REQUIRE(!used.empty());
+  CHECK(*used.begin() == 0);
+  CHECK(std::size_t(*used.rbegin()) + 1 == r.segments);
+  CHECK(used.size() == r.segments);
+  const auto graph = LS::build_neighborhood_graph(points);
+  std::vector<char> seen(points.size(), 0);
+  std::set<int> started;
+  for(std::size_t s = 0; s < points.size(); ++s)
+  {
+    if(seen[s])
+      continue;
+    // A second component of an id already met is a split segment.
+    CHECK(started.insert(r.labels[s]).second);
+    std::vector<std::size_t> stack(1, s);
+    seen[s] = 1;
+    while(!stack.empty())
+    {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      for(auto j : graph.neighbors(i))
+        if(!seen[j] && r.labels[j] == r.labels[i])
+        {
+          seen[j] = 1;
+          stack.push_back(j);
+        }
+    }
+  }
+}
+
+} // namespace
+
+TEST_CASE("End to end on clean samples: one part per sphere, bar and body", "[pipeline]")
+{
+  struct Expectation
+  {
+    LS::Sample_shape shape;
+    std::size_t segments;
+    double rand_index;
+  };
+  for(const Expectation& e : {Expectation{LS::Sample_shape::snowman, 3, 0.97},
+                              Expectation{LS::Sample_shape::dumbbell, 3, 0.97},
+                              Expectation{LS::Sample_shape::cup, 2, 0.97},
+                              Expectation{LS::Sample_shape::sphere, 1, 1.},
+                              Expectation{LS::Sample_shape::ellipsoid, 1, 1.}})
+  {
+    INFO(LS::to_string(e.shape));
+    const auto cloud = LS::generate_sample_shape<K>(e.shape, 6000, 1);
+    const Result r = segment(cloud.points);
+    check_segments(cloud.points, r);
+    CHECK(r.segments == e.segments);
+    CHECK(LS::rand_index(r.labels, cloud.labels) >= e.rand_index);
+    CHECK(r.report.normals_estimated);
+  }
+}
+
+TEST_CASE("End to end with Gaussian noise of 0.5 % of the bounding-box diagonal", "[pipeline][noise]")
+{
+  for(LS::Sample_shape shape : {LS::Sample_shape::snowman, LS::Sample_shape::dumbbell})
+  {
+    INFO(LS::to_string(shape));
+    const auto cloud = LS::generate_sample_shape<K>(shape, 6000, 1, 0.005);
+    const Result r = segment(cloud.points);
+    check_segments(cloud.points, r);
+    CHECK(r.segments == 3);
+    CHECK(LS::rand_index(r.labels, cloud.labels) >= 0.93);
+  }
+}
+
+// Known failures of the current defaults, kept visible: the table's box top splits along its
+// sharp edges and the torus and C shape split into pieces of one tube (see issue 6).
+TEST_CASE("End to end: the table is its top and four legs; a torus and a C shape are one part",
+          "[pipeline][!mayfail]")
+{
+  const auto table = LS::generate_sample_shape<K>(LS::Sample_shape::table, 6000, 1);
+  const Result t = segment(table.points);
+  CHECK(t.segments == 5);
+  CHECK(LS::rand_index(t.labels, table.labels) >= 0.9);
+  for(LS::Sample_shape shape : {LS::Sample_shape::torus, LS::Sample_shape::c_shape})
+  {
+    const auto cloud = LS::generate_sample_shape<K>(shape, 6000, 1);
+    CHECK(segment(cloud.points).segments == 1);
+  }
+}
+
+TEST_CASE("Every stage can be the last one; each later stage has at most as many regions", "[pipeline]")
+{
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::snowman, 4000, 2);
+  std::size_t previous = std::numeric_limits<std::size_t>::max();
+  for(int stage = 2; stage <= 5; ++stage)
+  {
+    const Result r = segment(cloud.points, stage);
+    INFO("stage " << stage);
+    CHECK(r.segments == r.report.regions[std::size_t(stage)]);
+    CHECK(r.segments <= previous);
+    CHECK(*std::min_element(r.labels.begin(), r.labels.end()) == 0);
+    previous = r.segments;
+  }
+}
+
+TEST_CASE("Labels are identical with one thread and with all threads, and across runs", "[pipeline][determinism]")
+{
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::cup, 5000, 3);
+  const Result a = segment<CGAL::Sequential_tag>(cloud.points);
+  const Result b = segment<CGAL::Parallel_if_available_tag>(cloud.points);
+  const Result c = segment<CGAL::Parallel_if_available_tag>(cloud.points);
+  CHECK(a.labels == b.labels);
+  CHECK(b.labels == c.labels);
+}
+
+TEST_CASE("Translating, scaling or rotating the input leaves the segmentation unchanged", "[pipeline][invariance]")
+{
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::dumbbell, 5000, 4);
+  const Result base = segment(cloud.points);
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  const std::vector<CGAL::Aff_transformation_3<K> > transforms = {
+    CGAL::Aff_transformation_3<K>(CGAL::TRANSLATION, Vector(100., -50., 20.)),
+    CGAL::Aff_transformation_3<K>(CGAL::SCALING, 1000.),
+    CGAL::Aff_transformation_3<K>(CGAL::SCALING, 0.001),
+    CGAL::Aff_transformation_3<K>(c, -s, 0., s, c, 0., 0., 0., 1.)};
+  for(const auto& t : transforms)
+  {
+    std::vector<Point> moved;
+    for(const Point& p : cloud.points)
+      moved.push_back(t(p));
+    const Result r = segment(moved);
+    CHECK(r.segments == base.segments);
+    CHECK(LS::rand_index(r.labels, base.labels) > 0.99);
+  }
+}
+
+TEST_CASE("The callback reports progress in [0,1]; returning false stops and leaves the output untouched",
+          "[pipeline][cancel]")
+{
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::snowman, 3000, 1);
+  CGAL::Point_set_3<Point> ps;
+  for(const Point& p : cloud.points)
+    ps.insert(p);
+  auto label = ps.add_property_map<int>("label", -7).first;
+  for(double stop_at : {0.0, 0.2, 0.45, 0.95})
+  {
+    double last = -1.;
+    bool monotone = true;
+    const std::function<bool(double)> callback = [&](double t) {
+      monotone = monotone && t >= last && t >= 0. && t <= 1.;
+      last = t;
+      return t < stop_at;
+    };
+    const std::size_t K_segments = LS::segment_point_set(ps, label, LP::callback(callback));
+    INFO("stop at " << stop_at);
+    CHECK(K_segments == 0);
+    CHECK(monotone);
+    for(auto idx : ps)
+      CHECK(label[idx] == -7);
+  }
+  // Without stopping, the last advancement reported is 1 and every point gets a label.
+  double last = 0.;
+  const std::size_t K_segments =
+    LS::segment_point_set(ps, label, LP::callback(std::function<bool(double)>([&](double t) {
+                            last = t;
+                            return true;
+                          })));
+  CHECK(K_segments > 0);
+  CHECK(last == 1.);
+  for(auto idx : ps)
+    CHECK(label[idx] >= 0);
+}
+
+TEST_CASE("Duplicates share labels, every input point is labelled, bad input names the problem", "[pipeline][bad_input]")
+{
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::dumbbell, 3000, 5);
+  std::vector<Point> pts = cloud.points;
+  for(std::size_t i = 0; i < 500; ++i)
+    pts.push_back(cloud.points[i * 3]);
+  const Result r = segment(pts);
+  for(std::size_t i = 0; i < 500; ++i)
+    CHECK(r.labels[3000 + i] == r.labels[i * 3]);
+  CHECK(std::count(r.labels.begin(), r.labels.end(), -1) == 0);
+  CHECK(r.report.distinct_points == 3000);
+
+  const auto message_of = [](const std::vector<Point>& input) -> std::string {
+    try
+    {
+      segment(input);
+    }
+    catch(const LS::Invalid_input_error& e)
+    {
+      return e.what();
+    }
+    return "no error";
+  };
+  CHECK(message_of({}).find("empty") != std::string::npos);
+  CHECK(message_of(std::vector<Point>(50, Point(1, 1, 1))).find("distinct points") != std::string::npos);
+  std::vector<Point> with_nan = cloud.points;
+  with_nan[10] = Point(0., std::numeric_limits<double>::quiet_NaN(), 0.);
+  CHECK(message_of(with_nan).find("point 10") != std::string::npos);
+
+  // A zero normal in a given normal map is an error, not a silent NaN.
+  CGAL::Point_set_3<Point> ps;
+  ps.add_normal_map();
+  for(std::size_t i = 0; i < cloud.points.size(); ++i)
+    ps.insert(cloud.points[i], cloud.normals[i]);
+  ps.normal(*(ps.begin() + 5)) = CGAL::NULL_VECTOR;
+  auto label = ps.add_property_map<int>("label", -1).first;
+  CHECK_THROWS_WITH(LS::segment_point_set(ps, label), Catch::Contains("normal of point 5 is zero"));
+  for(auto idx : ps)
+    CHECK(label[idx] == -1);
+}
