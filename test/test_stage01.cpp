@@ -269,6 +269,22 @@ TEST_CASE("Estimated normals point outward on a sphere, a torus and a C shape", 
   CHECK(c.oriented >= 0.995);
 }
 
+TEST_CASE("Normals do not flip across a thin wall: the cup, with noise", "[stage0][normals]")
+{
+  // The cup's wall is 0.08 thick, about two sample spacings at 10,000 points: the two sides
+  // are kNN neighbors with parallel normals. An orientation tree that crosses the wall flips
+  // whole regions (CGAL's mst_orient_normals oriented 60 % of these points correctly).
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::cup, 10000, 1, 0.002);
+  Pwn_vector pts;
+  for(const Point& p : cloud.points)
+    pts.emplace_back(p, Vector(0., 0., 0.));
+  LS::estimate_normals(pts, pwn_parameters());
+  std::size_t oriented = 0;
+  for(std::size_t i = 0; i < pts.size(); ++i)
+    oriented += pts[i].second * cloud.normals[i] > 0.;
+  CHECK(double(oriented) / double(pts.size()) >= 0.99);
+}
+
 TEST_CASE("Every disconnected object gets outward normals", "[stage0][normals]")
 {
   const auto a = LS::generate_sample_shape<K>(LS::Sample_shape::torus, 5000, 1);

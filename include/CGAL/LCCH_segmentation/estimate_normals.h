@@ -11,7 +11,8 @@
 #include <CGAL/LCCH_segmentation/parameters.h>
 
 #include <CGAL/jet_estimate_normals.h>
-#include <CGAL/mst_orient_normals.h>
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/kruskal_min_spanning_tree.hpp>
 #include <CGAL/property_map.h>
 
 #include <cstddef>
@@ -57,8 +58,82 @@ inline void orient_outward(const std::vector<Point>& points, const Neighborhood_
       normals[i] = -normals[i];
 }
 
-// Jet-fitted normals, oriented by propagation along a minimum spanning tree (per connected
-// component of the Riemannian graph), then outward per component of `graph`.
+// Consistent orientation by propagation along a minimum spanning tree of the kNN graph, as in
+// CGAL::mst_orient_normals() (Hoppe et al. 1992), with one change that CGAL's function does
+// not allow: its Riemannian graph weighs an edge 1 - |n_i . n_j|, which is smallest between
+// the two sides of a thin wall (a cup, a vase: parallel normals, a few spacings apart), so the
+// orientation jumps across the wall and flips whole regions. Here an edge also pays the square
+// of how far it leaves the tangent planes, max(|d . n_i|, |d . n_j|) for the unit direction d:
+// about 0 along the surface, about 1 across a wall, which is then used only where nothing else
+// connects. Each component of the graph is seeded at its highest point with an upward normal
+// (outward there for a closed surface), before the outward vote of orient_outward().
+inline void orient_along_spanning_tree(const std::vector<Point>& points, const Neighborhood_graph& graph,
+                                       std::vector<Vector>& normals)
+{
+  typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                                boost::property<boost::edge_weight_t, double> >
+    Graph;
+  const std::size_t n = points.size();
+  Graph g(n);
+  for(std::size_t i = 0; i < n; ++i)
+    for(auto j : graph.neighbors(i))
+    {
+      if(j <= i)
+        continue;
+      Vector d = points[j] - points[i];
+      const double length = std::sqrt(d.squared_length());
+      double cross = 1.;
+      if(length > 0.)
+      {
+        d = d / length;
+        cross = (std::max)(std::abs(d * normals[i]), std::abs(d * normals[j]));
+      }
+      boost::add_edge(i, std::size_t(j), 1. - std::abs(normals[i] * normals[j]) + cross * cross, g);
+    }
+  std::vector<boost::graph_traits<Graph>::edge_descriptor> tree;
+  boost::kruskal_minimum_spanning_tree(g, std::back_inserter(tree));
+  std::vector<std::vector<std::size_t> > children(n);
+  for(const auto& e : tree)
+  {
+    const std::size_t a = boost::source(e, g), b = boost::target(e, g);
+    children[a].push_back(b);
+    children[b].push_back(a);
+  }
+  // Seeds: the highest point of each component (ties by index).
+  std::vector<std::size_t> component;
+  const std::size_t count = graph.connected_components(component);
+  std::vector<std::size_t> seed(count, std::size_t(-1));
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    std::size_t& s = seed[component[i]];
+    if(s == std::size_t(-1) || points[i].z() > points[s].z())
+      s = i;
+  }
+  std::vector<char> done(n, 0);
+  std::vector<std::size_t> stack;
+  for(std::size_t s : seed)
+  {
+    if(normals[s].z() < 0.)
+      normals[s] = -normals[s];
+    done[s] = 1;
+    stack.assign(1, s);
+    while(!stack.empty())
+    {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      for(std::size_t j : children[i])
+        if(!done[j])
+        {
+          if(normals[i] * normals[j] < 0.)
+            normals[j] = -normals[j];
+          done[j] = 1;
+          stack.push_back(j);
+        }
+    }
+  }
+}
+
+// Jet-fitted normals, oriented along a spanning tree, then outward per component of `graph`.
 template <typename ConcurrencyTag>
 void estimate_normals(const std::vector<Point>& points, const Neighborhood_graph& graph,
                       std::size_t k, std::vector<Vector>& normals)
@@ -100,19 +175,7 @@ void estimate_normals(const std::vector<Point>& points, const Neighborhood_graph
     normals[i] = replacement;
   }
 
-  // mst_orient_normals orients the component of the highest point and moves the points it
-  // could not reach to the end; repeat on them until every component is oriented.
-  std::vector<Index> remaining(indices.begin(), indices.end());
-  while(remaining.size() > 2)
-  {
-    auto first_unoriented = CGAL::mst_orient_normals(
-      remaining, static_cast<unsigned int>((std::min)(k, remaining.size() - 1)),
-      CGAL::parameters::point_map(point_map).normal_map(normal_map));
-    if(first_unoriented == remaining.begin())
-      break;
-    remaining.erase(remaining.begin(), first_unoriented);
-  }
-
+  orient_along_spanning_tree(points, graph, normals);
   orient_outward(points, graph, normals);
 }
 
@@ -145,9 +208,11 @@ void prepare_normal_map(CGAL::Point_set_3<P, V>& points)
   \ingroup PkgLCCHSegmentationRef
 
   Estimates an outward unit normal for every point: `CGAL::jet_estimate_normals()`
-  (degree-2 jets over k neighbors), then `CGAL::mst_orient_normals()` for a consistent
-  orientation within each connected part, then one outward flip per connected component of
-  the neighborhood graph, decided by the divergence theorem: the area-weighted sum of
+  (degree-2 jets over k neighbors), then a consistent orientation within each connected part
+  by propagation along a minimum spanning tree of the kNN graph (BGL's Kruskal), as
+  `CGAL::mst_orient_normals()` does but with edges that leave the tangent planes penalized, so
+  that the orientation does not jump across thin walls; then one outward flip per connected
+  component of the neighborhood graph, decided by the divergence theorem: the area-weighted sum of
   \f$n_i \cdot (p_i - c)\f$ over a closed surface is three times its volume, positive for
   outward normals whatever the reference point \f$c\f$, so the rule holds for shapes whose
   centroid lies outside them (a torus, a "C"). On an open surface the flip is a majority vote
