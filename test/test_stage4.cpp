@@ -711,3 +711,29 @@ TEST_CASE("SDF merging: boundary regions, regions without values, non-adjacent r
     CHECK(check_contiguous(merged) <= 3);
   }
 }
+
+TEST_CASE("SDF merging does not merge across a concave border, even at equal thickness", "[stage4][merging]")
+{
+  // The table's legs are as thick (0.1) as its top: by SDF alone they are one part. Their
+  // border with the top is a concave crease, which the features see.
+  Merging_fixture f(LS::Sample_shape::table, 6000);
+  std::vector<LI::Point> points;
+  std::vector<LI::Vector> normals;
+  for(std::size_t i = 0; i < f.cloud.size(); ++i)
+  {
+    points.push_back(LI::to_internal_point(f.cloud.points[i]));
+    normals.push_back(LI::to_internal_vector(f.cloud.normals[i]));
+  }
+  const LS::Concave_convex_features features = LI::compute_features<CGAL::Sequential_tag>(
+    points, normals, f.graph, LS::Relation_thresholds(), LS::Relation_normalization::none);
+  const std::vector<char> mergeable(5, 1);
+  LS::Sdf_merging_options options;
+  const auto without_veto = LI::merge_regions_by_sdf(f.labels, 5, mergeable, f.graph, f.sdf, options);
+  CHECK(check_contiguous(without_veto) < 5);
+  const auto with_veto = LI::merge_regions_by_sdf(f.labels, 5, mergeable, f.graph, f.sdf, options, &features);
+  CHECK(check_contiguous(with_veto) == 5);
+  CHECK(same_partition(with_veto, f.labels));
+  // Above 1 the veto is off.
+  options.maximum_concave_border_share = 1.5;
+  CHECK(LI::merge_regions_by_sdf(f.labels, 5, mergeable, f.graph, f.sdf, options, &features) == without_veto);
+}

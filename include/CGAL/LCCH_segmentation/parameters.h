@@ -179,6 +179,7 @@ enum sdf_number_of_bins_t { sdf_number_of_bins };
 enum sdf_histogram_normalization_t { sdf_histogram_normalization };
 enum sdf_range_quantile_t { sdf_range_quantile };
 enum sdf_merging_threshold_t { sdf_merging_threshold };
+enum sdf_maximum_concave_border_share_t { sdf_maximum_concave_border_share };
 
 } // namespace internal_np
 
@@ -223,6 +224,8 @@ CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_histogram_normalization)
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_range_quantile)
 /// Adjacent regions merge while the earth mover's distance of their histograms is below this.
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_merging_threshold)
+/// Concave share of a common border from which two regions never merge by SDF (default 0.5; above 1: off).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_maximum_concave_border_share)
 /// @}
 
 #undef CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER

@@ -7,6 +7,7 @@
 #ifndef CGAL_LCCH_SEGMENTATION_SDF_MERGING_H
 #define CGAL_LCCH_SEGMENTATION_SDF_MERGING_H
 
+#include <CGAL/LCCH_segmentation/concave_convex_features.h>
 #include <CGAL/LCCH_segmentation/internal/point_cloud.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
 #include <CGAL/LCCH_segmentation/parameters.h>
@@ -83,6 +84,13 @@ struct Sdf_merging_options
   /// bottom spheres 0.28-0.30; the dumbbell's bar and spheres 0.91-0.95. The benchmark may
   /// tune it.
   double threshold = 0.15;
+
+  /// Pairs whose common border has at least this share of concave relations (values at or
+  /// below minus the planar threshold) do not merge, whatever their SDF: a concave border is a
+  /// part boundary by the minima rule, and two parts of equal thickness (a table leg as thick
+  /// as the top) would otherwise merge. A value above 1 turns the veto off (the paper's stage 4). Used only
+  /// when the features are given to merge_regions_by_sdf().
+  double maximum_concave_border_share = 0.5;
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -90,6 +98,8 @@ namespace internal {
 
 inline void check_sdf_merging_options(const Sdf_merging_options& o)
 {
+  if(!(o.maximum_concave_border_share >= 0.))
+    throw Invalid_input_error("sdf_maximum_concave_border_share must be non-negative");
   if(o.number_of_bins < 1)
     throw Invalid_input_error("the SDF histograms need at least one bin");
   if(!(o.range_quantile >= 0. && o.range_quantile < 0.5))
@@ -179,7 +189,8 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
                                                      const std::vector<char>& mergeable,
                                                      const Neighborhood_graph& graph,
                                                      const std::vector<double>& sdf,
-                                                     const Sdf_merging_options& options)
+                                                     const Sdf_merging_options& options,
+                                                     const Concave_convex_features* features = nullptr)
 {
   check_sdf_merging_options(options);
   const std::size_t n = region_of_point.size();
@@ -217,18 +228,34 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
   for(std::size_t r = 0; r < R; ++r)
     update_histogram(r);
 
-  // Region adjacency through graph edges.
+  // Region adjacency through graph edges, and per pair (smaller id first) the number of
+  // border entries and of concave ones.
   std::vector<std::set<std::size_t>> adjacent(R);
+  std::map<std::pair<std::size_t, std::size_t>, std::pair<std::size_t, std::size_t> > border;
   for(std::size_t i = 0; i < n; ++i)
-    for(Neighborhood_graph::Index j : graph.neighbors(i))
+    for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
     {
-      const std::size_t a = region_of_point[i], b = region_of_point[j];
+      const std::size_t a = region_of_point[i], b = region_of_point[graph.target(e)];
       if(a != b)
       {
         adjacent[a].insert(b);
         adjacent[b].insert(a);
+        if(features != nullptr)
+        {
+          auto& count = border[std::make_pair((std::min)(a, b), (std::max)(a, b))];
+          ++count.second;
+          if(features->relation(e) <= -features->thresholds().planar)
+            ++count.first;
+        }
       }
     }
+  const auto concave_border = [&](std::size_t a, std::size_t b) {
+    if(features == nullptr)
+      return false;
+    const auto it = border.find(std::make_pair((std::min)(a, b), (std::max)(a, b)));
+    return it != border.end() && it->second.second > 0 &&
+           double(it->second.first) >= options.maximum_concave_border_share * double(it->second.second);
+  };
 
   const auto candidate = [&](std::size_t r) { return mergeable[r] != 0 && !values[r].empty(); };
   typedef std::tuple<double, std::size_t, std::size_t> Entry; // (distance, smaller id, larger id)
@@ -237,6 +264,8 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
   const auto push = [&](std::size_t a, std::size_t b) {
     if(a > b)
       std::swap(a, b);
+    if(concave_border(a, b))
+      return;
     const double d = earth_movers_distance(cumulative[a], cumulative[b]);
     queue.insert(Entry(d, a, b));
     distance_of[std::make_pair(a, b)] = d;
@@ -268,6 +297,16 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
     for(std::size_t x : adjacent[b])
     {
       erase(b, x);
+      if(features != nullptr && x != a)
+      {
+        const auto from = border.find(std::make_pair((std::min)(b, x), (std::max)(b, x)));
+        if(from != border.end())
+        {
+          auto& to = border[std::make_pair((std::min)(a, x), (std::max)(a, x))];
+          to.first += from->second.first;
+          to.second += from->second.second;
+        }
+      }
       adjacent[x].erase(b);
       if(x != a)
       {
@@ -311,6 +350,8 @@ Sdf_merging_options sdf_merging_options_from(const NamedParameters& np,
   o.normalization = choose_parameter(get_parameter(np, lnp::sdf_histogram_normalization), o.normalization);
   o.range_quantile = choose_parameter(get_parameter(np, lnp::sdf_range_quantile), o.range_quantile);
   o.threshold = choose_parameter(get_parameter(np, lnp::sdf_merging_threshold), o.threshold);
+  o.maximum_concave_border_share =
+    choose_parameter(get_parameter(np, lnp::sdf_maximum_concave_border_share), o.maximum_concave_border_share);
   check_sdf_merging_options(o);
   return o;
 }

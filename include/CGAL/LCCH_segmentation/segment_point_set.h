@@ -223,7 +223,7 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
         mergeable[r] = regions.region_kind[r] != Region_kind::boundary;
       const std::vector<std::size_t> merged = internal::merge_regions_by_sdf(
         regions.region_of_point, regions.number_of_regions(), mergeable, graph, sdf,
-        internal::sdf_merging_options_from(np));
+        internal::sdf_merging_options_from(np), &features);
       // Kinds follow: a merged region is a boundary only if all its parts were.
       std::size_t count = 0;
       for(std::size_t m : merged)
