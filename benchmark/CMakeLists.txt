@@ -43,3 +43,7 @@ if(LCCH_WITH_PCL)
 else()
   message(STATUS "psb_benchmark: PCL peers OFF (-DLCCH_WITH_PCL=ON to build pcl_lccp, pcl_cpc)")
 endif()
+
+# shapes_report: the pipeline on the generator's shapes, regions, Rand index and time per stage.
+add_executable(shapes_report shapes_report.cpp)
+target_link_libraries(shapes_report PRIVATE CGAL::LCCH_segmentation)

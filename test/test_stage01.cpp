@@ -776,3 +776,31 @@ TEST_CASE("read_point_set keeps the label property of the shipped samples", "[io
   CHECK(z.size() == 3);
   CHECK(!z.has_normal_map());
 }
+
+TEST_CASE("Reference-density normalization makes relation values independent of the sampling density",
+          "[stage1][normalization]")
+{
+  // On a sphere of radius 1, c_ij = |c_i - c_j|: with the paper's values the mean relation
+  // halves when the point count quadruples; normalized to a reference density it stays.
+  const auto mean_relation = [](std::size_t n, LS::Relation_normalization normalization) {
+    const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::sphere, n, 1);
+    const Pwn_vector pts = with_exact_normals(cloud);
+    const auto g = LS::build_neighborhood_graph(pts, pwn_parameters());
+    const auto f = LS::compute_concave_convex_features(
+      pts, g, LP::combine(pwn_parameters(), LP::relation_normalization(normalization),
+                          LP::reference_number_of_points(3000.)));
+    double sum = 0.;
+    for(std::size_t e = 0; e < g.number_of_entries(); ++e)
+      sum += f.relation(e);
+    return sum / double(g.number_of_entries());
+  };
+  const double none_sparse = mean_relation(2000, LS::Relation_normalization::none);
+  const double none_dense = mean_relation(8000, LS::Relation_normalization::none);
+  CHECK(none_dense / none_sparse == Approx(0.5).epsilon(0.1));
+  const double ref_sparse = mean_relation(2000, LS::Relation_normalization::reference_density);
+  const double ref_dense = mean_relation(8000, LS::Relation_normalization::reference_density);
+  CHECK(ref_dense / ref_sparse == Approx(1.).epsilon(0.05));
+  // At the reference density itself it matches the mean-spacing normalization.
+  CHECK(mean_relation(3000, LS::Relation_normalization::reference_density) ==
+        Approx(mean_relation(3000, LS::Relation_normalization::mean_spacing)).epsilon(1e-9));
+}

@@ -52,7 +52,7 @@ struct Lcch_method : Point_method {
 
     const std::vector<std::string> known_keys = {
       "number_of_neighbors", "planar_threshold", "convex_threshold", "concave_threshold",
-      "relation_normalization", "saddle_concave_share", "saddle_planar_share", "planar_share", "convex_share",
+      "relation_normalization", "reference_number_of_points", "saddle_concave_share", "saddle_planar_share", "planar_share", "convex_share",
       "weak_concave_share", "merging_error_floor", "merging_error_ceiling", "merging_noise_factor",
       "sdf_merging_threshold", "sdf_number_of_rays", "last_stage"};
     for (const auto& kv : params) {
@@ -79,7 +79,9 @@ struct Lcch_method : Point_method {
     if (params.count("relation_normalization")) {
       const std::string& m = params.at("relation_normalization");
       if (m == "mean_spacing") normalization = LS::Relation_normalization::mean_spacing;
-      else if (m != "none") throw std::invalid_argument("lcch: relation_normalization is none or mean_spacing");
+      else if (m == "reference_density") normalization = LS::Relation_normalization::reference_density;
+      else if (m != "none")
+        throw std::invalid_argument("lcch: relation_normalization is none, mean_spacing or reference_density");
     }
 
     std::vector<Pwn> pwn(points.size());
@@ -97,6 +99,7 @@ struct Lcch_method : Point_method {
       LP::convex_threshold(number("convex_threshold", relation.convex)),
       LP::concave_threshold(number("concave_threshold", relation.concave)),
       LP::relation_normalization(normalization),
+      LP::reference_number_of_points(number("reference_number_of_points", 5000.)),
       LP::saddle_concave_share(number("saddle_concave_share", clustering.saddle_concave_share)),
       LP::saddle_planar_share(number("saddle_planar_share", clustering.saddle_planar_share)),
       LP::planar_share(number("planar_share", clustering.planar_share)),

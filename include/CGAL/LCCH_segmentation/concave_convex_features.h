@@ -200,12 +200,15 @@ Concave_convex_features compute_features(const std::vector<Point>& points,
                                          const std::vector<Vector>& normals,
                                          const Neighborhood_graph& graph,
                                          const Relation_thresholds& thresholds,
-                                         Relation_normalization normalization)
+                                         Relation_normalization normalization,
+                                         double reference_number_of_points = 5000.)
 {
   typedef Concave_convex_features::Histogram Histogram;
   const std::size_t n = points.size();
   CGAL_precondition(graph.number_of_points() == n && normals.size() == n);
-  const double mean_spacing = graph.mean_spacing();
+  double reference_spacing = graph.mean_spacing();
+  if(normalization == Relation_normalization::reference_density)
+    reference_spacing *= std::sqrt(double(n) / (std::max)(1., reference_number_of_points));
   std::vector<float> relations(graph.number_of_entries());
   std::vector<Relation_class> classes(graph.number_of_entries());
   std::vector<Histogram> histograms(n);
@@ -225,8 +228,8 @@ Concave_convex_features compute_features(const std::vector<Point>& points,
       if(length > 0.)
       {
         c = ((normals[i] - normals[j]) * d) / length;
-        if(normalization == Relation_normalization::mean_spacing)
-          c *= mean_spacing / length;
+        if(normalization != Relation_normalization::none)
+          c *= reference_spacing / length;
       }
       const Relation_class cls = thresholds.classify(c);
       relations[e] = float(c);
@@ -245,6 +248,16 @@ Concave_convex_features compute_features(const std::vector<Point>& points,
   });
   return Concave_convex_features(std::move(relations), std::move(classes), std::move(histograms),
                                  thresholds);
+}
+
+template <typename NamedParameters>
+double reference_number_of_points(const NamedParameters& np)
+{
+  const double n = CGAL::parameters::choose_parameter(
+    CGAL::parameters::get_parameter(np, LCCH_segmentation::internal_np::reference_number_of_points), 5000.);
+  if(!(n >= 1.))
+    throw Invalid_input_error("reference_number_of_points must be at least 1");
+  return n;
 }
 
 template <typename NamedParameters>
@@ -327,7 +340,8 @@ Concave_convex_features compute_concave_convex_features(const PointRange& points
                               " points but the range has " + std::to_string(point_copy.size()));
   return internal::compute_features<ConcurrencyTag>(point_copy, normal_copy, graph,
                                                     internal::relation_thresholds(np),
-                                                    internal::relation_normalization(np));
+                                                    internal::relation_normalization(np),
+                                                    internal::reference_number_of_points(np));
 }
 
 } // namespace LCCH_segmentation

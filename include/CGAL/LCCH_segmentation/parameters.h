@@ -45,7 +45,12 @@ enum class Relation_normalization
   /// \f$c_{ij}\f$ multiplied by \f$\bar h / |c_i - c_j|\f$, with \f$\bar h\f$ the mean neighbor
   /// spacing of the whole cloud: every neighbor is measured as if it were at the mean spacing,
   /// so far and near neighbors of one point are compared on the same footing.
-  mean_spacing
+  mean_spacing,
+  /// \f$c_{ij}\f$ multiplied by \f$h_{ref} / |c_i - c_j|\f$, with \f$h_{ref} = \bar h \sqrt{n / n_{ref}}\f$
+  /// the mean spacing the same surface would have with \f$n_{ref}\f$ points
+  /// (`reference_number_of_points`): the relation values, hence the classes, no longer depend
+  /// on how densely the shape is sampled; they are those of a sampling of \f$n_{ref}\f$ points.
+  reference_density
 };
 
 namespace internal_np {
@@ -57,6 +62,7 @@ enum planar_threshold_t { planar_threshold };
 enum convex_threshold_t { convex_threshold };
 enum concave_threshold_t { concave_threshold };
 enum relation_normalization_t { relation_normalization };
+enum reference_number_of_points_t { reference_number_of_points };
 
 } // namespace internal_np
 
@@ -149,6 +155,8 @@ CGAL_LCCH_ADD_NAMED_PARAMETER(convex_threshold)
 CGAL_LCCH_ADD_NAMED_PARAMETER(concave_threshold)
 /// A `Relation_normalization` (default `Relation_normalization::none`).
 CGAL_LCCH_ADD_NAMED_PARAMETER(relation_normalization)
+/// The \f$n_{ref}\f$ of `Relation_normalization::reference_density` (default 5000).
+CGAL_LCCH_ADD_NAMED_PARAMETER(reference_number_of_points)
 /// @}
 
 #undef CGAL_LCCH_ADD_NAMED_PARAMETER

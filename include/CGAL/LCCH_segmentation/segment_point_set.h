@@ -187,7 +187,8 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
     // Stage 1.
     timer.reset();
     const Concave_convex_features features = internal::compute_features<ConcurrencyTag>(
-      pts, normals, graph, internal::relation_thresholds(np), internal::relation_normalization(np));
+      pts, normals, graph, internal::relation_thresholds(np), internal::relation_normalization(np),
+      internal::reference_number_of_points(np));
     report.seconds[1] = timer.time();
     if(!progress.report(0.35))
       throw internal::Cancelled();
