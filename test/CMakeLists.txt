@@ -37,3 +37,9 @@ add_test(NAME find_package_consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(find_package_consumer PROPERTIES TIMEOUT 600)
+
+# The software renderer of the examples.
+find_package(PNG REQUIRED)
+lcch_add_test(test_render test_render.cpp)
+target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_link_libraries(test_render PRIVATE PNG::PNG)

@@ -697,13 +697,14 @@ TEST_CASE("combine joins CGAL's and the package's named parameters; the later va
 #include <CGAL/LCCH_segmentation/io.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 namespace {
 
 std::string write_temporary(const std::string& name, const std::string& content)
 {
-  const std::string path = "lcch_test_" + name;
+  const std::string path = (std::filesystem::temp_directory_path() / ("lcch_test_" + name)).string();
   std::ofstream out(path, std::ios::binary);
   out << content;
   return path;
@@ -751,7 +752,7 @@ TEST_CASE("read_point_set names the problem of unreadable files", "[io][bad_inpu
   const float coordinates[9] = {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, std::numeric_limits<float>::quiet_NaN(), 1.f, 0.f};
   with_nan.append(reinterpret_cast<const char*>(coordinates), sizeof(coordinates));
   CHECK(contains(read_error(write_temporary("nan.ply", with_nan)), "point 2 has a non-finite coordinate"));
-  CHECK(contains(read_error(write_temporary("text.xyz", "hello world\n")), "'lcch_test_text.xyz'"));
+  CHECK(contains(read_error(write_temporary("text.xyz", "hello world\n")), "lcch_test_text.xyz'"));
 }
 
 TEST_CASE("read_point_set keeps the label property of the shipped samples", "[io]")

@@ -247,7 +247,7 @@ TEST_CASE("Region growing engine: seeds by priority, joins by the kind, dissolve
   {
     bool is_seed(std::size_t i) const { return i == 0 || i == 8; }
     double seed_priority(std::size_t i) const { return double(i); } // 8 first
-    bool may_join(std::size_t, std::size_t j, std::size_t) const { return j <= 6 || j == 9; }
+    bool may_join(std::size_t, std::size_t, std::size_t j, std::size_t) const { return j <= 6 || j == 9; }
     std::size_t minimum_region_size() const { return 3; }
     LS::Region_kind kind() const { return LS::Region_kind::convex; }
   };

@@ -52,7 +52,7 @@ struct Lcch_method : Point_method {
 
     const std::vector<std::string> known_keys = {
       "number_of_neighbors", "planar_threshold", "convex_threshold", "concave_threshold",
-      "relation_normalization", "reference_number_of_points", "saddle_concave_share", "saddle_planar_share", "planar_share", "convex_share",
+      "relation_normalization", "reference_number_of_points", "saddle_concave_share", "saddle_planar_share", "planar_share", "maximum_planar_angle", "convex_share", "maximum_growth_concave_share",
       "weak_concave_share", "merging_error_floor", "merging_error_ceiling", "merging_noise_factor",
       "sdf_merging_threshold", "sdf_number_of_rays", "last_stage"};
     for (const auto& kv : params) {
@@ -103,7 +103,9 @@ struct Lcch_method : Point_method {
       LP::saddle_concave_share(number("saddle_concave_share", clustering.saddle_concave_share)),
       LP::saddle_planar_share(number("saddle_planar_share", clustering.saddle_planar_share)),
       LP::planar_share(number("planar_share", clustering.planar_share)),
+      LP::maximum_planar_angle(number("maximum_planar_angle", clustering.maximum_planar_angle)),
       LP::convex_share(number("convex_share", clustering.convex_share)),
+      LP::maximum_growth_concave_share(number("maximum_growth_concave_share", clustering.maximum_growth_concave_share)),
       LP::weak_concave_share(number("weak_concave_share", clustering.weak_concave_share)),
       LP::merging_error_floor(number("merging_error_floor", merging.error_floor)),
       LP::merging_error_ceiling(number("merging_error_ceiling", merging.error_ceiling)),

@@ -172,13 +172,13 @@ inline void compact_regions(Regions& regions)
 
   The region-growing engine. Seeds are the unassigned points for which `kind.is_seed(i)`
   holds, taken in decreasing order of `kind.seed_priority(i)` (ties by index, so the result is
-  deterministic). From a seed, a region grows breadth-first through graph entries `e` from a
-  region point `i` to an unassigned neighbor `j` with `kind.may_join(i, j, e)`. A region with
+  deterministic). From a seed `s`, a region grows breadth-first through graph entries `e` from
+  a region point `i` to an unassigned neighbor `j` with `kind.may_join(s, i, j, e)`. A region with
   fewer than `kind.minimum_region_size()` points is dissolved: its points return to the pool,
   and they are not tried as seeds again by this call.
 
   \tparam RegionKind a model of the `RegionKind` concept: `is_seed(i)`, `seed_priority(i)`,
-          `may_join(i, j, entry)`, `minimum_region_size()` and `kind()`.
+          `may_join(seed, i, j, entry)`, `minimum_region_size()` and `kind()`.
 
   \param graph the neighborhood graph.
   \param kind the region kind.
@@ -213,7 +213,7 @@ std::size_t grow_regions(const Neighborhood_graph& graph, const RegionKind& kind
       for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
       {
         const std::size_t j = graph.target(e);
-        if(regions.region_of_point[j] == no_region && !tried[j] && kind.may_join(i, j, e))
+        if(regions.region_of_point[j] == no_region && !tried[j] && kind.may_join(s, i, j, e))
         {
           regions.region_of_point[j] = id;
           members.push_back(j);

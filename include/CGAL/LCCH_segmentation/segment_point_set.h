@@ -195,7 +195,7 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
 
     // Stage 2.
     timer.reset();
-    Regions regions = semantic_clustering(graph, features, internal::semantic_clustering_options(np));
+    Regions regions = semantic_clustering(graph, features, internal::semantic_clustering_options(np), &normals);
     report.seconds[2] = timer.time();
     report.regions[2] = regions.number_of_regions();
     if(!progress.report(0.4))

@@ -14,13 +14,17 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cmath>
 #include <string>
+#include <vector>
 
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(saddle_concave_share)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(saddle_planar_share)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(minimum_boundary_size)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(planar_share)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(maximum_planar_angle)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(convex_share)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(maximum_growth_concave_share)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(weak_concave_share)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(minimum_region_size)
 
@@ -42,6 +46,15 @@ struct Semantic_clustering_options
   std::size_t minimum_boundary_size = 8;
   /// A point meets the planar attribute when its planar share is at least this.
   double planar_share = 0.7;
+  /// Largest angle, in degrees, between the normal of a planar region's point and its seed's.
+  double maximum_planar_angle = 20.;
+  /// Planar and convex regions take no point whose concave share (concave and weak concave)
+  /// exceeds this: points next to a concave crease stay out of them (for weak-concave
+  /// clustering and the competition), so that a crease blocks growth even where too few of its
+  /// relations are concave to make saddle points. Default 0: a convex region holds no concave
+  /// relation. 1 is the paper's growth, which on 16 Princeton models at 20,000 points gave
+  /// 1 - RI 0.423 against 0.342 for 0 (0.385 for 0.1, 0.400 for 0.15).
+  double maximum_growth_concave_share = 0.;
   /// A point meets the convex attribute when its convex and weak convex share is at least this.
   double convex_share = 0.5;
   /// A point meets the weak-concave attribute when its weak concave share is at least this.
@@ -73,7 +86,7 @@ public:
   {}
   bool is_seed(std::size_t i) const { return is_saddle(i); }
   double seed_priority(std::size_t i) const { return m_features.concave_share(i); }
-  bool may_join(std::size_t, std::size_t j, std::size_t) const { return is_saddle(j); }
+  bool may_join(std::size_t, std::size_t, std::size_t j, std::size_t) const { return is_saddle(j); }
   std::size_t minimum_region_size() const { return m_options.minimum_boundary_size; }
   Region_kind kind() const { return Region_kind::boundary; }
 
@@ -92,20 +105,29 @@ private:
 
   Planar regions: seeds are points of the planar attribute (planar share at least
   `Semantic_clustering_options::planar_share`), by decreasing planar share; a region grows
-  through planar relations to neighbors of the planar attribute.
+  through planar relations to neighbors of the planar attribute whose normal is within
+  `Semantic_clustering_options::maximum_planar_angle` of the seed's (when normals are given):
+  on a densely sampled smooth shape every relation is planar, and without the angle a planar
+  region would wrap around the whole shape instead of staying a plane.
 */
 class Planar_region_kind
 {
 public:
   Planar_region_kind(const Concave_convex_features& features, const Semantic_clustering_options& options,
-                     std::size_t minimum_size)
-    : m_features(features), m_options(options), m_minimum_size(minimum_size)
+                     std::size_t minimum_size, const std::vector<internal::Vector>* normals = nullptr)
+    : m_features(features), m_options(options), m_minimum_size(minimum_size), m_normals(normals),
+      m_cos_angle(std::cos(options.maximum_planar_angle * 3.14159265358979323846 / 180.))
   {}
-  bool is_seed(std::size_t i) const { return attribute(i) >= m_options.planar_share; }
-  double seed_priority(std::size_t i) const { return attribute(i); }
-  bool may_join(std::size_t, std::size_t j, std::size_t entry) const
+  bool is_seed(std::size_t i) const
   {
-    return m_features.relation_class(entry) == Relation_class::planar && is_seed(j);
+    return attribute(i) >= m_options.planar_share &&
+           m_features.concave_share(i) <= m_options.maximum_growth_concave_share;
+  }
+  double seed_priority(std::size_t i) const { return attribute(i); }
+  bool may_join(std::size_t seed, std::size_t, std::size_t j, std::size_t entry) const
+  {
+    return m_features.relation_class(entry) == Relation_class::planar && is_seed(j) &&
+           (m_normals == nullptr || (*m_normals)[j] * (*m_normals)[seed] >= m_cos_angle);
   }
   std::size_t minimum_region_size() const { return m_minimum_size; }
   Region_kind kind() const { return Region_kind::planar; }
@@ -115,6 +137,8 @@ private:
   const Concave_convex_features& m_features;
   const Semantic_clustering_options& m_options;
   std::size_t m_minimum_size;
+  const std::vector<internal::Vector>* m_normals;
+  double m_cos_angle;
 };
 
 /*!
@@ -133,9 +157,13 @@ public:
                      std::size_t minimum_size)
     : m_features(features), m_options(options), m_minimum_size(minimum_size)
   {}
-  bool is_seed(std::size_t i) const { return m_features.convex_share(i) >= m_options.convex_share; }
+  bool is_seed(std::size_t i) const
+  {
+    return m_features.convex_share(i) >= m_options.convex_share &&
+           m_features.concave_share(i) <= m_options.maximum_growth_concave_share;
+  }
   double seed_priority(std::size_t i) const { return m_features.convex_share(i); }
-  bool may_join(std::size_t, std::size_t j, std::size_t entry) const
+  bool may_join(std::size_t, std::size_t, std::size_t j, std::size_t entry) const
   {
     const Relation_class c = m_features.relation_class(entry);
     return (c == Relation_class::planar || c == Relation_class::weak_convex || c == Relation_class::convex) &&
@@ -167,7 +195,7 @@ public:
   {}
   bool is_seed(std::size_t i) const { return attribute(i) >= m_options.weak_concave_share; }
   double seed_priority(std::size_t i) const { return attribute(i); }
-  bool may_join(std::size_t, std::size_t j, std::size_t entry) const
+  bool may_join(std::size_t, std::size_t, std::size_t j, std::size_t entry) const
   {
     const Relation_class c = m_features.relation_class(entry);
     return (c == Relation_class::weak_concave || c == Relation_class::planar) && is_seed(j);
@@ -193,11 +221,14 @@ Semantic_clustering_options semantic_clustering_options(const NamedParameters& n
   o.saddle_planar_share = CGAL_LCCH_GET_PARAMETER(np, saddle_planar_share, o.saddle_planar_share);
   o.minimum_boundary_size = std::size_t(CGAL_LCCH_GET_PARAMETER(np, minimum_boundary_size, int(o.minimum_boundary_size)));
   o.planar_share = CGAL_LCCH_GET_PARAMETER(np, planar_share, o.planar_share);
+  o.maximum_planar_angle = CGAL_LCCH_GET_PARAMETER(np, maximum_planar_angle, o.maximum_planar_angle);
   o.convex_share = CGAL_LCCH_GET_PARAMETER(np, convex_share, o.convex_share);
+  o.maximum_growth_concave_share =
+    CGAL_LCCH_GET_PARAMETER(np, maximum_growth_concave_share, o.maximum_growth_concave_share);
   o.weak_concave_share = CGAL_LCCH_GET_PARAMETER(np, weak_concave_share, o.weak_concave_share);
   o.minimum_region_size = std::size_t(CGAL_LCCH_GET_PARAMETER(np, minimum_region_size, int(o.minimum_region_size)));
   for(double share : {o.saddle_concave_share, o.saddle_planar_share, o.planar_share, o.convex_share,
-                      o.weak_concave_share})
+                      o.weak_concave_share, o.maximum_growth_concave_share})
     if(!(share >= 0. && share <= 1.))
       throw Invalid_input_error("semantic clustering shares must lie in [0, 1], got " + std::to_string(share));
   return o;
@@ -222,9 +253,11 @@ Semantic_clustering_options semantic_clustering_options(const NamedParameters& n
   \param graph the neighborhood graph (stage 0).
   \param features the concave-convex features over `graph` (stage 1).
   \param options the thresholds.
+  \param normals the unit normals, for the planar angle (optional).
 */
 inline Regions semantic_clustering(const Neighborhood_graph& graph, const Concave_convex_features& features,
-                                   const Semantic_clustering_options& options = Semantic_clustering_options())
+                                   const Semantic_clustering_options& options = Semantic_clustering_options(),
+                                   const std::vector<internal::Vector>* normals = nullptr)
 {
   const std::size_t n = graph.number_of_points();
   if(features.number_of_points() != n)
@@ -234,7 +267,7 @@ inline Regions semantic_clustering(const Neighborhood_graph& graph, const Concav
   regions.region_of_point.assign(n, no_region);
   const std::size_t minimum_size = options.minimum_region_size_for(n);
   grow_regions(graph, Boundary_region_kind(features, options), regions);
-  grow_regions(graph, Planar_region_kind(features, options, minimum_size), regions);
+  grow_regions(graph, Planar_region_kind(features, options, minimum_size, normals), regions);
   grow_regions(graph, Convex_region_kind(features, options, minimum_size), regions);
   grow_regions(graph, Weak_concave_region_kind(features, options, minimum_size), regions);
   compete_for_unassigned_points(graph, regions);
