@@ -188,6 +188,7 @@ enum sdf_histogram_normalization_t { sdf_histogram_normalization };
 enum sdf_range_quantile_t { sdf_range_quantile };
 enum sdf_merging_threshold_t { sdf_merging_threshold };
 enum sdf_maximum_concave_border_share_t { sdf_maximum_concave_border_share };
+enum sdf_minimum_relative_range_t { sdf_minimum_relative_range };
 
 } // namespace internal_np
 
@@ -234,6 +235,8 @@ CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_range_quantile)
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_merging_threshold)
 /// Concave share of a common border from which two regions never merge by SDF (default 0.5; above 1: off).
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_maximum_concave_border_share)
+/// Smallest width of the SDF histogram range, relative to the median SDF (default 1).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_minimum_relative_range)
 /// @}
 
 #undef CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER

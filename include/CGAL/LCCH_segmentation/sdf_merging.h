@@ -91,6 +91,10 @@ struct Sdf_merging_options
   /// as the top) would otherwise merge. A value above 1 turns the veto off (the paper's stage 4). Used only
   /// when the features are given to merge_regions_by_sdf().
   double maximum_concave_border_share = 0.5;
+
+  /// The global range of the histograms spans at least this times the median SDF (see
+  /// `merge_regions_by_sdf()`); 0 is the plain trimmed min-max.
+  double minimum_relative_range = 1.;
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -98,6 +102,8 @@ namespace internal {
 
 inline void check_sdf_merging_options(const Sdf_merging_options& o)
 {
+  if(!(o.minimum_relative_range >= 0.))
+    throw Invalid_input_error("sdf_minimum_relative_range must be non-negative");
   if(!(o.maximum_concave_border_share >= 0.))
     throw Invalid_input_error("sdf_maximum_concave_border_share must be non-negative");
   if(o.number_of_bins < 1)
@@ -210,7 +216,21 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
     }
   if(all.empty())
     return relabel_by_first_appearance(region_of_point, R);
-  const std::pair<double, double> global_range = quantile_range(all, options.range_quantile);
+  std::pair<double, double> global_range = quantile_range(all, options.range_quantile);
+  // A shape of one thickness (a torus, a tube) has a narrow range, in which the noise of the
+  // SDF fills the whole histogram and splits regions of equal thickness. Thickness differences
+  // are meaningful relative to the thickness: the range spans at least
+  // `minimum_relative_range` times the median SDF, widened about its middle.
+  {
+    std::nth_element(all.begin(), all.begin() + std::ptrdiff_t(all.size() / 2), all.end());
+    const double floor_width = options.minimum_relative_range * all[all.size() / 2];
+    const double width = global_range.second - global_range.first;
+    if(width < floor_width)
+    {
+      const double middle = 0.5 * (global_range.first + global_range.second);
+      global_range = std::make_pair(middle - 0.5 * floor_width, middle + 0.5 * floor_width);
+    }
+  }
 
   const std::size_t bins = options.number_of_bins;
   std::vector<std::vector<double>> cumulative(R);
@@ -352,6 +372,8 @@ Sdf_merging_options sdf_merging_options_from(const NamedParameters& np,
   o.threshold = choose_parameter(get_parameter(np, lnp::sdf_merging_threshold), o.threshold);
   o.maximum_concave_border_share =
     choose_parameter(get_parameter(np, lnp::sdf_maximum_concave_border_share), o.maximum_concave_border_share);
+  o.minimum_relative_range =
+    choose_parameter(get_parameter(np, lnp::sdf_minimum_relative_range), o.minimum_relative_range);
   check_sdf_merging_options(o);
   return o;
 }
