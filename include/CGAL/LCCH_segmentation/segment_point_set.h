@@ -32,6 +32,9 @@ CGAL_LCCH_DEFINE_NAMED_PARAMETER(segmentation_report)
 namespace CGAL {
 namespace LCCH_segmentation {
 
+/// The default `sdf_sample_stride` of `segment_point_set()` (the SDF function's own default is 1).
+constexpr std::size_t pipeline_sdf_sample_stride = 4;
+
 /*!
   \ingroup PkgLCCHSegmentationRef
   What `segment_point_set()` did, stage by stage.
@@ -118,7 +121,8 @@ inline std::vector<std::size_t> representatives(const std::vector<Point>& points
          stops cleanly), `last_stage` (`int` 2..5, default 5: stop after that stage and write its
          regions, to look at each stage), `segmentation_report` (a `Segmentation_report*`
          filled with times and counts), and the parameters of every stage
-         (`number_of_neighbors`, thresholds, ...) as their headers list them.
+         (`number_of_neighbors`, thresholds, ...) as their headers list them; in the pipeline
+         `sdf_sample_stride` defaults to 4 (stage 4 needs region histograms only), not 1.
 
   \return the number of segments K, or 0 when the callback stopped the computation.
   \throws Invalid_input_error on bad input (empty range, fewer than k+1 distinct points,
@@ -217,8 +221,13 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
     {
       timer.reset();
       std::vector<double> sdf;
-      internal::shape_diameter_function<ConcurrencyTag>(pts, normals, graph, internal::sdf_options_from(np), sdf,
-                                                        progress.window(0.5, 0.85));
+      // The remerging needs region histograms, not every point's SDF: by default rays are shot
+      // from every 4th point (on 16 Princeton models at 20,000 points, 1-RI 0.3416 -> 0.3418
+      // and stage 4 from 7.7 s to 1.2 s per model); sdf_sample_stride overrides it.
+      Sdf_options sdf_defaults;
+      sdf_defaults.sample_stride = pipeline_sdf_sample_stride;
+      internal::shape_diameter_function<ConcurrencyTag>(pts, normals, graph, internal::sdf_options_from(np, sdf_defaults),
+                                                        sdf, progress.window(0.5, 0.85));
       std::vector<char> mergeable(regions.number_of_regions());
       for(std::size_t r = 0; r < mergeable.size(); ++r)
         mergeable[r] = regions.region_kind[r] != Region_kind::boundary;
