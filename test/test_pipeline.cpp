@@ -120,17 +120,19 @@ TEST_CASE("End to end with Gaussian noise of 0.5 % of the bounding-box diagonal"
   }
 }
 
-// Known failures of the current defaults, kept visible: the table's box top splits along its
-// sharp edges and the torus and C shape split into pieces of one tube (see issue 6).
+// The table's box top is one part across its sharp convex edges (the minima rule), its legs
+// meet it at concave creases; a torus and a C shape (a tube with flat caps) are one part.
 TEST_CASE("End to end: the table is its top and four legs; a torus and a C shape are one part",
-          "[pipeline][!mayfail]")
+          "[pipeline]")
 {
   const auto table = LS::generate_sample_shape<K>(LS::Sample_shape::table, 6000, 1);
   const Result t = segment(table.points);
+  check_segments(table.points, t);
   CHECK(t.segments == 5);
-  CHECK(LS::rand_index(t.labels, table.labels) >= 0.9);
+  CHECK(LS::rand_index(t.labels, table.labels) >= 0.97);
   for(LS::Sample_shape shape : {LS::Sample_shape::torus, LS::Sample_shape::c_shape})
   {
+    INFO(LS::to_string(shape));
     const auto cloud = LS::generate_sample_shape<K>(shape, 6000, 1);
     CHECK(segment(cloud.points).segments == 1);
   }

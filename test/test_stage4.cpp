@@ -737,3 +737,49 @@ TEST_CASE("SDF merging does not merge across a concave border, even at equal thi
   options.maximum_concave_border_share = 1.5;
   CHECK(LI::merge_regions_by_sdf(f.labels, 5, mergeable, f.graph, f.sdf, options, &features) == without_veto);
 }
+
+TEST_CASE("SDF merging joins regions across a convex crease, whatever their thickness", "[stage4][merging]")
+{
+  // The table's top is a box: its faces meet at convex creases. The SDF of a face measures the
+  // box across it (0.1 on the big faces, 0.8 or 1.2 on the sides), so by thickness the faces
+  // are different parts; by the minima rule they are one. The legs meet the top at a concave
+  // crease and stay apart.
+  Merging_fixture f(LS::Sample_shape::table, 6000);
+  std::vector<LI::Point> points;
+  std::vector<LI::Vector> normals;
+  for(std::size_t i = 0; i < f.cloud.size(); ++i)
+  {
+    points.push_back(LI::to_internal_point(f.cloud.points[i]));
+    normals.push_back(LI::to_internal_vector(f.cloud.normals[i]));
+  }
+  const LS::Concave_convex_features features = LI::compute_features<CGAL::Sequential_tag>(
+    points, normals, f.graph, LS::Relation_thresholds(), LS::Relation_normalization::none);
+  // The top (part 0) cut into its six faces by the dominant axis of the normal: regions 5..10.
+  std::vector<std::size_t> faces = f.labels;
+  for(std::size_t i = 0; i < faces.size(); ++i)
+    if(f.labels[i] == 0)
+    {
+      const LI::Vector& n = normals[i];
+      const double a[3] = {std::abs(n.x()), std::abs(n.y()), std::abs(n.z())};
+      const int axis = int(std::max_element(a, a + 3) - a);
+      const double s = axis == 0 ? n.x() : (axis == 1 ? n.y() : n.z());
+      faces[i] = 5 + std::size_t(2 * axis + (s > 0. ? 1 : 0));
+    }
+  REQUIRE(check_contiguous(LI::relabel_by_first_appearance(faces, 11)) == 10);
+  const std::vector<char> mergeable(11, 1);
+  LS::Sdf_merging_options options;
+  options.threshold = 0.; // no merging by thickness: only the convex creases join regions
+  const auto joined = LI::merge_regions_by_sdf(faces, 11, mergeable, f.graph, f.sdf, options, &features);
+  CHECK(check_contiguous(joined) == 5);
+  CHECK(same_partition(joined, f.labels));
+  // Without the features, or with the rule off, the faces stay apart.
+  CHECK(check_contiguous(LI::merge_regions_by_sdf(faces, 11, mergeable, f.graph, f.sdf, options)) == 10);
+  options.minimum_convex_border_share = 1.5;
+  CHECK(check_contiguous(LI::merge_regions_by_sdf(faces, 11, mergeable, f.graph, f.sdf, options, &features)) == 10);
+  // A boundary region never merges, not even across a convex crease.
+  std::vector<char> frozen = mergeable;
+  frozen[5] = 0;
+  options.minimum_convex_border_share = LS::Sdf_merging_options().minimum_convex_border_share;
+  const auto partly = LI::merge_regions_by_sdf(faces, 11, frozen, f.graph, f.sdf, options, &features);
+  CHECK(check_contiguous(partly) == 6);
+}

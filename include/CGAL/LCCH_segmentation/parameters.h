@@ -189,6 +189,7 @@ enum sdf_range_quantile_t { sdf_range_quantile };
 enum sdf_merging_threshold_t { sdf_merging_threshold };
 enum sdf_maximum_concave_border_share_t { sdf_maximum_concave_border_share };
 enum sdf_minimum_relative_range_t { sdf_minimum_relative_range };
+enum sdf_minimum_convex_border_share_t { sdf_minimum_convex_border_share };
 
 } // namespace internal_np
 
@@ -237,6 +238,8 @@ CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_merging_threshold)
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_maximum_concave_border_share)
 /// Smallest width of the SDF histogram range, relative to the median SDF (default 1).
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_minimum_relative_range)
+/// Convex share of a common border from which two regions merge whatever their SDF (default 0.3; above 1: off).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_minimum_convex_border_share)
 /// @}
 
 #undef CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER

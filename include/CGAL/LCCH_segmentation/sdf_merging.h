@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
 #include <cstddef>
 #include <map>
 #include <set>
@@ -92,6 +94,15 @@ struct Sdf_merging_options
   /// when the features are given to merge_regions_by_sdf().
   double maximum_concave_border_share = 0.5;
 
+  /// Pairs whose common border has at least this share of convex relations (values at or above
+  /// the planar threshold) and at most a tenth of it concave merge whatever their SDF, before
+  /// any other pair: by the minima rule a convex crease lies inside a part, not between two
+  /// (the top and the side faces of a table's slab, the cap and the wall of a tube, the rim and
+  /// the wall of a cup), and their thicknesses differ because the SDF measures across the slab
+  /// on one face and along it on the other. A value above 1 turns this off. Used only when the
+  /// features are given to merge_regions_by_sdf().
+  double minimum_convex_border_share = 0.3;
+
   /// The global range of the histograms spans at least this times the median SDF (see
   /// `merge_regions_by_sdf()`); 0 is the plain trimmed min-max.
   double minimum_relative_range = 1.;
@@ -106,6 +117,8 @@ inline void check_sdf_merging_options(const Sdf_merging_options& o)
     throw Invalid_input_error("sdf_minimum_relative_range must be non-negative");
   if(!(o.maximum_concave_border_share >= 0.))
     throw Invalid_input_error("sdf_maximum_concave_border_share must be non-negative");
+  if(!(o.minimum_convex_border_share >= 0.))
+    throw Invalid_input_error("sdf_minimum_convex_border_share must be non-negative");
   if(o.number_of_bins < 1)
     throw Invalid_input_error("the SDF histograms need at least one bin");
   if(!(o.range_quantile >= 0. && o.range_quantile < 0.5))
@@ -249,9 +262,13 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
     update_histogram(r);
 
   // Region adjacency through graph edges, and per pair (smaller id first) the number of
-  // border entries and of concave ones.
+  // border entries, of concave ones and of convex ones.
+  struct Border_count
+  {
+    std::size_t concave = 0, convex = 0, total = 0;
+  };
   std::vector<std::set<std::size_t>> adjacent(R);
-  std::map<std::pair<std::size_t, std::size_t>, std::pair<std::size_t, std::size_t> > border;
+  std::map<std::pair<std::size_t, std::size_t>, Border_count> border;
   for(std::size_t i = 0; i < n; ++i)
     for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
     {
@@ -262,10 +279,13 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
         adjacent[b].insert(a);
         if(features != nullptr)
         {
-          auto& count = border[std::make_pair((std::min)(a, b), (std::max)(a, b))];
-          ++count.second;
-          if(features->relation(e) <= -features->thresholds().planar)
-            ++count.first;
+          Border_count& count = border[std::make_pair((std::min)(a, b), (std::max)(a, b))];
+          ++count.total;
+          const double c = features->relation(e);
+          if(c <= -features->thresholds().planar)
+            ++count.concave;
+          else if(c >= features->thresholds().planar)
+            ++count.convex;
         }
       }
     }
@@ -273,8 +293,18 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
     if(features == nullptr)
       return false;
     const auto it = border.find(std::make_pair((std::min)(a, b), (std::max)(a, b)));
-    return it != border.end() && it->second.second > 0 &&
-           double(it->second.first) >= options.maximum_concave_border_share * double(it->second.second);
+    return it != border.end() && it->second.total > 0 &&
+           double(it->second.concave) >= options.maximum_concave_border_share * double(it->second.total);
+  };
+  const auto convex_border = [&](std::size_t a, std::size_t b) {
+    if(features == nullptr)
+      return false;
+    const auto it = border.find(std::make_pair((std::min)(a, b), (std::max)(a, b)));
+    if(it == border.end() || it->second.total == 0)
+      return false;
+    const double total = double(it->second.total);
+    return double(it->second.convex) >= options.minimum_convex_border_share * total &&
+           10. * double(it->second.concave) <= double(it->second.convex);
   };
 
   const auto candidate = [&](std::size_t r) { return mergeable[r] != 0 && !values[r].empty(); };
@@ -286,7 +316,16 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
       std::swap(a, b);
     if(concave_border(a, b))
       return;
-    const double d = earth_movers_distance(cumulative[a], cumulative[b]);
+    // A convex border merges first (distance -1, below any threshold).
+    const double d = convex_border(a, b) ? -1. : earth_movers_distance(cumulative[a], cumulative[b]);
+    if(std::getenv("LCCH_DEBUG_BORDER"))
+    {
+      const auto it = border.find(std::make_pair(a, b));
+      if(it != border.end())
+        std::cerr << "pair " << a << " " << b << " sizes " << values[a].size() << " " << values[b].size()
+                  << " concave " << it->second.concave << " convex " << it->second.convex << " total "
+                  << it->second.total << " d " << d << "\n";
+    }
     queue.insert(Entry(d, a, b));
     distance_of[std::make_pair(a, b)] = d;
   };
@@ -322,9 +361,10 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
         const auto from = border.find(std::make_pair((std::min)(b, x), (std::max)(b, x)));
         if(from != border.end())
         {
-          auto& to = border[std::make_pair((std::min)(a, x), (std::max)(a, x))];
-          to.first += from->second.first;
-          to.second += from->second.second;
+          Border_count& to = border[std::make_pair((std::min)(a, x), (std::max)(a, x))];
+          to.concave += from->second.concave;
+          to.convex += from->second.convex;
+          to.total += from->second.total;
         }
       }
       adjacent[x].erase(b);
@@ -374,6 +414,8 @@ Sdf_merging_options sdf_merging_options_from(const NamedParameters& np,
     choose_parameter(get_parameter(np, lnp::sdf_maximum_concave_border_share), o.maximum_concave_border_share);
   o.minimum_relative_range =
     choose_parameter(get_parameter(np, lnp::sdf_minimum_relative_range), o.minimum_relative_range);
+  o.minimum_convex_border_share =
+    choose_parameter(get_parameter(np, lnp::sdf_minimum_convex_border_share), o.minimum_convex_border_share);
   check_sdf_merging_options(o);
   return o;
 }
