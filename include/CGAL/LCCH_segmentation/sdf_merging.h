@@ -15,8 +15,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <iostream>
 #include <cstddef>
 #include <map>
 #include <set>
@@ -318,14 +316,6 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
       return;
     // A convex border merges first (distance -1, below any threshold).
     const double d = convex_border(a, b) ? -1. : earth_movers_distance(cumulative[a], cumulative[b]);
-    if(std::getenv("LCCH_DEBUG_BORDER"))
-    {
-      const auto it = border.find(std::make_pair(a, b));
-      if(it != border.end())
-        std::cerr << "pair " << a << " " << b << " sizes " << values[a].size() << " " << values[b].size()
-                  << " concave " << it->second.concave << " convex " << it->second.convex << " total "
-                  << it->second.total << " d " << d << "\n";
-    }
     queue.insert(Entry(d, a, b));
     distance_of[std::make_pair(a, b)] = d;
   };
