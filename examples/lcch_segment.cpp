@@ -50,6 +50,9 @@ void usage(std::ostream& out)
          "  --mesh-samples N        points sampled on a mesh input (default 20000)\n"
          "  --estimate-normals      estimate normals even if the input has some\n"
          "  --sdf-threshold T       SDF merging threshold in [0,1] (default 0.15)\n"
+         "  --simplify N            with more distinct points than N, segment a grid simplification\n"
+         "                          of about N points and give every point its cell's label\n"
+         "                          (default 20000; 0: never)\n"
          "  --sequential            run on one thread\n"
          "  --seed S                seed of the mesh sampling (default 1)\n"
          "  -q, --quiet             no progress bar\n"
@@ -146,6 +149,7 @@ int main(int argc, char** argv)
   std::size_t mesh_samples = 20000;
   unsigned int seed = 1;
   double sdf_threshold = -1.;
+  int simplification_size = int(LS::default_simplification_size);
   bool force_normals = false, sequential = false, quiet = false;
   try
   {
@@ -172,6 +176,8 @@ int main(int argc, char** argv)
         mesh_samples = std::size_t(parse_number(arg, value()));
       else if(arg == "--sdf-threshold")
         sdf_threshold = parse_number(arg, value());
+      else if(arg == "--simplify")
+        simplification_size = int(parse_number(arg, value()));
       else if(arg == "--seed")
         seed = (unsigned int)(parse_number(arg, value()));
       else if(arg == "--estimate-normals")
@@ -236,7 +242,8 @@ int main(int argc, char** argv)
     LS::Segmentation_report report;
     const auto np = LP::combine(LP::callback(progress), LP::number_of_neighbors(k), LP::last_stage(last_stage),
                                 LP::segmentation_report(&report),
-                                LP::sdf_merging_threshold(sdf_threshold >= 0. ? sdf_threshold : 0.15));
+                                LP::sdf_merging_threshold(sdf_threshold >= 0. ? sdf_threshold : 0.15),
+                                LP::simplification_size(simplification_size));
     CGAL::Real_timer timer;
     timer.start();
     const std::size_t K = sequential ? LS::segment_point_set<CGAL::Sequential_tag>(points, label, np)
@@ -248,6 +255,10 @@ int main(int argc, char** argv)
     if(report.distinct_points < report.input_points)
       std::cout << "exact duplicates: " << report.input_points - report.distinct_points
                 << " points share the label of their first occurrence\n";
+    if(report.working_points < report.distinct_points)
+      std::cout << "grid simplification: " << report.distinct_points << " -> " << report.working_points
+                << " points (cell " << report.simplification_cell_size << ", " << report.simplification_seconds
+                << " s); every point takes the label of its cell's point\n";
     for(int s = 0; s <= last_stage; ++s)
     {
       std::cout << "  stage " << s << " " << LS::Segmentation_report::stage_names[std::size_t(s)] << ": "

@@ -12,6 +12,9 @@
 #include <CGAL/Point_set_3.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
 #include <functional>
 #include <limits>
 #include <numeric>
@@ -260,4 +263,50 @@ TEST_CASE("Duplicates share labels, every input point is labelled, bad input nam
   CHECK_THROWS_WITH(LS::segment_point_set(ps, label), Catch::Contains("normal of point 5 is zero"));
   for(auto idx : ps)
     CHECK(label[idx] == -1);
+}
+
+TEST_CASE("Above simplification_size points, the stages run on a grid simplification and every point gets its cell's label",
+          "[pipeline][simplification]")
+{
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::snowman, 30000, 5);
+  std::vector<std::size_t> indices(cloud.points.size());
+  std::iota(indices.begin(), indices.end(), std::size_t(0));
+  const auto run = [&](int size, LS::Segmentation_report& report) {
+    std::vector<int> labels(cloud.points.size(), -1);
+    LS::segment_point_set(indices, CGAL::make_property_map(labels),
+                          LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(
+                                        const_cast<std::vector<Point>&>(cloud.points))),
+                                      LP::segmentation_report(&report), LP::simplification_size(size)));
+    return labels;
+  };
+  LS::Segmentation_report report;
+  const std::vector<int> labels = run(8000, report);
+  CHECK(report.distinct_points == 30000);
+  // The cell size is a power of 2^(1/8) of the diagonal: at most 8000 cells, more than 8000 / 1.1^3.
+  CHECK(report.working_points <= 8000);
+  CHECK(report.working_points > 6000);
+  CHECK(report.simplification_cell_size > 0.);
+  CHECK(std::count(labels.begin(), labels.end(), -1) == 0);
+  CHECK(LS::rand_index(labels, cloud.labels) >= 0.97);
+  // Points of one grid cell share their label.
+  const double eps = report.simplification_cell_size;
+  std::map<std::array<double, 3>, int> cell_label;
+  for(std::size_t i = 0; i < cloud.points.size(); ++i)
+  {
+    const Point& p = cloud.points[i];
+    const std::array<double, 3> key{{std::floor(p.x() / eps), std::floor(p.y() / eps), std::floor(p.z() / eps)}};
+    const auto inserted = cell_label.emplace(key, labels[i]);
+    CHECK(inserted.first->second == labels[i]);
+  }
+  CHECK(cell_label.size() == report.working_points);
+  // 0 turns it off; a size at or above the point count changes nothing.
+  LS::Segmentation_report off;
+  run(0, off);
+  CHECK(off.working_points == 30000);
+  CHECK(off.simplification_cell_size == 0.);
+  LS::Segmentation_report large;
+  run(30000, large);
+  CHECK(large.working_points == 30000);
+  // Too small a size is an error naming the parameter.
+  CHECK_THROWS_WITH(run(10, report), Catch::Contains("simplification_size"));
 }

@@ -15,6 +15,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <cstdint>
+#include <numeric>
 #include <random>
 #include <set>
 #include <utility>
@@ -334,6 +336,36 @@ TEST_CASE("estimate_normals adds a normal map to a Point_set_3 and gives the sam
       ++good;
   }
   CHECK(double(good) / double(a.size()) >= 0.99);
+}
+
+TEST_CASE("The jet fit on the graph's neighbors gives CGAL::jet_estimate_normals' normals", "[stage0][normals]")
+{
+  // estimate_normals() feeds the jet fit from the neighborhood graph instead of querying a
+  // second kd-tree; the unoriented normals must be CGAL's (the point and its k nearest, degree 2).
+  namespace LI = CGAL::LCCH_segmentation::internal;
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::snowman, 5000, 2, 0.003);
+  std::vector<LI::Point> points;
+  for(const Point& p : cloud.points)
+    points.push_back(LI::to_internal_point(p));
+  for(std::size_t k : {std::size_t(8), std::size_t(16)})
+  {
+    INFO("k = " << k);
+    const auto graph = LI::build_neighborhood_graph<CGAL::Sequential_tag>(points, k);
+    std::vector<LI::Vector> ours, cgal(points.size());
+    LI::estimate_normals<CGAL::Sequential_tag>(points, graph, k, ours);
+    std::vector<std::uint32_t> indices(points.size());
+    std::iota(indices.begin(), indices.end(), std::uint32_t(0));
+    CGAL::jet_estimate_normals<CGAL::Sequential_tag>(
+      indices, static_cast<unsigned int>(k),
+      CGAL::parameters::point_map(LI::Indexed_map<LI::Point>(points))
+        .normal_map(LI::Indexed_map<LI::Vector>(cgal))
+        .degree_fitting(2));
+    std::size_t same = 0;
+    for(std::size_t i = 0; i < points.size(); ++i)
+      if(std::abs(ours[i] * cgal[i]) > 1. - 1e-9)
+        ++same;
+    CHECK(same == points.size());
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

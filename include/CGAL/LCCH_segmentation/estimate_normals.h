@@ -11,11 +11,16 @@
 #include <CGAL/LCCH_segmentation/parameters.h>
 
 #include <CGAL/jet_estimate_normals.h>
+#include <CGAL/Monge_via_jet_fitting.h>
+#include <CGAL/Eigen_svd.h>
+#include <CGAL/for_each.h>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/kruskal_min_spanning_tree.hpp>
 #include <CGAL/property_map.h>
 
+#include <algorithm>
 #include <cstddef>
+#include <utility>
 #include <numeric>
 #include <vector>
 
@@ -148,9 +153,36 @@ void estimate_normals(const std::vector<Point>& points, const Neighborhood_graph
 
   std::vector<Index> indices(n);
   std::iota(indices.begin(), indices.end(), Index(0));
-  CGAL::jet_estimate_normals<ConcurrencyTag>(
-    indices, static_cast<unsigned int>(k),
-    CGAL::parameters::point_map(point_map).normal_map(normal_map).degree_fitting(2));
+  // The jet fit of jet_estimate_normals() (degree 2, on the point and its k nearest
+  // neighbors, as that function takes them), fed from the neighborhood graph when it holds
+  // those neighbors: jet_estimate_normals() would build a second kd-tree and query it again,
+  // which took 70 % of its time (callgrind, 20,000 points: 1.67 of 2.46 G instructions).
+  const std::size_t degree = 2, minimum_fit = (degree + 1) * (degree + 2) / 2;
+  if(k + 1 >= minimum_fit && k <= graph.k())
+  {
+    typedef CGAL::Monge_via_jet_fitting<Kernel, CGAL::Simple_cartesian<double>, CGAL::Eigen_svd> Monge_fitting;
+    CGAL::for_each<ConcurrencyTag>(indices, [&](Index i) {
+      std::vector<std::pair<double, Index>> near;
+      for(Index j : graph.neighbors(i))
+        near.emplace_back(CGAL::squared_distance(points[i], points[j]), j);
+      const std::size_t take = (std::min)(near.size(), k);
+      std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(take), near.end());
+      std::vector<Point> fit(1, points[i]);
+      for(std::size_t t = 0; t < take; ++t)
+        fit.push_back(points[near[t].second]);
+      // Too few points, or all of them coincident (the fit would divide by a zero extent):
+      // the normal is left zero and replaced below.
+      if(fit.size() < minimum_fit || take == 0 || near[take - 1].first == 0.)
+        return true;
+      Monge_fitting monge;
+      normals[i] = monge(fit.begin(), fit.end(), degree, 1).normal_direction();
+      return true;
+    });
+  }
+  else
+    CGAL::jet_estimate_normals<ConcurrencyTag>(
+      indices, static_cast<unsigned int>(k),
+      CGAL::parameters::point_map(point_map).normal_map(normal_map).degree_fitting(degree));
 
   // A degenerate neighborhood (collinear or coincident neighbors) can leave a normal that is
   // not finite: take the normal of the nearest neighbor that has one.

@@ -18,22 +18,34 @@
 #include <CGAL/LCCH_segmentation/variational_merging.h>
 
 #include <CGAL/Real_timer.h>
+#include <CGAL/bounding_box.h>
+#include <CGAL/grid_simplify_point_set.h>
 
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <array>
+#include <cmath>
+#include <functional>
 #include <numeric>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(last_stage)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(segmentation_report)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(simplification_size)
 
 namespace CGAL {
 namespace LCCH_segmentation {
 
 /// The default `sdf_sample_stride` of `segment_point_set()` (the SDF function's own default is 1).
 constexpr std::size_t pipeline_sdf_sample_stride = 4;
+
+/// The default `simplification_size` of `segment_point_set()`: clouds with more distinct points
+/// are simplified on a grid to about this many before the stages run.
+constexpr std::size_t default_simplification_size = 20000;
 
 /*!
   \ingroup PkgLCCHSegmentationRef
@@ -49,6 +61,9 @@ struct Segmentation_report
   std::array<std::size_t, 6> regions{};     ///< number of regions (segments) after each stage (0 for 0-1)
   std::size_t input_points = 0;             ///< points of the input
   std::size_t distinct_points = 0;          ///< points left after merging exact duplicates
+  std::size_t working_points = 0;           ///< points the stages ran on (after grid simplification)
+  double simplification_cell_size = 0.;     ///< cell size of the grid simplification, 0 if none
+  double simplification_seconds = 0.;       ///< wall time of the grid simplification
   bool normals_estimated = false;           ///< whether normals were estimated
   std::size_t number_of_segments = 0;       ///< segments of the output
 };
@@ -88,6 +103,83 @@ inline std::vector<std::size_t> representatives(const std::vector<Point>& points
     }
   for(std::size_t i = 0; i < n; ++i)
     representative[i] = kept_index[representative[i]];
+  return representative;
+}
+
+// The grid cell of a point, as CGAL::grid_simplify_point_set() computes it.
+struct Grid_cell
+{
+  std::array<double, 3> key;
+  Grid_cell(const Point& p, double epsilon)
+    : key{{std::floor(p.x() / epsilon), std::floor(p.y() / epsilon), std::floor(p.z() / epsilon)}}
+  {}
+  bool operator==(const Grid_cell& o) const { return key == o.key; }
+};
+struct Grid_cell_hash
+{
+  std::size_t operator()(const Grid_cell& c) const
+  {
+    std::size_t h = 0;
+    for(double v : c.key)
+      h = h * 1000003u ^ std::hash<double>()(v);
+    return h;
+  }
+};
+
+// The number of cells of size `epsilon` that `points` occupy.
+inline std::size_t occupied_cells(const std::vector<Point>& points, double epsilon)
+{
+  std::unordered_set<Grid_cell, Grid_cell_hash> cells;
+  cells.reserve(points.size());
+  for(const Point& p : points)
+    cells.insert(Grid_cell(p, epsilon));
+  return cells.size();
+}
+
+// Grid simplification of distinct points to at most about `size` of them with
+// CGAL::grid_simplify_point_set(): the cell size is the smallest power of 2^(1/8) times the
+// bounding-box diagonal whose grid leaves at most `size` occupied cells. Replaces `points` by
+// the kept ones (in input order) and returns, for every former point, the index of the kept
+// point of its cell; `epsilon` receives the cell size.
+inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::size_t size, double& epsilon)
+{
+  const std::size_t n = points.size();
+  const Bbox_3 box = CGAL::bbox_3(points.begin(), points.end());
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  // Cells counts fall as the cell grows: bisect the exponent e of diagonal * 2^(-e/8).
+  // Counting on every 8th point first would bias the count; the full count costs a hash pass.
+  int low = 0, high = 8 * 40; // 2^-40 of the diagonal: below any distinct-point spacing
+  while(high - low > 1)
+  {
+    const int middle = (low + high) / 2;
+    if(occupied_cells(points, diagonal * std::pow(2., -middle / 8.)) <= size)
+      low = middle;
+    else
+      high = middle;
+  }
+  epsilon = diagonal * std::pow(2., -low / 8.);
+  std::vector<std::size_t> indices(n);
+  std::iota(indices.begin(), indices.end(), std::size_t(0));
+  const auto first_removed = CGAL::grid_simplify_point_set(
+    indices, epsilon, CGAL::parameters::point_map(CGAL::make_property_map(points)));
+  std::vector<std::size_t> kept(indices.begin(), first_removed);
+  std::sort(kept.begin(), kept.end());
+  std::unordered_map<Grid_cell, std::size_t, Grid_cell_hash> cell_of_kept;
+  cell_of_kept.reserve(kept.size());
+  for(std::size_t a = 0; a < kept.size(); ++a)
+    cell_of_kept.emplace(Grid_cell(points[kept[a]], epsilon), a);
+  std::vector<std::size_t> representative(n);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const auto it = cell_of_kept.find(Grid_cell(points[i], epsilon));
+    CGAL_assertion(it != cell_of_kept.end());
+    representative[i] = it->second;
+  }
+  std::vector<Point> simplified(kept.size());
+  for(std::size_t a = 0; a < kept.size(); ++a)
+    simplified[a] = points[kept[a]];
+  points.swap(simplified);
   return representative;
 }
 
@@ -153,8 +245,13 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
   if(has_normals)
     internal::copy_normals(points, NP_helper::get_normal_map(points, np), all_normals);
 
+  const int simplification_size = CGAL_LCCH_GET_PARAMETER(np, simplification_size, int(default_simplification_size));
+  if(simplification_size < 0 || (simplification_size > 0 && std::size_t(simplification_size) < 2 * (k + 1)))
+    throw Invalid_input_error("simplification_size must be 0 (never) or at least 2(k+1) = " +
+                              std::to_string(2 * (k + 1)) + ", got " + std::to_string(simplification_size));
+
   std::vector<std::size_t> kept;
-  const std::vector<std::size_t> representative = internal::representatives(all_points, kept);
+  std::vector<std::size_t> representative = internal::representatives(all_points, kept);
   std::vector<internal::Point> pts(kept.size());
   for(std::size_t a = 0; a < kept.size(); ++a)
     pts[a] = all_points[kept[a]];
@@ -163,6 +260,24 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
     throw Invalid_input_error("the input has " + std::to_string(pts.size()) +
                               " distinct points; at least " + std::to_string(k + 1) +
                               " are needed for neighborhoods of k = " + std::to_string(k) + " neighbors");
+  // Grid simplification: a point's representative is the kept point of its cell.
+  if(simplification_size > 0 && pts.size() > std::size_t(simplification_size))
+  {
+    CGAL::Real_timer timer;
+    timer.start();
+    const std::vector<std::size_t> cell =
+      internal::grid_simplify(pts, std::size_t(simplification_size), report.simplification_cell_size);
+    for(std::size_t& r : representative)
+      r = cell[r];
+    // The kept points' normals: kept[] now maps a working point to an input point.
+    std::vector<std::size_t> input_of(pts.size(), std::size_t(-1));
+    for(std::size_t a = 0; a < kept.size(); ++a)
+      if(input_of[cell[a]] == std::size_t(-1) && pts[cell[a]] == all_points[kept[a]])
+        input_of[cell[a]] = kept[a];
+    kept.swap(input_of);
+    report.simplification_seconds = timer.time();
+  }
+  report.working_points = pts.size();
 
   std::vector<std::size_t> segment;
   try
