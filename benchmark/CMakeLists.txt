@@ -15,7 +15,7 @@ find_package(PNG REQUIRED)
 option(LCCH_WITH_PCL "Build the PCL peers (LCCP, CPC) of psb_benchmark when PCL is found" OFF)
 
 add_executable(psb_benchmark psb_benchmark.cpp)
-target_include_directories(psb_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(psb_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples)
 target_compile_features(psb_benchmark PRIVATE cxx_std_17)
 target_link_libraries(psb_benchmark PRIVATE CGAL::LCCH_segmentation PNG::PNG Threads::Threads)
 
@@ -47,3 +47,15 @@ endif()
 # shapes_report: the pipeline on the generator's shapes, regions, Rand index and time per stage.
 add_executable(shapes_report shapes_report.cpp)
 target_link_libraries(shapes_report PRIVATE CGAL::LCCH_segmentation)
+
+# psb_figures: every figure of the manual and README in one run (snowman, stages, category grid,
+# runner thumbnails, charts), with the runner of psb_benchmark.
+add_executable(psb_figures psb_figures.cpp)
+target_include_directories(psb_figures PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples)
+target_compile_definitions(psb_figures PRIVATE LCCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(psb_figures PRIVATE CGAL::LCCH_segmentation PNG::PNG Threads::Threads)
+if(TARGET psb_pcl_methods)
+  target_sources(psb_figures PRIVATE $<TARGET_OBJECTS:psb_pcl_methods>)
+  target_compile_definitions(psb_figures PRIVATE LCCH_HAVE_PCL)
+  target_link_libraries(psb_figures PRIVATE ${PCL_LIBRARIES})
+endif()

@@ -28,6 +28,8 @@ endforeach()
 if(TARGET test_psb_runner)
   find_package(PNG REQUIRED)
   target_link_libraries(test_psb_runner PRIVATE PNG::PNG)
+  # The runner's thumbnails use the examples' renderer.
+  target_include_directories(test_psb_runner PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 endif()
 
 # find_package(LCCH_segmentation) from an installed copy, as another project would use it.
@@ -37,6 +39,15 @@ add_test(NAME find_package_consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(find_package_consumer PROPERTIES TIMEOUT 600)
+
+# The C++ snippet of the README, extracted, built against the installed package and run.
+add_test(NAME readme_snippet
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                 -DDATA=${PROJECT_SOURCE_DIR}/data/snowman.ply
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/readme
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/readme_snippet
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/readme/run_readme_snippet.cmake)
+set_tests_properties(readme_snippet PROPERTIES TIMEOUT 600)
 
 # The software renderer of the examples.
 find_package(PNG REQUIRED)

@@ -442,12 +442,40 @@ inline void write_summary(const std::string& path, const std::vector<Result_row>
   if (!f) throw std::runtime_error("psb::write_summary: error while writing '" + path + "'");
 }
 
+/// The folder of the per-model thumbnails (psb_benchmark --thumbnails), inside the output folder.
+inline const char* thumbnail_folder() { return "thumbnails"; }
+
+/// Appends to the summary a section with the thumbnail of every model of `rows` that has one in
+/// <out_dir>/thumbnails (the first human segmentation beside each method's labels).
+inline void write_thumbnail_section(std::ostream& os, const std::string& out_dir, const std::vector<Result_row>& rows) {
+  std::vector<std::pair<int, std::string>> models;
+  for (const auto& r : rows)
+    if (models.empty() || models.back().first != r.model) models.emplace_back(r.model, r.category);
+  std::sort(models.begin(), models.end());
+  models.erase(std::unique(models.begin(), models.end()), models.end());
+  bool header = false;
+  for (const auto& [model, category] : models) {
+    const std::string file = std::string(thumbnail_folder()) + "/" + std::to_string(model) + ".png";
+    if (!std::filesystem::exists(std::filesystem::path(out_dir) / file)) continue;
+    if (!header) {
+      os << "\n## Thumbnails (the first human segmentation, then each method; colours matched to the human's)\n\n"
+            "| model | category | segmentations |\n|---|---|---|\n";
+      header = true;
+    }
+    os << "| " << model << " | " << category << " | ![" << model << "](" << file << ") |\n";
+  }
+}
+
 /// Writes summary.md and the charts of `rows` into out_dir (created).
 inline void write_reports(const std::string& out_dir, const std::vector<Result_row>& rows,
                           const std::vector<std::string>& run_info) {
   std::filesystem::create_directories(out_dir);
   const std::vector<std::string> charts = write_charts(out_dir, rows);
-  write_summary((std::filesystem::path(out_dir) / "summary.md").string(), rows, run_info, charts);
+  const std::string path = (std::filesystem::path(out_dir) / "summary.md").string();
+  write_summary(path, rows, run_info, charts);
+  std::ofstream f(path, std::ios::app);
+  write_thumbnail_section(f, out_dir, rows);
+  if (!f) throw std::runtime_error("psb::write_reports: error while writing '" + path + "'");
 }
 
 }  // namespace psb

@@ -9,6 +9,8 @@
 //      back to the faces (label_transfer.h); mesh methods on the mesh;
 //   4. write <out>/<method>/<N>.seg, score it against every human segmentation, and score the
 //      humans against each other (the "Human" column);
+//   5. with --thumbnails, draw <out>/thumbnails/<N>.png: the first human segmentation beside
+//      every method's labels (psb/thumbnails.h), shown per model in the summary;
 // then write <out>/results.csv (results.shard-<i>-of-<n>.csv for a shard), and, for a whole
 // run, <out>/summary.md and the charts. --merge rebuilds the CSV, summary and charts of
 // several shard folders.
@@ -24,6 +26,7 @@
 #include "psb/methods.h"
 #include "psb/results.h"
 #include "psb/sampling.h"
+#include "psb/thumbnails.h"
 #ifdef LCCH_HAVE_PCL
 #include "psb/pcl_methods.h"
 #endif
@@ -77,6 +80,7 @@ struct Runner_options {
   unsigned threads = 1;
   Shard shard;
   bool face_normals = false;
+  bool thumbnails = false;  ///< --thumbnails: <out>/thumbnails/<N>.png per model
   Method_parameters params;  ///< --param key=value, for our method
   bool merge = false;
   std::vector<std::string> merge_inputs;  ///< folders (or CSV files) given to --merge
@@ -90,7 +94,7 @@ inline void print_usage(std::ostream& os) {
   os << "usage:\n"
         "  psb_benchmark --data DIR --out DIR [--models SEL] [--points N] [--seed S]\n"
         "                [--methods M1,M2,...] [--threads T] [--shard i/n] [--face-normals]\n"
-        "                [--param key=value]...\n"
+        "                [--param key=value]... [--thumbnails]\n"
         "  psb_benchmark --merge DIR1 DIR2 ... --out DIR\n"
         "options:\n"
         "  --data DIR         benchmark folder: off/<N>.off, seg/<N>/<N>_<k>.seg\n"
@@ -110,6 +114,8 @@ inline void print_usage(std::ostream& os) {
         "  --face-normals     give the point methods the normals of the sampled faces (default: they\n"
         "                     estimate their own)\n"
         "  --param key=value  a parameter for our method (lcch), passed as a string (repeatable)\n"
+        "  --thumbnails       draw thumbnails/<N>.png per model: the first human segmentation beside\n"
+        "                     each method's labels (about 0.1 s per model); the summary shows them\n"
         "  --merge DIR...     merge the results CSVs of run folders (their shard files, or their\n"
         "                     results.csv) into --out: results.csv, summary.md, charts\n"
         "  --progress MODE    auto (default: a live line when stderr is a terminal), lines, none\n"
@@ -230,6 +236,7 @@ inline Runner_options parse_arguments(const std::vector<std::string>& args) {
     } else if (a == "--threads") o.threads = static_cast<unsigned>(unsigned_value(value()));
     else if (a == "--shard") o.shard = parse_shard(value());
     else if (a == "--face-normals") o.face_normals = true;
+    else if (a == "--thumbnails") o.thumbnails = true;
     else if (a == "--param") {
       const std::string kv = value();
       const std::size_t eq = kv.find('=');
@@ -304,6 +311,30 @@ inline std::string seg_path(const std::string& out_dir, const std::string& metho
   return (std::filesystem::path(out_dir) / method / (std::to_string(model) + ".seg")).string();
 }
 
+inline std::string thumbnail_path(const std::string& out_dir, int model) {
+  return (std::filesystem::path(out_dir) / thumbnail_folder() / (std::to_string(model) + ".png")).string();
+}
+
+/// --thumbnails: the first human segmentation, then every method that gave labels, recoloured
+/// to match the human one. A failure to draw is reported, not fatal.
+inline void write_model_thumbnail(const Runner_options& o, const ModelData& data,
+                                  const std::vector<Thumbnail_panel>& methods, std::vector<Result_row>& rows) {
+  try {
+    std::vector<Thumbnail_panel> panels;
+    std::vector<int> reference;
+    if (!data.humans.empty()) {
+      reference = data.humans.front().labels;
+      panels.push_back({"human", reference});
+    }
+    panels.insert(panels.end(), methods.begin(), methods.end());
+    if (panels.empty()) return;
+    write_thumbnail(thumbnail_path(o.out_dir, data.model), render_thumbnail(data.mesh, panels, reference));
+  } catch (const std::exception& e) {
+    for (auto& r : rows)
+      if (r.method != human_method_name() && r.error.empty()) r.error = std::string("thumbnail: ") + e.what();
+  }
+}
+
 /// All rows of one model: Human, then the methods in order. A method that throws gets a row
 /// with its error and no scores; a model that cannot be read gets such a row for every method.
 inline std::vector<Result_row> run_model(const Runner_options& o, int model) {
@@ -340,6 +371,7 @@ inline std::vector<Result_row> run_model(const Runner_options& o, int model) {
   double estimated_normals_time = 0;
   if (o.face_normals) face_normals = sample_face_normals(data.mesh, samples);
 
+  std::vector<Thumbnail_panel> thumbnail_panels;
   for (const auto& name : o.methods) {
     Result_row r = row_for(name);
     r.faces = data.mesh.faces.size();
@@ -391,12 +423,14 @@ inline std::vector<Result_row> run_model(const Runner_options& o, int model) {
       r.peak_rss_mb = peak_rss_mb();
       write_seg(seg_path(o.out_dir, name, model), face_labels);
       r.scores = score_against_humans(data, face_labels);
+      if (o.thumbnails) thumbnail_panels.push_back({name, face_labels});
     } catch (const std::exception& e) {
       r.error = e.what();
       r.scores = row_for(name).scores;
     }
     rows.push_back(std::move(r));
   }
+  if (o.thumbnails) write_model_thumbnail(o, data, thumbnail_panels, rows);
   return rows;
 }
 
@@ -521,6 +555,7 @@ inline Run_result run_benchmark(const Runner_options& o, std::ostream& log = std
 
   std::filesystem::create_directories(o.out_dir);
   for (const auto& m : o.methods) std::filesystem::create_directories(method_folder(o.out_dir, m));
+  if (o.thumbnails) std::filesystem::create_directories(std::filesystem::path(o.out_dir) / thumbnail_folder());
 
   const bool terminal = o.terminal < 0 ? (&log == &std::cerr && isatty(STDERR_FILENO)) : o.terminal == 1;
   Progress progress(result.models.size(), log, terminal, o.quiet);

@@ -25,7 +25,7 @@ namespace CGAL {
 namespace LCCH_segmentation {
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage5
   The parameters of the graph-cut boundary optimization (stage 5).
 */
 struct Graph_cut_options
@@ -175,7 +175,7 @@ inline std::vector<std::size_t> split_disconnected_segments(const Neighborhood_g
 /// \endcond
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage5
 
   Stage 5 of the method: the final segment of every point.
 
@@ -194,6 +194,13 @@ inline std::vector<std::size_t> split_disconnected_segments(const Neighborhood_g
 
   Afterwards segments split into connected components (small ones join a neighbor, see
   `Graph_cut_options::minimum_segment_size`) and ids are made contiguous `0..K-1`.
+  \param points the positions (indexed like the graph), as `CGAL::Simple_cartesian<double>::Point_3`.
+  \param graph the neighborhood graph (stage 0).
+  \param features the concave-convex features over `graph` (stage 1), for the smoothness term.
+  \param regions the regions after stage 4 (or any earlier stage), with their kinds.
+  \param options the parameters.
+  \pre `points`, `features` and `regions.region_of_point` have `graph.number_of_points()` entries,
+       and every point has a region.
 
   \return the segment of every point.
 */

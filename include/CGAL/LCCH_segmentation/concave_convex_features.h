@@ -25,7 +25,7 @@ namespace CGAL {
 namespace LCCH_segmentation {
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage1
   The five classes of the relation between a point and one of its neighbors.
 */
 enum class Relation_class : unsigned char
@@ -56,7 +56,7 @@ inline const char* to_string(Relation_class c)
 }
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage1
   The thresholds \f$\beta_{th}\f$ that split relation values into classes; the defaults are
   the paper's {0.05, 0.15, -0.15}.
 */
@@ -80,7 +80,7 @@ struct Relation_thresholds
 };
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage1
 
   The result of stage 1 over a `Neighborhood_graph`: the relation value
   \f$c_{ij} = (n_i - n_j) \cdot (c_i - c_j) / |c_i - c_j|\f$ of every graph entry (positive:
@@ -156,7 +156,7 @@ private:
 };
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage1
 
   Whether point `i` is a saddle feature point in the sense of the paper's Algorithm 1: its
   concave share (relations at or below minus the planar threshold) is at least
@@ -164,6 +164,11 @@ private:
   relations. The last condition separates a boundary between parts, where concave relations
   across the crease meet convex ones along each part, from the inside of a cup, which holds
   only concave and planar relations. The defaults are the paper's {0.48, 0.15}.
+  \param features the features of stage 1.
+  \param i the index of the point.
+  \param minimum_concave_share the least share of concave and weak concave relations.
+  \param maximum_planar_share the share of planar relations that must not be reached.
+  \pre `i < features.number_of_points()`
 */
 inline bool is_saddle_feature_point(const Concave_convex_features& features, std::size_t i,
                                     double minimum_concave_share = 0.48,
@@ -272,7 +277,7 @@ Relation_normalization relation_normalization(const NamedParameters& np)
 /// \endcond
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage1
 
   Computes stage 1 of the method: the relation value and class of every edge of `graph`
   and the local concave-convex histogram of every point.
@@ -315,7 +320,12 @@ Relation_normalization relation_normalization(const NamedParameters& np)
       \cgalParamDescription{how relation values are scaled before classification}
       \cgalParamType{`Relation_normalization`} \cgalParamDefault{`Relation_normalization::none`}
     \cgalParamNEnd
+    \cgalParamNBegin{reference_number_of_points}
+      \cgalParamDescription{the \f$n_{ref}\f$ of `Relation_normalization::reference_density`}
+      \cgalParamType{`double`, at least 1} \cgalParamDefault{5000}
+    \cgalParamNEnd
   \cgalNamedParamsEnd
+  \return the relation value and class of every entry of `graph` and the histogram of every point.
 
   \throws Invalid_input_error if the graph does not match the range, a coordinate is not
           finite, a normal is zero or not finite, or the thresholds are inconsistent.

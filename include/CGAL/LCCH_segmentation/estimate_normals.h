@@ -205,7 +205,7 @@ void prepare_normal_map(CGAL::Point_set_3<P, V>& points)
 /// \endcond
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage0
 
   Estimates an outward unit normal for every point: `CGAL::jet_estimate_normals()`
   (degree-2 jets over k neighbors), then a consistent orientation within each connected part

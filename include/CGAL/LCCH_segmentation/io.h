@@ -38,7 +38,7 @@ inline std::string lower_extension(const std::string& filename)
 /// \endcond
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationUtilities
 
   Reads a point set from a PLY, XYZ, OFF or PWN file with `CGAL::IO::read_point_set()` into
   `point_set`, which is cleared first. PLY properties other than positions and normals (such
@@ -46,6 +46,10 @@ inline std::string lower_extension(const std::string& filename)
 
   A normal map that the file declares but fills with zeros everywhere is removed, so that
   callers estimate normals instead of dividing by zero.
+  \tparam Point the point type of the point set, a CGAL `Point_3`.
+  \tparam Vector the vector type of the point set, a CGAL `Vector_3`.
+  \param filename the file; its extension (`.ply`, `.xyz`, `.off`, `.pwn`, in any case) gives the format.
+  \param point_set receives the points, their normals when the file has them, and its other PLY properties.
 
   \throws Invalid_input_error if the file cannot be opened, its format is not one of the four,
           it cannot be parsed (truncated, wrong property types), it holds no point, or a

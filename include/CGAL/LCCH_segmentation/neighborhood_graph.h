@@ -29,7 +29,7 @@ namespace CGAL {
 namespace LCCH_segmentation {
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage0
 
   The symmetric k-nearest-neighbor graph of a point set, over the indices `0..n-1` of the
   points in the order of the input range: `i` and `j` are adjacent when either is among the
@@ -281,7 +281,7 @@ Progress progress_from(const NamedParameters& np)
 /// \endcond
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage0
 
   Builds the symmetric k-nearest-neighbor graph of `points` with CGAL's kd-tree
   (`CGAL::Orthogonal_k_neighbor_search` over indices with `CGAL::Search_traits_adapter`).

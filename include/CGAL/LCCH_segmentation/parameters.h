@@ -16,7 +16,7 @@ namespace CGAL {
 namespace LCCH_segmentation {
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationUtilities
 
   Exception thrown by every function of the package when the user's data cannot be
   processed: an empty point set, too few points, a non-finite coordinate, a zero normal,
@@ -28,13 +28,14 @@ namespace LCCH_segmentation {
 class Invalid_input_error : public std::invalid_argument
 {
 public:
+  /// An error whose message is `"LCCH_segmentation: "` followed by `what`.
   explicit Invalid_input_error(const std::string& what)
     : std::invalid_argument("LCCH_segmentation: " + what)
   {}
 };
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage1
   How the relation values \f$c_{ij}\f$ of stage 1 are scaled before they are classified.
 */
 enum class Relation_normalization
@@ -106,7 +107,7 @@ auto append(const NPA& a, const CGAL::Named_function_parameters<T, Tag, Base>& b
 /// \endcond
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationNamedParameters
 
   Joins named-parameter chains into one. CGAL 5.5 offers no member functions for the tags
   of an external package, so the package's own parameters are built with the free functions
@@ -117,6 +118,9 @@ auto append(const NPA& a, const CGAL::Named_function_parameters<T, Tag, Base>& b
                         LP::number_of_neighbors(16), LP::planar_threshold(0.05));
   \endcode
   When a tag appears twice, the later occurrence wins.
+  \tparam NP a named-parameter chain (the other overload takes any number of chains).
+  \param np the chain (with several: the chains, in order).
+  \return one chain holding the parameters of all.
 */
 template <typename NP>
 NP combine(const NP& np)
@@ -124,11 +128,13 @@ NP combine(const NP& np)
   return np;
 }
 
+/// \cond SKIP_IN_MANUAL
 template <typename NP1, typename NP2, typename... NPs>
 auto combine(const NP1& np1, const NP2& np2, const NPs&... nps)
 {
   return combine(internal::append(np1, np2), nps...);
 }
+/// \endcond
 
 #define CGAL_LCCH_ADD_NAMED_PARAMETER(NAME)                                                  \
   template <typename T>                                                                      \
@@ -139,6 +145,7 @@ auto combine(const NP1& np1, const NP2& np2, const NPs&... nps)
 
 /// \name Stage 0: neighborhoods and normals
 /// @{
+
 /// Number k of nearest neighbors of each point in the neighborhood graph (default 16).
 CGAL_LCCH_ADD_NAMED_PARAMETER(number_of_neighbors)
 /// Number of neighbors for jet fitting and orientation of normals (default: `number_of_neighbors`).
@@ -147,6 +154,7 @@ CGAL_LCCH_ADD_NAMED_PARAMETER(number_of_normal_neighbors)
 
 /// \name Stage 1: relation classes
 /// @{
+
 /// \f$|c_{ij}|\f$ below this is a planar relation (default 0.05).
 CGAL_LCCH_ADD_NAMED_PARAMETER(planar_threshold)
 /// \f$c_{ij}\f$ at or above this is a convex relation, between planar and this a weak convex one (default 0.15).
@@ -203,6 +211,7 @@ namespace parameters {
 
 /// \name Stage 4: shape diameter function
 /// @{
+
 /// Full apex angle of the cone of rays, in radians (default \f$2\pi/18\f$).
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_cone_angle)
 /// Number of rays per point (default 30).
@@ -225,6 +234,7 @@ CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_sample_stride)
 
 /// \name Stage 4: SDF remerging
 /// @{
+
 /// Number of bins of the SDF histogram of a region (default 20).
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_number_of_bins)
 /// A `Sdf_histogram_normalization` (default `Sdf_histogram_normalization::global`).

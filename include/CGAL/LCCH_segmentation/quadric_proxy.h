@@ -20,7 +20,7 @@ namespace CGAL {
 namespace LCCH_segmentation {
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage3
 
   A quadric \f$f(X) = A^T F(X) = 0\f$ with
   \f$F = (x^2, y^2, z^2, xy, xz, yz, x, y, z, 1)\f$, fitted to points by least squares.
@@ -43,11 +43,16 @@ namespace LCCH_segmentation {
 class Quadric_proxy
 {
 public:
+  /// The ten coefficients \f$A\f$, in the order of \f$F\f$, in the normalized coordinates.
   typedef Eigen::Matrix<double, 10, 1> Coefficients;
 
+  /// A proxy with all coefficients zero (call `fit()`).
   Quadric_proxy() { m_a.setZero(); }
 
-  /// Fits the proxy to `points[indices]`. \pre at least 1 point.
+  /// Fits the proxy to `points[indices]`, keeping the least-squares plane when its RMS
+  /// distance is within `plane_preference` times the quadric's.
+  /// \tparam IndexRange a range of indices into `points`.
+  /// \pre at least 1 point.
   template <typename IndexRange>
   void fit(const std::vector<internal::Point>& points, const IndexRange& indices, double plane_preference = 2.)
   {

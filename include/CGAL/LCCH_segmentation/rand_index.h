@@ -18,13 +18,16 @@ namespace CGAL {
 namespace LCCH_segmentation {
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationUtilities
 
   The Rand index of two labellings of the same `n` points: the share of the n(n-1)/2 point
   pairs on which they agree (both put the pair in one segment, or both in different ones).
   1 means identical partitions up to relabelling. Computed in O(n log n) from the contingency
   table. Labels may be any integers. Returns 1 for fewer than two points.
+  \tparam LabelA, LabelB label types, ordered by `operator<` (integers).
+  \param a, b the two labellings, entry `i` of each for point `i`.
   \pre `a.size() == b.size()`
+  \return the Rand index, in [0, 1].
 */
 template <typename LabelA, typename LabelB>
 double rand_index(const std::vector<LabelA>& a, const std::vector<LabelB>& b)

@@ -20,7 +20,7 @@ namespace CGAL {
 namespace LCCH_segmentation {
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage2
   The kind of a region of the semantic clustering.
 */
 enum class Region_kind : unsigned char
@@ -49,7 +49,7 @@ inline const char* to_string(Region_kind kind)
 constexpr std::size_t no_region = (std::numeric_limits<std::size_t>::max)();
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage2
   A partition of the points into regions: the region id of every point (`0..R-1`, or
   `no_region` while a stage is still assigning) and the kind of every region.
 */
@@ -72,7 +72,7 @@ struct Regions
 };
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage2
   The region adjacency graph: regions `a != b` are adjacent when a graph edge joins a point
   of `a` to a point of `b`; the weight of the pair is the number of such edges.
 */
@@ -84,7 +84,8 @@ public:
 
   Region_adjacency_graph() = default;
 
-  /// Builds the adjacency of `regions` over `graph`.
+  /// Builds the adjacency of the regions `region_of_point` (ids below `number_of_regions`, or
+  /// `no_region` for points left out) over the edges of `graph`.
   Region_adjacency_graph(const Neighborhood_graph& graph, const std::vector<std::size_t>& region_of_point,
                          std::size_t number_of_regions)
     : m_neighbors(number_of_regions)
@@ -168,7 +169,7 @@ inline void compact_regions(Regions& regions)
 /// \endcond
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage2
 
   The region-growing engine. Seeds are the unassigned points for which `kind.is_seed(i)`
   holds, taken in decreasing order of `kind.seed_priority(i)` (ties by index, so the result is
@@ -183,6 +184,7 @@ inline void compact_regions(Regions& regions)
   \param graph the neighborhood graph.
   \param kind the region kind.
   \param regions the partition so far; new regions are appended, only `no_region` points change.
+  \pre `regions.region_of_point.size() == graph.number_of_points()`
   \return the number of regions added.
 */
 template <typename RegionKind>
@@ -236,13 +238,16 @@ std::size_t grow_regions(const Neighborhood_graph& graph, const RegionKind& kind
 }
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage2
 
   Regional competition: every unassigned point takes the region most frequent among its
   assigned neighbors (ties to the smallest id). All points of a round decide from the state
   of the previous round, so the result does not depend on the order of the points; rounds
   repeat until no point changes. Each connected set of points that no region reaches becomes
   a region of kind `Region_kind::unclassified`. Afterwards every point has a region.
+  \param graph the neighborhood graph.
+  \param regions the partition so far, completed in place.
+  \pre `regions.region_of_point.size() == graph.number_of_points()`
 
   \return the number of rounds.
 */

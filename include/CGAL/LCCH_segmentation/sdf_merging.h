@@ -27,7 +27,7 @@ namespace CGAL {
 namespace LCCH_segmentation {
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage4
   Which range of SDF values the bins of a region's histogram span.
 */
 enum class Sdf_histogram_normalization
@@ -43,7 +43,7 @@ enum class Sdf_histogram_normalization
 };
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage4
 
   The parameters of the SDF remerging of stage 4 (see `internal::merge_regions_by_sdf()`,
   used by the segmentation pipeline).

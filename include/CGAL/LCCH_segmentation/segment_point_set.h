@@ -36,7 +36,7 @@ namespace LCCH_segmentation {
 constexpr std::size_t pipeline_sdf_sample_stride = 4;
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationPipeline
   What `segment_point_set()` did, stage by stage.
 */
 struct Segmentation_report
@@ -95,7 +95,7 @@ inline std::vector<std::size_t> representatives(const std::vector<Point>& points
 /// \endcond
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationPipeline
 
   Segments a point set into parts with the whole method: neighborhoods and normals (stage 0),
   concave-convex features (1), semantic clustering (2), variational merging (3), shape

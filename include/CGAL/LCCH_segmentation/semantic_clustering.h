@@ -32,7 +32,7 @@ namespace CGAL {
 namespace LCCH_segmentation {
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage2
   The thresholds of the semantic clustering (stage 2), with their defaults.
 */
 struct Semantic_clustering_options
@@ -71,7 +71,7 @@ struct Semantic_clustering_options
 };
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage2
   \cgalModels `RegionKind`
 
   Boundary (saddle) regions, the paper's Algorithm 1: seeds are saddle feature points (see
@@ -81,13 +81,20 @@ struct Semantic_clustering_options
 class Boundary_region_kind
 {
 public:
+  /// The kind over the features of stage 1, with the saddle thresholds and the minimum
+  /// boundary size of `options`. Both are referenced, not copied: they must outlive the kind.
   Boundary_region_kind(const Concave_convex_features& features, const Semantic_clustering_options& options)
     : m_features(features), m_options(options)
   {}
+  /// Whether point `i` is a saddle feature point.
   bool is_seed(std::size_t i) const { return is_saddle(i); }
+  /// The concave share of point `i`.
   double seed_priority(std::size_t i) const { return m_features.concave_share(i); }
+  /// Whether point `j` is a saddle feature point.
   bool may_join(std::size_t, std::size_t, std::size_t j, std::size_t) const { return is_saddle(j); }
+  /// `Semantic_clustering_options::minimum_boundary_size`.
   std::size_t minimum_region_size() const { return m_options.minimum_boundary_size; }
+  /// `Region_kind::boundary`.
   Region_kind kind() const { return Region_kind::boundary; }
 
 private:
@@ -100,7 +107,7 @@ private:
 };
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage2
   \cgalModels `RegionKind`
 
   Planar regions: seeds are points of the planar attribute (planar share at least
@@ -113,23 +120,34 @@ private:
 class Planar_region_kind
 {
 public:
+  /// The kind over the features of stage 1 with the thresholds of `options`; regions of fewer
+  /// than `minimum_size` points are dissolved. `normals` (unit normals, indexed like the
+  /// points; may be null) bound the angle to the seed's normal. All are referenced, not
+  /// copied: they must outlive the kind.
   Planar_region_kind(const Concave_convex_features& features, const Semantic_clustering_options& options,
                      std::size_t minimum_size, const std::vector<internal::Vector>* normals = nullptr)
     : m_features(features), m_options(options), m_minimum_size(minimum_size), m_normals(normals),
       m_cos_angle(std::cos(options.maximum_planar_angle * 3.14159265358979323846 / 180.))
   {}
+  /// Whether point `i` meets the planar attribute and has no more concave share than
+  /// `Semantic_clustering_options::maximum_growth_concave_share`.
   bool is_seed(std::size_t i) const
   {
     return attribute(i) >= m_options.planar_share &&
            m_features.concave_share(i) <= m_options.maximum_growth_concave_share;
   }
+  /// The planar share of point `i`.
   double seed_priority(std::size_t i) const { return attribute(i); }
+  /// Whether the relation of `entry` is planar, `j` would be a seed, and the normal of `j` is
+  /// within the maximum planar angle of the seed's.
   bool may_join(std::size_t seed, std::size_t, std::size_t j, std::size_t entry) const
   {
     return m_features.relation_class(entry) == Relation_class::planar && is_seed(j) &&
            (m_normals == nullptr || (*m_normals)[j] * (*m_normals)[seed] >= m_cos_angle);
   }
+  /// The `minimum_size` given to the constructor.
   std::size_t minimum_region_size() const { return m_minimum_size; }
+  /// `Region_kind::planar`.
   Region_kind kind() const { return Region_kind::planar; }
 
 private:
@@ -142,7 +160,7 @@ private:
 };
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage2
   \cgalModels `RegionKind`
 
   Convex regions: seeds are points of the convex attribute (convex and weak convex share at
@@ -153,23 +171,31 @@ private:
 class Convex_region_kind
 {
 public:
+  /// The kind over the features of stage 1 with the thresholds of `options`; regions of fewer
+  /// than `minimum_size` points are dissolved. Both are referenced, not copied.
   Convex_region_kind(const Concave_convex_features& features, const Semantic_clustering_options& options,
                      std::size_t minimum_size)
     : m_features(features), m_options(options), m_minimum_size(minimum_size)
   {}
+  /// Whether point `i` meets the convex attribute and has no more concave share than
+  /// `Semantic_clustering_options::maximum_growth_concave_share`.
   bool is_seed(std::size_t i) const
   {
     return m_features.convex_share(i) >= m_options.convex_share &&
            m_features.concave_share(i) <= m_options.maximum_growth_concave_share;
   }
+  /// The convex and weak convex share of point `i`.
   double seed_priority(std::size_t i) const { return m_features.convex_share(i); }
+  /// Whether the relation of `entry` is planar, weak convex or convex and `j` would be a seed.
   bool may_join(std::size_t, std::size_t, std::size_t j, std::size_t entry) const
   {
     const Relation_class c = m_features.relation_class(entry);
     return (c == Relation_class::planar || c == Relation_class::weak_convex || c == Relation_class::convex) &&
            is_seed(j);
   }
+  /// The `minimum_size` given to the constructor.
   std::size_t minimum_region_size() const { return m_minimum_size; }
+  /// `Region_kind::convex`.
   Region_kind kind() const { return Region_kind::convex; }
 
 private:
@@ -179,7 +205,7 @@ private:
 };
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage2
   \cgalModels `RegionKind`
 
   Weak-concave regions, where regions of other kinds meet planar ones: seeds are points whose
@@ -189,18 +215,25 @@ private:
 class Weak_concave_region_kind
 {
 public:
+  /// The kind over the features of stage 1 with the thresholds of `options`; regions of fewer
+  /// than `minimum_size` points are dissolved. Both are referenced, not copied.
   Weak_concave_region_kind(const Concave_convex_features& features, const Semantic_clustering_options& options,
                            std::size_t minimum_size)
     : m_features(features), m_options(options), m_minimum_size(minimum_size)
   {}
+  /// Whether the weak concave share of point `i` is at least `Semantic_clustering_options::weak_concave_share`.
   bool is_seed(std::size_t i) const { return attribute(i) >= m_options.weak_concave_share; }
+  /// The weak concave share of point `i`.
   double seed_priority(std::size_t i) const { return attribute(i); }
+  /// Whether the relation of `entry` is weak concave or planar and `j` would be a seed.
   bool may_join(std::size_t, std::size_t, std::size_t j, std::size_t entry) const
   {
     const Relation_class c = m_features.relation_class(entry);
     return (c == Relation_class::weak_concave || c == Relation_class::planar) && is_seed(j);
   }
+  /// The `minimum_size` given to the constructor.
   std::size_t minimum_region_size() const { return m_minimum_size; }
+  /// `Region_kind::weak_concave`.
   Region_kind kind() const { return Region_kind::weak_concave; }
 
 private:
@@ -238,7 +271,7 @@ Semantic_clustering_options semantic_clustering_options(const NamedParameters& n
 /// \endcond
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage2
 
   Stage 2 of the method, semantic clustering, on the results of stages 0 and 1:
   1. boundary regions (`Boundary_region_kind`), components smaller than
@@ -253,7 +286,10 @@ Semantic_clustering_options semantic_clustering_options(const NamedParameters& n
   \param graph the neighborhood graph (stage 0).
   \param features the concave-convex features over `graph` (stage 1).
   \param options the thresholds.
-  \param normals the unit normals, for the planar angle (optional).
+  \param normals the unit normals, indexed like the points, for the planar angle (optional:
+         without them planar regions are not bounded by the angle to their seed's normal).
+  \return the regions: every point's region and every region's kind.
+  \throws Invalid_input_error if the features do not have as many points as the graph.
 */
 inline Regions semantic_clustering(const Neighborhood_graph& graph, const Concave_convex_features& features,
                                    const Semantic_clustering_options& options = Semantic_clustering_options(),
@@ -276,11 +312,55 @@ inline Regions semantic_clustering(const Neighborhood_graph& graph, const Concav
 }
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
-  The same, with the thresholds given as named parameters: `saddle_concave_share`,
-  `saddle_planar_share`, `minimum_boundary_size`, `planar_share`, `convex_share`,
-  `weak_concave_share`, `minimum_region_size` (see `Semantic_clustering_options` for their
-  meaning and defaults), built with the functions of `CGAL::LCCH_segmentation::parameters`.
+  \ingroup PkgLCCHSegmentationStage2
+  The same, with the thresholds given as named parameters, built with the functions of
+  `CGAL::LCCH_segmentation::parameters`, and without normals (planar regions are then not
+  bounded by the angle to their seed's normal; `segment_point_set()` passes its normals).
+  \tparam NamedParameters a sequence of named parameters.
+  \param graph the neighborhood graph (stage 0).
+  \param features the concave-convex features over `graph` (stage 1).
+  \param np named parameters among the following ones (the members of
+         `Semantic_clustering_options` of the same names):
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{saddle_concave_share}
+      \cgalParamDescription{a saddle feature point has at least this share of concave and weak concave relations}
+      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.48 (the paper's)}
+    \cgalParamNEnd
+    \cgalParamNBegin{saddle_planar_share}
+      \cgalParamDescription{... and less than this share of planar relations}
+      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.15 (the paper's)}
+    \cgalParamNEnd
+    \cgalParamNBegin{minimum_boundary_size}
+      \cgalParamDescription{boundary components with fewer points are dropped}
+      \cgalParamType{`int`} \cgalParamDefault{8}
+    \cgalParamNEnd
+    \cgalParamNBegin{planar_share}
+      \cgalParamDescription{the planar share from which a point meets the planar attribute}
+      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.7}
+    \cgalParamNEnd
+    \cgalParamNBegin{maximum_planar_angle}
+      \cgalParamDescription{largest angle, in degrees, between the normal of a planar region's point and its seed's}
+      \cgalParamType{`double`} \cgalParamDefault{20}
+      \cgalParamExtra{not used here, as there are no normals; see the other overload}
+    \cgalParamNEnd
+    \cgalParamNBegin{convex_share}
+      \cgalParamDescription{the convex and weak convex share from which a point meets the convex attribute}
+      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.5}
+    \cgalParamNEnd
+    \cgalParamNBegin{maximum_growth_concave_share}
+      \cgalParamDescription{planar and convex regions take no point whose concave share exceeds this}
+      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0 (1 is the paper's growth)}
+    \cgalParamNEnd
+    \cgalParamNBegin{weak_concave_share}
+      \cgalParamDescription{the weak concave share from which a point meets the weak-concave attribute}
+      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.3}
+    \cgalParamNEnd
+    \cgalParamNBegin{minimum_region_size}
+      \cgalParamDescription{planar, convex and weak-concave regions with fewer points are dissolved}
+      \cgalParamType{`int`} \cgalParamDefault{0: max(10, n / 1000) for n points}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+  \return the regions: every point's region and every region's kind.
   \throws Invalid_input_error if a share lies outside [0, 1] or the features do not match the graph.
 */
 template <typename NamedParameters>

@@ -37,7 +37,7 @@ namespace CGAL {
 namespace LCCH_segmentation {
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage4
   The value of the shape diameter function at a point that has none: no valid ray remained
   (the rays escape through an open surface, or meet only surfaces that face the wrong way),
   or the point was not sampled (see `Sdf_options::sample_stride`). Every valid value is
@@ -46,7 +46,7 @@ namespace LCCH_segmentation {
 constexpr double no_sdf_value = -1.;
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage4
   How the lengths of the kept rays of a point are combined into its SDF value.
   Both multiply the length \f$d\f$ of a ray by the cosine of its angle \f$\theta\f$ with the
   inward normal, as the paper's eqs. (12) and (13) do: \f$\cos\theta \, d\f$ is the depth of the
@@ -64,7 +64,7 @@ enum class Sdf_weighting
 };
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage4
 
   The parameters of the point-cloud shape diameter function (see
   `compute_shape_diameter_function()`). The defaults are the paper's where it gives one (cone
@@ -483,7 +483,7 @@ Sdf_options sdf_options_from(const NamedParameters& np, Sdf_options o = Sdf_opti
 /// \endcond
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage4
 
   Computes the shape diameter function (SDF) of a point cloud: at every point, the local
   thickness of the solid the points sample, measured by rays shot into the solid.

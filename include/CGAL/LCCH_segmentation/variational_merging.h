@@ -32,7 +32,7 @@ namespace CGAL {
 namespace LCCH_segmentation {
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage3
   How stage 3 prices the merge of two adjacent regions (the paper does not say).
 */
 enum class Merging_pair_cost
@@ -44,7 +44,7 @@ enum class Merging_pair_cost
 };
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage3
   The parameters of the variational merging (stage 3).
 */
 struct Variational_merging_options
@@ -74,7 +74,7 @@ struct Variational_merging_options
 };
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage3
   What stage 3 did: the threshold it used, the number of merges and of proxy fits.
 */
 struct Variational_merging_report
@@ -146,7 +146,7 @@ inline double squared_noise_level(const std::vector<Point>& points, const Neighb
 /// \endcond
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
+  \ingroup PkgLCCHSegmentationStage3
 
   Stage 3 of the method: merges adjacent regions that one quadric describes as well as two.
 
@@ -163,7 +163,7 @@ inline double squared_noise_level(const std::vector<Point>& points, const Neighb
 
   Boundary (saddle) regions separate parts and are never merged here.
 
-  \param points the positions (indexed like the graph).
+  \param points the positions (indexed like the graph), as `CGAL::Simple_cartesian<double>::Point_3`.
   \param graph the neighborhood graph.
   \param regions the regions of stage 2, merged in place; ids stay contiguous.
   \param options the parameters.
@@ -295,9 +295,42 @@ inline Variational_merging_report variational_merging(const std::vector<internal
 }
 
 /*!
-  \ingroup PkgLCCHSegmentationRef
-  The same with the parameters as named parameters: `merging_quantile`, `merging_error_floor`,
-  `merging_error_ceiling`, `merging_threshold`, `merging_pair_cost` (see `Variational_merging_options`).
+  \ingroup PkgLCCHSegmentationStage3
+  The same with the parameters as named parameters (the members of
+  `Variational_merging_options`), built with the functions of `CGAL::LCCH_segmentation::parameters`.
+  \tparam NamedParameters a sequence of named parameters.
+  \param points the positions (indexed like the graph), as `CGAL::Simple_cartesian<double>::Point_3`.
+  \param graph the neighborhood graph.
+  \param regions the regions of stage 2, merged in place; ids stay contiguous.
+  \param np named parameters among the following ones:
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{merging_quantile}
+      \cgalParamDescription{the adaptive threshold is the value at this quantile of the non-zero initial pair costs}
+      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.2 (the paper's "lowest 20 %")}
+    \cgalParamNEnd
+    \cgalParamNBegin{merging_error_floor}
+      \cgalParamDescription{floor under the adaptive threshold, as a relative RMS error}
+      \cgalParamType{`double`} \cgalParamDefault{0.003}
+    \cgalParamNEnd
+    \cgalParamNBegin{merging_error_ceiling}
+      \cgalParamDescription{ceiling over the adaptive threshold, as a relative RMS error}
+      \cgalParamType{`double`, at least the floor} \cgalParamDefault{0.015}
+    \cgalParamNEnd
+    \cgalParamNBegin{merging_noise_factor}
+      \cgalParamDescription{a union also merges when its mean squared error is at most this times the squared noise level}
+      \cgalParamType{`double`, non-negative} \cgalParamDefault{4}
+    \cgalParamNEnd
+    \cgalParamNBegin{merging_threshold}
+      \cgalParamDescription{a fixed threshold on the relative RMS error instead of the adaptive one; negative: adaptive}
+      \cgalParamType{`double`} \cgalParamDefault{-1}
+    \cgalParamNEnd
+    \cgalParamNBegin{merging_pair_cost}
+      \cgalParamDescription{how pairs are priced}
+      \cgalParamType{`Merging_pair_cost`} \cgalParamDefault{`Merging_pair_cost::union_fit`}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+  \return what was done.
+  \throws Invalid_input_error if a parameter is out of its range.
 */
 template <typename NamedParameters>
 Variational_merging_report variational_merging(const std::vector<internal::Point>& points,
