@@ -60,6 +60,7 @@ struct Options {
   std::vector<int> thumbnail_models = {1, 121, 381};
   std::size_t points = 20000;
   unsigned threads = 2;
+  bool benchmark = true;  ///< --skip-benchmark: only the figures that need no benchmark run
 };
 
 void usage(std::ostream& os) {
@@ -73,7 +74,8 @@ void usage(std::ostream& os) {
         "  --stages-model N         the model drawn after each stage (default 381, a four-legged animal)\n"
         "  --thumbnail-models LIST  the runner thumbnails put in psb_thumbnails.png (default 1,121,381)\n"
         "  --threads T              models in parallel in the benchmark run (default 2)\n"
-        "  --snowman FILE           the sample of the README picture (default data/snowman.ply)\n";
+        "  --snowman FILE           the sample of the README picture (default data/snowman.ply)\n"
+        "  --skip-benchmark         only snowman_segmented.png and the stage figures (no benchmark run)\n";
 }
 
 void write(const std::string& path, const lcch_render::Image& image) {
@@ -103,8 +105,7 @@ void snowman_figure(const Options& o) {
   ro.width = ro.height = 320;
   ro.views = {lcch_render::front_view(), lcch_render::three_quarter_view(), lcch_render::top_view()};
   ro.legend = true;
-  ro.title = "data/snowman.ply, " + std::to_string(points.size()) + " points, segment_point_set(): " +
-             std::to_string(k) + " segments";
+  ro.title = "snowman.ply: " + std::to_string(k) + " segments";
   lcch_render::Image image;
   std::string error;
   if (!lcch_render::render_points_image(xyz, normals.empty() ? nullptr : &normals, labels, ro, image, &error))
@@ -272,6 +273,7 @@ int main(int argc, char** argv) {
       else if (a == "--work") o.work = value();
       else if (a == "--models") o.models = value();
       else if (a == "--snowman") o.snowman = value();
+      else if (a == "--skip-benchmark") o.benchmark = false;
       else if (a == "--stages-model") o.stages_model = std::stoi(value());
       else if (a == "--threads") o.threads = static_cast<unsigned>(std::stoul(value()));
       else if (a == "--thumbnail-models") {
@@ -290,7 +292,7 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(o.out);
     snowman_figure(o);
     stages_figure(o);
-    benchmark_figures(o);
+    if (o.benchmark) benchmark_figures(o);
     std::printf("psb_figures: done in %.0f s\n", timer.time());
     return 0;
   } catch (const std::exception& e) {

@@ -442,6 +442,38 @@ TEST_CASE("charts: PNG files with the expected size", "[psb_runner][chart]") {
   CHECK_THROWS_AS(psb::chart::write_png((dir / "no" / "such" / "x.png").string(), img), std::runtime_error);
 }
 
+TEST_CASE("thumbnails: colours matched to the reference, a PNG per model, listed in the summary", "[psb_runner][thumbnails]") {
+  const psb::Mesh m = cube();  // 12 faces, all of equal area
+  const std::vector<int> human = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2};
+  // The same partition under other ids, plus a split of segment 2 into two.
+  const std::vector<int> method = {7, 7, 7, 7, 3, 3, 3, 3, 5, 5, 9, 9};
+  const std::vector<int> matched = psb::match_colors(m, method, human);
+  CHECK(std::vector<int>(matched.begin(), matched.begin() + 8) == std::vector<int>(human.begin(), human.begin() + 8));
+  CHECK(matched[8] == matched[9]);
+  CHECK(matched[10] == matched[11]);
+  CHECK(((matched[8] == 2) != (matched[10] == 2)));  // one half keeps colour 2, the other a new one
+  CHECK((std::min)(matched[8], matched[10]) == 2);
+  CHECK((std::max)(matched[8], matched[10]) == 3);
+
+  const lcch_render::Image image = psb::render_thumbnail(m, {{"human", human}, {"lcch", method}}, human, 64);
+  CHECK(image.width == 2 * 64);
+  CHECK(image.height > 64);
+  const fs::path dir = fresh_dir("thumbnails");
+  fs::create_directories(dir / psb::thumbnail_folder());
+  psb::write_thumbnail((dir / psb::thumbnail_folder() / "7.png").string(), image);
+  psb::Result_row row;
+  row.model = 7;
+  row.category = "Human";
+  row.method = "lcch";
+  std::ostringstream summary;
+  psb::write_thumbnail_section(summary, dir.string(), {row});
+  CHECK(summary.str().find("![7](thumbnails/7.png)") != std::string::npos);
+  row.model = 8;  // no file: no section
+  std::ostringstream none;
+  psb::write_thumbnail_section(none, dir.string(), {row});
+  CHECK(none.str().empty());
+}
+
 // ------------------------------------------------------------------------------------------
 // End to end on the data
 // ------------------------------------------------------------------------------------------

@@ -25,6 +25,7 @@ namespace CGAL {
 namespace LCCH_segmentation {
 
 /*!
+  \ingroup PkgLCCHSegmentationUtilities
   The analytic solids that `generate_sample_shape()` samples. All dimensions are exact (the
   tests check the samples against them); `z` is up, every shape is roughly of unit size.
   Parts are numbered from 0 and meet at concave creases, as the parts of real objects do.
@@ -56,6 +57,7 @@ namespace LCCH_segmentation {
 enum class Sample_shape { sphere, ellipsoid, torus, c_shape, table, snowman, dumbbell, cup };
 
 /*!
+  \ingroup PkgLCCHSegmentationUtilities
   A point cloud with exact normals and the ground-truth part of every point, as produced by
   `generate_sample_shape()`. The three vectors have the same size; entry `i` of each describes
   point `i`.
@@ -519,6 +521,7 @@ inline const std::vector<std::pair<Sample_shape, const char*>>& shape_names()
 /// \endcond
 
 /*!
+  \ingroup PkgLCCHSegmentationUtilities
   Samples `number_of_points` points uniformly by area on the surface of the solid `shape`
   (see `Sample_shape` for the dimensions and the parts), with the exact outward unit normal
   and the ground-truth part of each point.
@@ -600,6 +603,7 @@ Labeled_point_cloud<Kernel> generate_sample_shape(Sample_shape shape, std::size_
 }
 
 /*!
+  \ingroup PkgLCCHSegmentationUtilities
   The name of `shape`: the enumerator's name, e.g. `"table"` or `"c_shape"`.
 
   \throws std::invalid_argument if `shape` is not one of the enumerators of `Sample_shape`
@@ -613,6 +617,7 @@ inline std::string to_string(Sample_shape shape)
 }
 
 /*!
+  \ingroup PkgLCCHSegmentationUtilities
   The shape named `name`, the inverse of `to_string()`.
 
   \throws std::invalid_argument if `name` names no shape; the message quotes `name` and lists
@@ -631,6 +636,7 @@ inline Sample_shape sample_shape_from_string(const std::string& name)
 }
 
 /*!
+  \ingroup PkgLCCHSegmentationUtilities
   All shapes, in the order of the enumerators of `Sample_shape`.
 */
 inline std::vector<Sample_shape> all_sample_shapes()

@@ -116,13 +116,55 @@ inline std::vector<std::size_t> representatives(const std::vector<Point>& points
   \param points the input points.
   \param label_map receives the segment of every point; left untouched when the callback stops
          the computation or an exception is thrown.
-  \param np named parameters: `point_map`, `normal_map` (optional: normals are estimated when
-         absent; a zero normal is an error), `callback` (advancement in [0,1]; returning false
-         stops cleanly), `last_stage` (`int` 2..5, default 5: stop after that stage and write its
-         regions, to look at each stage), `segmentation_report` (a `Segmentation_report*`
-         filled with times and counts), and the parameters of every stage
-         (`number_of_neighbors`, thresholds, ...) as their headers list them; in the pipeline
-         `sdf_sample_stride` defaults to 4 (stage 4 needs region histograms only), not 1.
+  \param np named parameters among the following ones, and those of every stage, with the
+         same meaning and defaults as where they are documented: stage 0 `number_of_neighbors`,
+         `number_of_normal_neighbors` (`build_neighborhood_graph()`, `estimate_normals()`);
+         stage 1 `planar_threshold`, `convex_threshold`, `concave_threshold`,
+         `relation_normalization`, `reference_number_of_points`
+         (`compute_concave_convex_features()`); stage 2 `saddle_concave_share`,
+         `saddle_planar_share`, `minimum_boundary_size`, `planar_share`, `maximum_planar_angle`,
+         `convex_share`, `maximum_growth_concave_share`, `weak_concave_share`,
+         `minimum_region_size` (`semantic_clustering()`); stage 3 `merging_quantile`,
+         `merging_error_floor`, `merging_error_ceiling`, `merging_noise_factor`,
+         `merging_threshold`, `merging_pair_cost` (`variational_merging()`); stage 4 the `sdf_*`
+         parameters of `compute_shape_diameter_function()` and of `Sdf_merging_options`
+         (`sdf_number_of_bins` 20, `sdf_histogram_normalization` global, `sdf_range_quantile`
+         0.01, `sdf_merging_threshold` 0.15, `sdf_maximum_concave_border_share` 0.5,
+         `sdf_minimum_relative_range` 1). Stage 5 uses the defaults of `Graph_cut_options`.
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{point_map}
+      \cgalParamDescription{a property map associating points to the elements of `points`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3`}
+      \cgalParamDefault{`CGAL::Identity_property_map`, or the point map of a `CGAL::Point_set_3`}
+    \cgalParamNEnd
+    \cgalParamNBegin{normal_map}
+      \cgalParamDescription{a property map associating outward normals to the elements of `points`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Vector_3`}
+      \cgalParamDefault{the normal map of a `CGAL::Point_set_3` if it has one; otherwise none, and
+                        normals are estimated as `estimate_normals()` does}
+      \cgalParamExtra{normals need not be unit; a zero normal is an error}
+    \cgalParamNEnd
+    \cgalParamNBegin{callback}
+      \cgalParamDescription{receives the advancement in [0,1]; returning `false` stops the
+                            computation cleanly: the function then returns 0}
+      \cgalParamType{`std::function<bool(double)>`} \cgalParamDefault{none}
+    \cgalParamNEnd
+    \cgalParamNBegin{last_stage}
+      \cgalParamDescription{stop after this stage and write its regions, to look at each stage}
+      \cgalParamType{`int` in 2..5} \cgalParamDefault{5: the whole method}
+    \cgalParamNEnd
+    \cgalParamNBegin{segmentation_report}
+      \cgalParamDescription{receives the time and the number of regions of every stage}
+      \cgalParamType{`Segmentation_report*`} \cgalParamDefault{`nullptr`: no report}
+    \cgalParamNEnd
+    \cgalParamNBegin{sdf_sample_stride}
+      \cgalParamDescription{rays of stage 4 are shot from every s-th distinct point only}
+      \cgalParamType{`int`, at least 1}
+      \cgalParamDefault{`pipeline_sdf_sample_stride` (4): stage 4 needs region histograms only,
+                        not every point's value (the function `compute_shape_diameter_function()`
+                        alone defaults to 1)}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
 
   \return the number of segments K, or 0 when the callback stopped the computation.
   \throws Invalid_input_error on bad input (empty range, fewer than k+1 distinct points,
