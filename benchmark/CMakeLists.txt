@@ -59,3 +59,14 @@ if(TARGET psb_pcl_methods)
   target_compile_definitions(psb_figures PRIVATE LCCH_HAVE_PCL)
   target_link_libraries(psb_figures PRIVATE ${PCL_LIBRARIES})
 endif()
+
+# scaling_benchmark: time per stage and peak memory over cloud sizes (issue 7), with the PCL peers
+# on the same clouds when they are built.
+add_executable(scaling_benchmark scaling_benchmark.cpp)
+target_include_directories(scaling_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(scaling_benchmark PRIVATE CGAL::LCCH_segmentation Threads::Threads)
+if(TARGET psb_pcl_methods)
+  target_sources(scaling_benchmark PRIVATE $<TARGET_OBJECTS:psb_pcl_methods>)
+  target_compile_definitions(scaling_benchmark PRIVATE LCCH_HAVE_PCL)
+  target_link_libraries(scaling_benchmark PRIVATE ${PCL_LIBRARIES})
+endif()

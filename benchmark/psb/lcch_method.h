@@ -65,7 +65,6 @@ struct Lcch_method : Point_method {
     const LS::Semantic_clustering_options clustering;
     const LS::Variational_merging_options merging;
     const LS::Sdf_merging_options sdf_merging;
-    const LS::Sdf_options sdf;
     const auto number = [&](const std::string& key, double fallback) {
       auto it = params.find(key);
       if (it == params.end()) return fallback;
@@ -113,7 +112,7 @@ struct Lcch_method : Point_method {
       LP::sdf_merging_threshold(number("sdf_merging_threshold", sdf_merging.threshold)),
       LP::sdf_maximum_concave_border_share(number("sdf_maximum_concave_border_share", sdf_merging.maximum_concave_border_share)),
       LP::sdf_minimum_convex_border_share(number("sdf_minimum_convex_border_share", sdf_merging.minimum_convex_border_share)),
-      LP::sdf_number_of_rays(int(number("sdf_number_of_rays", double(sdf.number_of_rays)))),
+      LP::sdf_number_of_rays(int(number("sdf_number_of_rays", double(LS::pipeline_sdf_number_of_rays)))),
       LP::sdf_sample_stride(int(number("sdf_sample_stride", double(LS::pipeline_sdf_sample_stride)))),
       LP::simplification_size(int(number("simplification_size", double(LS::default_simplification_size)))),
       LP::last_stage(int(number("last_stage", 5))), LP::segmentation_report(&report));

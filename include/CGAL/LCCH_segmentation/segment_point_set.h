@@ -43,6 +43,9 @@ namespace LCCH_segmentation {
 /// The default `sdf_sample_stride` of `segment_point_set()` (the SDF function's own default is 1).
 constexpr std::size_t pipeline_sdf_sample_stride = 4;
 
+/// The default `sdf_number_of_rays` of `segment_point_set()` (the SDF function's own default is 30).
+constexpr std::size_t pipeline_sdf_number_of_rays = 10;
+
 /// The default `simplification_size` of `segment_point_set()`: clouds with more distinct points
 /// are simplified on a grid to about this many before the stages run.
 constexpr std::size_t default_simplification_size = 20000;
@@ -195,7 +198,8 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
   callable alone (see their headers).
 
   Every input point gets a label `0..K-1`, written to `label_map` in the order of the range;
-  exact duplicates get the label of their first occurrence. The result is the same whatever the
+  exact duplicates get the label of their first occurrence, and above `simplification_size`
+  distinct points every point gets the label of its grid cell. The result is the same whatever the
   `ConcurrencyTag`.
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
@@ -222,7 +226,7 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
          parameters of `compute_shape_diameter_function()` and of `Sdf_merging_options`
          (`sdf_number_of_bins` 20, `sdf_histogram_normalization` global, `sdf_range_quantile`
          0.01, `sdf_merging_threshold` 0.15, `sdf_maximum_concave_border_share` 0.5,
-         `sdf_minimum_relative_range` 1). Stage 5 uses the defaults of `Graph_cut_options`.
+         `sdf_minimum_convex_border_share` 0.3, `sdf_minimum_relative_range` 1). Stage 5 uses the defaults of `Graph_cut_options`.
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map}
       \cgalParamDescription{a property map associating points to the elements of `points`}
@@ -255,6 +259,24 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
       \cgalParamDefault{`pipeline_sdf_sample_stride` (4): stage 4 needs region histograms only,
                         not every point's value (the function `compute_shape_diameter_function()`
                         alone defaults to 1)}
+    \cgalParamNEnd
+    \cgalParamNBegin{sdf_number_of_rays}
+      \cgalParamDescription{rays per point in stage 4}
+      \cgalParamType{`int`, at least 1}
+      \cgalParamDefault{`pipeline_sdf_number_of_rays` (10): the region histograms average many
+                        points, so fewer rays per point lose nothing measurable (the function
+                        `compute_shape_diameter_function()` alone defaults to 30)}
+    \cgalParamNEnd
+    \cgalParamNBegin{simplification_size}
+      \cgalParamDescription{when the input has more distinct points than this, the stages run on a
+                            grid simplification of about this many points
+                            (`CGAL::grid_simplify_point_set()`, with the smallest cell size of
+                            the form diagonal times \f$2^{-j/8}\f$ that leaves at most this many
+                            occupied cells), and every input point takes the label of the point
+                            kept in its cell; 0 never simplifies}
+      \cgalParamType{`int`, 0 or at least 2(k+1)}
+      \cgalParamDefault{`default_simplification_size` (20000), the density the defaults were
+                        tuned at on the Princeton benchmark}
     \cgalParamNEnd
   \cgalNamedParamsEnd
 
@@ -383,6 +405,8 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
       // and stage 4 from 7.7 s to 1.2 s per model); sdf_sample_stride overrides it.
       Sdf_options sdf_defaults;
       sdf_defaults.sample_stride = pipeline_sdf_sample_stride;
+      // and 10 rays instead of 30 (23 models: 1-RI 0.3516 -> 0.3514, stage 4 about 2.3 times faster).
+      sdf_defaults.number_of_rays = pipeline_sdf_number_of_rays;
       internal::shape_diameter_function<ConcurrencyTag>(pts, normals, graph, internal::sdf_options_from(np, sdf_defaults),
                                                         sdf, progress.window(0.5, 0.85));
       std::vector<char> mergeable(regions.number_of_regions());
