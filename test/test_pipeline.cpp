@@ -271,8 +271,14 @@ TEST_CASE("Above simplification_size points, the stages run on a grid simplifica
   const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::snowman, 30000, 5);
   std::vector<std::size_t> indices(cloud.points.size());
   std::iota(indices.begin(), indices.end(), std::size_t(0));
-  const auto run = [&](int size, LS::Segmentation_report& report) {
+  const auto run = [&](int size, LS::Segmentation_report& report, bool sequential = false) {
     std::vector<int> labels(cloud.points.size(), -1);
+    if(sequential)
+      LS::segment_point_set<CGAL::Sequential_tag>(indices, CGAL::make_property_map(labels),
+                          LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(
+                                        const_cast<std::vector<Point>&>(cloud.points))),
+                                      LP::segmentation_report(&report), LP::simplification_size(size)));
+    else
     LS::segment_point_set(indices, CGAL::make_property_map(labels),
                           LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(
                                         const_cast<std::vector<Point>&>(cloud.points))),
@@ -299,6 +305,9 @@ TEST_CASE("Above simplification_size points, the stages run on a grid simplifica
     CHECK(inserted.first->second == labels[i]);
   }
   CHECK(cell_label.size() == report.working_points);
+  // The same labels on one thread.
+  LS::Segmentation_report sequential;
+  CHECK(run(8000, sequential, true) == labels);
   // 0 turns it off; a size at or above the point count changes nothing.
   LS::Segmentation_report off;
   run(0, off);
