@@ -206,16 +206,16 @@ int main(int argc, char** argv)
   try
   {
     Point_set points;
+    // read_point_set() checks the file first (a PLY with integer coordinates would crash CGAL's
+    // mesh reader), so it runs before the probe for faces.
+    LS::read_point_set(input, points);
     if(has_faces(input))
     {
       sample_mesh(input, mesh_samples, seed, points);
       std::cout << "sampled " << points.size() << " points on the mesh " << input << "\n";
     }
     else
-    {
-      LS::read_point_set(input, points);
       std::cout << "read " << points.size() << " points from " << input << "\n";
-    }
     if(force_normals && points.has_normal_map())
       points.remove_normal_map();
     auto truth = points.property_map<int>("label");

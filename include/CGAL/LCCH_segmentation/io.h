@@ -15,8 +15,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace CGAL {
 namespace LCCH_segmentation {
@@ -34,6 +39,351 @@ inline std::string lower_extension(const std::string& filename)
   return ext;
 }
 
+// The whole file, or throws.
+inline std::string file_contents(const std::string& filename)
+{
+  std::ifstream in(filename, std::ios::binary);
+  if(!in)
+    throw Invalid_input_error("cannot open '" + filename + "'");
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+
+// A non-negative decimal integer made of digits only, at most 1e15 (no file of ours holds more).
+inline bool parse_count(const std::string& text, unsigned long long& value)
+{
+  if(text.empty() || text.size() > 15)
+    return false;
+  value = 0;
+  for(char c : text)
+  {
+    if(c < '0' || c > '9')
+      return false;
+    value = value * 10 + static_cast<unsigned long long>(c - '0');
+  }
+  return true;
+}
+
+// Size in bytes of a PLY scalar type (the names CGAL's reader knows), 0 for an unknown name.
+inline std::size_t ply_type_size(const std::string& type, bool& floating)
+{
+  floating = type == "float" || type == "float32" || type == "double" || type == "float64";
+  if(type == "char" || type == "int8" || type == "uchar" || type == "uint8")
+    return 1;
+  if(type == "short" || type == "int16" || type == "ushort" || type == "uint16")
+    return 2;
+  if(type == "int" || type == "int32" || type == "uint" || type == "uint32" || type == "float" || type == "float32")
+    return 4;
+  if(type == "double" || type == "float64")
+    return 8;
+  return 0;
+}
+
+// Checks a PLY file before CGAL's reader sees it, so that what it cannot handle is an error that
+// names the problem and never a crash or a huge allocation: CGAL 5.5 dereferences a null pointer
+// (assertions are off in release builds) when a position or normal is not a float or double,
+// writes 0 for a missing coordinate, reserves whatever count the header declares, resizes a
+// list to whatever count the body declares, and ignores rows the header does not declare.
+// The walk through the body checks every element count and list length against the bytes left.
+inline void check_ply(const std::string& filename)
+{
+  struct Property
+  {
+    std::string name;
+    bool list = false;
+    std::size_t size = 0;       // bytes of a value (of an item for a list)
+    std::size_t count_size = 0; // bytes of the count of a list
+    bool count_signed = false;
+    std::string type;           // type of a value (of an item for a list)
+    bool floating = false;
+  };
+  struct Element
+  {
+    std::string name;
+    unsigned long long count = 0;
+    std::vector<Property> properties;
+  };
+  const std::string data = file_contents(filename);
+  const auto fail = [&](const std::string& what) { throw Invalid_input_error("cannot parse '" + filename + "' as ply: " + what); };
+
+  // Header.
+  std::vector<Element> elements;
+  int format = -1; // 0 ascii, 1 binary little endian, 2 binary big endian
+  std::size_t pos = 0, line_number = 0;
+  bool ended = false;
+  while(pos < data.size() && !ended)
+  {
+    std::size_t eol = data.find('\n', pos);
+    if(eol == std::string::npos)
+      eol = data.size();
+    std::istringstream line(data.substr(pos, eol - pos));
+    pos = eol + 1;
+    ++line_number;
+    std::vector<std::string> words;
+    for(std::string w; line >> w;)
+      words.push_back(w);
+    const std::string where = " (header line " + std::to_string(line_number) + ")";
+    if(line_number == 1)
+    {
+      if(words.size() != 1 || words[0] != "ply")
+        fail("the first line is not 'ply'");
+      continue;
+    }
+    if(line_number == 2)
+    {
+      if(words.size() != 3 || words[0] != "format")
+        fail("the second line is not 'format <ascii|binary_little_endian|binary_big_endian> 1.0'");
+      if(words[1] == "ascii")
+        format = 0;
+      else if(words[1] == "binary_little_endian")
+        format = 1;
+      else if(words[1] == "binary_big_endian")
+        format = 2;
+      else
+        fail("unknown format '" + words[1] + "'");
+      continue;
+    }
+    if(words.empty())
+      fail("empty line in the header" + where);
+    const std::string& keyword = words[0];
+    if(keyword == "comment" || keyword == "obj_info")
+      continue;
+    if(keyword == "end_header")
+    {
+      ended = true;
+      continue;
+    }
+    if(keyword == "element")
+    {
+      Element e;
+      if(words.size() != 3 || !parse_count(words[2], e.count))
+        fail("malformed element line" + where);
+      e.name = words[1];
+      elements.push_back(e);
+      continue;
+    }
+    if(keyword == "property")
+    {
+      if(elements.empty())
+        fail("a property before any element" + where);
+      Property p;
+      bool floating = false;
+      if(words.size() == 5 && words[1] == "list")
+      {
+        p.list = true;
+        p.count_size = ply_type_size(words[2], floating);
+        p.count_signed = words[2] == "char" || words[2] == "int8" || words[2] == "short" || words[2] == "int16" ||
+                         words[2] == "int" || words[2] == "int32";
+        if(p.count_size == 0 || floating)
+          fail("the count of list '" + words[4] + "' has type '" + words[2] + "', not an integer type" + where);
+        p.size = ply_type_size(words[3], p.floating);
+        if(p.size == 0)
+          fail("unknown type '" + words[3] + "'" + where);
+        p.type = words[3];
+        p.name = words[4];
+      }
+      else if(words.size() == 3 && words[1] != "list")
+      {
+        p.size = ply_type_size(words[1], p.floating);
+        if(p.size == 0)
+          fail("unknown type '" + words[1] + "'" + where);
+        p.type = words[1];
+        p.name = words[2];
+      }
+      else
+        fail("malformed property line" + where);
+      for(const Property& q : elements.back().properties)
+        if(q.name == p.name)
+          fail("property '" + p.name + "' declared twice" + where);
+      elements.back().properties.push_back(p);
+      continue;
+    }
+    fail("unknown header keyword '" + keyword + "'" + where);
+  }
+  if(!ended)
+    fail("the header has no 'end_header' line");
+
+  // The vertices: positions, and normals if any, must be scalar float or double.
+  const Element* vertex = nullptr;
+  for(const Element& e : elements)
+    if(e.name == "vertex")
+    {
+      if(vertex != nullptr)
+        fail("two 'vertex' elements");
+      vertex = &e;
+    }
+  if(vertex == nullptr)
+    fail("no 'vertex' element");
+  const auto find = [&](const char* name) -> const Property* {
+    for(const Property& p : vertex->properties)
+      if(p.name == name)
+        return &p;
+    return nullptr;
+  };
+  for(const char* name : {"x", "y", "z"})
+    if(find(name) == nullptr)
+      fail(std::string("the vertices have no property '") + name + "'");
+  const bool some_normal = find("nx") || find("ny") || find("nz");
+  for(const char* name : {"x", "y", "z", "nx", "ny", "nz"})
+  {
+    const Property* p = find(name);
+    if(p == nullptr)
+    {
+      if(some_normal)
+        fail(std::string("the vertices have normal coordinates but no '") + name + "'");
+      continue;
+    }
+    if(p->list || !p->floating)
+      fail(std::string("vertex property '") + name + "' is " + (p->list ? "a list" : "of type '" + p->type + "'") +
+           "; positions and normals must be float or double");
+  }
+
+  // The body.
+  const std::size_t end = data.size();
+  if(format == 0)
+  {
+    const auto next_token = [&](std::size_t& begin, std::size_t& length) {
+      while(pos < end && is_space(data[pos]))
+        ++pos;
+      begin = pos;
+      while(pos < end && !is_space(data[pos]))
+        ++pos;
+      length = pos - begin;
+      return length > 0;
+    };
+    for(const Element& e : elements)
+    {
+      if(e.count > 0 && e.properties.empty())
+        fail("element '" + e.name + "' has no property");
+      for(unsigned long long r = 0; r < e.count; ++r)
+        for(const Property& p : e.properties)
+        {
+          std::size_t begin = 0, length = 0;
+          if(!next_token(begin, length))
+            fail("the file ends in " + e.name + " " + std::to_string(r) + " of the " + std::to_string(e.count) +
+                 " its header declares (truncated file)");
+          if(!p.list)
+            continue;
+          unsigned long long items = 0;
+          if(!parse_count(data.substr(begin, length), items))
+            fail("list '" + p.name + "' of " + e.name + " " + std::to_string(r) + " has a bad length '" +
+                 data.substr(begin, (std::min)(length, std::size_t(20))) + "'");
+          // Every item takes at least two bytes (a digit and a separator).
+          if(items > (end - pos) / 2 + 1)
+            fail("list '" + p.name + "' of " + e.name + " " + std::to_string(r) + " declares " + std::to_string(items) +
+                 " items, more than the file holds (truncated file)");
+          for(unsigned long long k = 0; k < items; ++k)
+            if(!next_token(begin, length))
+              fail("the file ends in list '" + p.name + "' of " + e.name + " " + std::to_string(r) + " (truncated file)");
+        }
+    }
+    while(pos < end && is_space(data[pos]))
+      ++pos;
+    if(pos < end)
+      fail("data after the last of the " + std::to_string(vertex->count) +
+           " vertices and other elements its header declares");
+  }
+  else
+  {
+    const auto read_count = [&](const Property& p) -> long long {
+      unsigned long long v = 0;
+      for(std::size_t b = 0; b < p.count_size; ++b)
+      {
+        const unsigned char byte = static_cast<unsigned char>(data[pos + (format == 1 ? p.count_size - 1 - b : b)]);
+        v = (v << 8) | byte;
+      }
+      pos += p.count_size;
+      if(p.count_signed && (v >> (8 * p.count_size - 1)) != 0)
+        return -1;
+      return static_cast<long long>(v);
+    };
+    for(const Element& e : elements)
+    {
+      if(e.count > 0 && e.properties.empty())
+        fail("element '" + e.name + "' has no property");
+      bool fixed = true;
+      std::size_t row = 0;
+      for(const Property& p : e.properties)
+      {
+        fixed = fixed && !p.list;
+        row += p.list ? p.count_size : p.size;
+      }
+      const auto truncated = [&]() {
+        fail("the file is shorter than the " + std::to_string(e.count) + " " + e.name + " rows its header declares (truncated file)");
+      };
+      if(e.count > (end - pos) / row)
+        truncated();
+      if(fixed)
+      {
+        pos += std::size_t(e.count) * row;
+        continue;
+      }
+      for(unsigned long long r = 0; r < e.count; ++r)
+        for(const Property& p : e.properties)
+        {
+          const std::size_t needed = p.list ? p.count_size : p.size;
+          if(end - pos < needed)
+            truncated();
+          if(!p.list)
+          {
+            pos += p.size;
+            continue;
+          }
+          const long long items = read_count(p);
+          if(items < 0)
+            fail("list '" + p.name + "' of " + e.name + " " + std::to_string(r) + " has a negative length");
+          if(static_cast<unsigned long long>(items) > (end - pos) / p.size)
+            truncated();
+          pos += std::size_t(items) * p.size;
+        }
+    }
+    // A line break after the data is tolerated; anything more is data the header does not declare.
+    if(end - pos > 2 || (end - pos >= 1 && data[pos] != '\n' && data[pos] != '\r'))
+      fail("data after the last of the " + std::to_string(vertex->count) +
+           " vertices and other elements its header declares");
+  }
+}
+
+// The vertex count an OFF header declares, or -1 when the header is not a plain OFF/COFF/NOFF/
+// CNOFF one (other variants are left to CGAL's reader). CGAL's reader stops silently at the end of
+// the file, so a truncated OFF file would lose its last vertices without this count.
+inline long long off_declared_vertices(const std::string& filename)
+{
+  const std::string data = file_contents(filename);
+  std::vector<std::string> words;
+  std::size_t pos = 0;
+  while(pos < data.size() && words.size() < 4)
+  {
+    if(data[pos] == '#')
+    {
+      while(pos < data.size() && data[pos] != '\n')
+        ++pos;
+      continue;
+    }
+    if(is_space(data[pos]))
+    {
+      ++pos;
+      continue;
+    }
+    const std::size_t begin = pos;
+    while(pos < data.size() && !is_space(data[pos]) && data[pos] != '#')
+      ++pos;
+    words.push_back(data.substr(begin, pos - begin));
+  }
+  if(words.size() < 4 || !(words[0] == "OFF" || words[0] == "COFF" || words[0] == "NOFF" || words[0] == "CNOFF"))
+    return -1;
+  unsigned long long vertices = 0, faces = 0, edges = 0;
+  if(!parse_count(words[1], vertices) || !parse_count(words[2], faces) || !parse_count(words[3], edges))
+    throw Invalid_input_error("cannot parse '" + filename + "' as off: malformed counts '" + words[1] + " " +
+                              words[2] + " " + words[3] + "'");
+  // A vertex takes at least six bytes ("0 0 0\n").
+  if(vertices > (data.size() - pos) / 6 + 1)
+    throw Invalid_input_error("cannot parse '" + filename + "' as off: it declares " + std::to_string(vertices) +
+                              " vertices, more than the file holds (truncated file)");
+  return static_cast<long long>(vertices);
+}
+
 } // namespace internal
 /// \endcond
 
@@ -47,9 +397,16 @@ inline std::string lower_extension(const std::string& filename)
   A normal map that the file declares but fills with zeros everywhere is removed, so that
   callers estimate normals instead of dividing by zero.
 
+  A PLY file is checked before it is read: its header must be well formed, its vertices must
+  have scalar `float` or `double` properties `x`, `y`, `z` (and `nx`, `ny`, `nz` all three or
+  none), and its body must hold exactly the elements and list items its header declares. An
+  OFF file must hold the number of vertices its header declares. So a file never loses points
+  silently, and a few bytes never make the reader allocate gigabytes.
+
   \throws Invalid_input_error if the file cannot be opened, its format is not one of the four,
-          it cannot be parsed (truncated, wrong property types), it holds no point, or a
-          coordinate is not finite; the message names the file and the problem.
+          it cannot be parsed (malformed header, missing positions, wrong property types,
+          truncated, more data than the header declares), it holds no point, or a coordinate is
+          not finite; the message names the file and the problem.
 */
 template <typename Point, typename Vector>
 void read_point_set(const std::string& filename, CGAL::Point_set_3<Point, Vector>& point_set)
@@ -66,6 +423,11 @@ void read_point_set(const std::string& filename, CGAL::Point_set_3<Point, Vector
     if(probe.peek() == std::ifstream::traits_type::eof())
       throw Invalid_input_error("'" + filename + "' is empty");
   }
+  long long declared_vertices = -1;
+  if(ext == "ply")
+    internal::check_ply(filename);
+  else if(ext == "off")
+    declared_vertices = internal::off_declared_vertices(filename);
   bool ok = false;
   try
   {
@@ -83,6 +445,14 @@ void read_point_set(const std::string& filename, CGAL::Point_set_3<Point, Vector
   }
   if(point_set.empty())
     throw Invalid_input_error("'" + filename + "' holds no point");
+  if(declared_vertices >= 0 && point_set.size() != std::size_t(declared_vertices))
+  {
+    const std::size_t read = point_set.size();
+    point_set.clear();
+    throw Invalid_input_error("cannot parse '" + filename + "' as off: its header declares " +
+                              std::to_string(declared_vertices) + " vertices, the file holds " + std::to_string(read) +
+                              " (truncated file)");
+  }
   for(auto it = point_set.begin(); it != point_set.end(); ++it)
   {
     const Point& p = point_set.point(*it);
