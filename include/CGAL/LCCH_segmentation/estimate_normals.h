@@ -16,6 +16,7 @@
 #include <CGAL/property_map.h>
 
 #include <cstddef>
+#include <functional>
 #include <numeric>
 #include <vector>
 
@@ -134,9 +135,10 @@ inline void orient_along_spanning_tree(const std::vector<Point>& points, const N
 }
 
 // Jet-fitted normals, oriented along a spanning tree, then outward per component of `graph`.
+// The jet fitting, the long part, reports to `progress`; throws Cancelled when it asks to stop.
 template <typename ConcurrencyTag>
 void estimate_normals(const std::vector<Point>& points, const Neighborhood_graph& graph,
-                      std::size_t k, std::vector<Vector>& normals)
+                      std::size_t k, std::vector<Vector>& normals, const Progress& progress = Progress())
 {
   typedef Neighborhood_graph::Index Index;
   typedef Indexed_map<Point> Point_map;
@@ -148,9 +150,22 @@ void estimate_normals(const std::vector<Point>& points, const Neighborhood_graph
 
   std::vector<Index> indices(n);
   std::iota(indices.begin(), indices.end(), Index(0));
+  // CGAL calls its callback at every point (from a helper thread every 10 microseconds in
+  // parallel): the user's callback hears of every 1%.
+  double next_report = 0.;
+  std::function<bool(double)> callback;
+  if(progress.callback)
+    callback = [&progress, &next_report](double t) {
+      if(t < next_report && t < 1.)
+        return true;
+      next_report = t + 0.01;
+      return progress.report(t);
+    };
   CGAL::jet_estimate_normals<ConcurrencyTag>(
     indices, static_cast<unsigned int>(k),
-    CGAL::parameters::point_map(point_map).normal_map(normal_map).degree_fitting(2));
+    CGAL::parameters::point_map(point_map).normal_map(normal_map).degree_fitting(2).callback(callback));
+  if(progress.stopped())
+    throw Cancelled();
 
   // A degenerate neighborhood (collinear or coincident neighbors) can leave a normal that is
   // not finite: take the normal of the nearest neighbor that has one.

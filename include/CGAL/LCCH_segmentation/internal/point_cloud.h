@@ -14,11 +14,15 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <iterator>
+#include <limits>
+#include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -105,17 +109,39 @@ constexpr bool has_parameter()
 
 // Progress reporting with CGAL's `callback` convention; `report` returns false when the user
 // asked to stop. A stage maps its own [0,1] into the window [begin, end] of the whole job.
+// Windows share one state: calls to the user's callback never overlap (parallel loops report
+// from worker threads), the advancement it receives never decreases, and once it has returned
+// false it is not called again and every later `report` returns false.
 struct Progress
 {
+  struct State
+  {
+    std::mutex mutex;
+    double last = 0.;
+    bool stopped = false;
+  };
   std::function<bool(double)> callback;
   double begin = 0.;
   double end = 1.;
+  std::shared_ptr<State> state = std::make_shared<State>();
 
   bool report(double advancement) const
   {
     if(!callback)
       return true;
-    return callback(begin + (end - begin) * (std::min)(1., (std::max)(0., advancement)));
+    std::lock_guard<std::mutex> lock(state->mutex);
+    if(state->stopped)
+      return false;
+    const double t = begin + (end - begin) * (std::min)(1., (std::max)(0., advancement));
+    state->last = (std::max)(state->last, t);
+    state->stopped = !callback(state->last);
+    return !state->stopped;
+  }
+
+  bool stopped() const
+  {
+    std::lock_guard<std::mutex> lock(state->mutex);
+    return state->stopped;
   }
 
   Progress window(double from, double to) const
@@ -124,6 +150,7 @@ struct Progress
     p.callback = callback;
     p.begin = begin + (end - begin) * from;
     p.end = begin + (end - begin) * to;
+    p.state = state;
     return p;
   }
 };
