@@ -158,6 +158,7 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
   std::vector<internal::Point> pts(kept.size());
   for(std::size_t a = 0; a < kept.size(); ++a)
     pts[a] = all_points[kept[a]];
+  internal::normalize_positions(pts);
   report.distinct_points = pts.size();
   if(pts.size() < all_points.size() && pts.size() < k + 1)
     throw Invalid_input_error("the input has " + std::to_string(pts.size()) +

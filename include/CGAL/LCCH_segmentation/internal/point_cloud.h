@@ -159,6 +159,9 @@ struct Progress
 struct Cancelled
 {};
 
+// The largest magnitude of a coordinate that the package accepts.
+constexpr double maximum_coordinate = 1e100;
+
 // Copies the positions of a range into `out`, checking that every coordinate is finite.
 template <typename PointRange, typename PointMap>
 void copy_points(const PointRange& points, PointMap point_map, std::vector<Point>& out)
@@ -172,7 +175,46 @@ void copy_points(const PointRange& points, PointMap point_map, std::vector<Point
     if(!is_finite(p))
       throw Invalid_input_error("point " + std::to_string(index) + " has a non-finite coordinate " +
                                 to_string(p));
+    // Beyond this, the products of three coordinates in the ray-triangle predicates of the SDF
+    // overflow (at 1e140 they did), and squared distances soon after.
+    if(!(std::abs(p.x()) <= maximum_coordinate && std::abs(p.y()) <= maximum_coordinate &&
+         std::abs(p.z()) <= maximum_coordinate))
+      throw Invalid_input_error("point " + std::to_string(index) + " has a coordinate of magnitude above 1e100 " +
+                                to_string(p) + "; scale the input down");
     out.push_back(p);
+  }
+}
+
+// Moves and scales the points, only when needed, so that the stages see coordinates of order
+// their extent around the origin. Far from the origin (centre of the bounding box farther than
+// its diagonal) the offset takes the digits the stages need: the snowman moved by 1e7 gave a
+// Rand index of 0.46 against itself; the points are then centred. A diagonal above 1e50 or
+// below 1e-50 makes products of three coordinates (ray-triangle predicates) overflow or
+// underflow; the points are then scaled by a power of two, which is exact. The segmentation is
+// invariant to both; a cloud around the origin of a usual size is left bit for bit. (Sizes are
+// max norms of the box.)
+inline void normalize_positions(std::vector<Point>& points)
+{
+  if(points.empty())
+    return;
+  CGAL::Bbox_3 box = points.front().bbox();
+  for(const Point& p : points)
+    box += p.bbox();
+  // Max norms: squares of tiny extents underflow.
+  const double extent = (std::max)({box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin()});
+  const Vector centre(0.5 * box.xmin() + 0.5 * box.xmax(), 0.5 * box.ymin() + 0.5 * box.ymax(),
+                      0.5 * box.zmin() + 0.5 * box.zmax());
+  const bool far = (std::max)({std::abs(centre.x()), std::abs(centre.y()), std::abs(centre.z())}) > extent;
+  const bool extreme = extent > 0. && (extent > 1e50 || extent < 1e-50);
+  if(!far && !extreme)
+    return;
+  int exponent = 0;
+  std::frexp(extent, &exponent);
+  const double scale = extreme ? std::ldexp(1., -exponent) : 1.;
+  for(Point& p : points)
+  {
+    const Vector v = far ? (p - CGAL::ORIGIN) - centre : p - CGAL::ORIGIN;
+    p = CGAL::ORIGIN + scale * v;
   }
 }
 
