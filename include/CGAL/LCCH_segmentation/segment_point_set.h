@@ -115,7 +115,11 @@ inline std::vector<std::size_t> representatives(const std::vector<Point>& points
 
   \param points the input points.
   \param label_map receives the segment of every point; left untouched when the callback stops
-         the computation or an exception is thrown.
+         the computation or an exception is thrown. A map of a CGAL property container
+         (`Point_set_3`) that holds fewer values than the input needs, or whose value type
+         cannot hold the ids `0..K-1`, is an `Invalid_input_error`, raised before any value is
+         written; a map over a plain array or `std::vector` cannot tell its size, so
+         \pre a map without `begin()` and `end()` accepts every element of `points` as key.
   \param np named parameters: `point_map`, `normal_map` (optional: normals are estimated when
          absent; a zero normal is an error), `callback` (advancement in [0,1]; returning false
          stops cleanly), `last_stage` (`int` 2..5, default 5: stop after that stage and write its
@@ -124,9 +128,13 @@ inline std::vector<std::size_t> representatives(const std::vector<Point>& points
          (`number_of_neighbors`, thresholds, ...) as their headers list them; in the pipeline
          `sdf_sample_stride` defaults to 4 (stage 4 needs region histograms only), not 1.
 
-  \return the number of segments K, or 0 when the callback stopped the computation.
+  \return the number of segments K, or 0 when the callback stopped the computation. The
+          callback is consulted between stages and within the long loops (the kNN search, the
+          jet fitting of normals, the SDF rays); calls never overlap, even in parallel, and once
+          it has returned false it is not called again.
   \throws Invalid_input_error on bad input (empty range, fewer than k+1 distinct points,
-          non-finite coordinates, zero normals, bad parameters).
+          non-finite coordinates or of magnitude above 1e100, zero or non-finite normals, bad
+          parameters, a label map too short or too narrow); see doc/robustness.md.
 */
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PointRange, typename LabelMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -140,6 +148,7 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
   if(last_stage < 2 || last_stage > 5)
     throw Invalid_input_error("last_stage must be 2, 3, 4 or 5, got " + std::to_string(last_stage));
   const std::size_t k = internal::number_of_neighbors(np);
+  internal::check_output_map(points, label_map, "label map");
 
   // Input.
   std::vector<internal::Point> all_points;
@@ -278,6 +287,7 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
   report.regions[std::size_t(last_stage)] = K;
   report.number_of_segments = K;
   typedef typename boost::property_traits<LabelMap>::value_type Label;
+  internal::check_label_range<Label>(K, "label map");
   internal::write_per_point(points, label_map,
                             [&](std::size_t i) { return static_cast<Label>(segment[representative[i]]); });
   Segmentation_report* out = CGAL_LCCH_GET_PARAMETER(np, segmentation_report, static_cast<Segmentation_report*>(nullptr));

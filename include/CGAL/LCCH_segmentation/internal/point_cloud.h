@@ -255,6 +255,51 @@ inline void check_point_count(const std::vector<Point>& points, std::size_t k)
   throw Invalid_input_error("all " + std::to_string(points.size()) + " input points coincide");
 }
 
+// Output maps that know how many values they hold: those of CGAL's property containers
+// (`Point_set_3`, `Surface_mesh`) have `begin()` and `end()`, and their keys convert to indices.
+template <typename Map, typename Key, typename = void>
+struct Has_extent : std::false_type
+{};
+
+template <typename Map, typename Key>
+struct Has_extent<Map, Key,
+                  std::void_t<decltype(std::declval<const Map&>().end() - std::declval<const Map&>().begin()),
+                              decltype(std::size_t(std::declval<const Key&>()))> > : std::true_type
+{};
+
+// Throws when the output map cannot take a value for every element of the range, before any
+// work: a map of a smaller point set would be written out of bounds. A map that does not know
+// its extent (one over a raw array or a std::vector, `CGAL::make_property_map()`) cannot be
+// checked; its size is the caller's precondition.
+template <typename PointRange, typename OutputMap>
+void check_output_map(const PointRange& points, const OutputMap& output_map, const char* what)
+{
+  typedef typename std::iterator_traits<decltype(points.begin())>::value_type Key;
+  if constexpr(Has_extent<OutputMap, Key>::value)
+  {
+    const std::size_t extent = std::size_t(output_map.end() - output_map.begin());
+    std::size_t index = 0, count = 0;
+    for(auto it = points.begin(); it != points.end(); ++it, ++index)
+      if(std::size_t(*it) >= extent)
+        ++count;
+    if(count > 0)
+      throw Invalid_input_error(std::string("the ") + what + " holds " + std::to_string(extent) +
+                                " values, fewer than the input needs (" + std::to_string(count) + " of its " +
+                                std::to_string(index) + " points have no place in it)");
+  }
+}
+
+// Throws when `count` ids 0..count-1 do not fit the integer value type of the output map.
+template <typename Label>
+void check_label_range(std::size_t count, const char* what)
+{
+  static_assert(std::is_arithmetic<Label>::value, "the label map must have an arithmetic value type");
+  if(count > 0 && double(count - 1) > double((std::numeric_limits<Label>::max)()))
+    throw Invalid_input_error(std::string("the ") + what + " cannot hold the " + std::to_string(count) +
+                              " ids 0.." + std::to_string(count - 1) + " of the result: its value type's largest value is " +
+                              std::to_string((std::numeric_limits<Label>::max)()));
+}
+
 // Writes `value(i)` into the user's property map for the i-th element of the range.
 template <typename PointRange, typename OutputMap, typename ValueFunction>
 void write_per_point(PointRange& points, OutputMap output_map, const ValueFunction& value)
