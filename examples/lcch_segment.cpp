@@ -66,6 +66,16 @@ double parse_number(const std::string& flag, const char* text)
   return v;
 }
 
+// An integer option in [low, high]: a cast of an out-of-range double is undefined behaviour.
+long long parse_integer(const std::string& flag, const char* text, double low, double high)
+{
+  const double v = parse_number(flag, text);
+  if(v != std::floor(v) || v < low || v > high)
+    throw std::invalid_argument(flag + " expects an integer in [" + std::to_string((long long)low) + ", " +
+                                std::to_string((long long)high) + "], got '" + text + "'");
+  return (long long)v;
+}
+
 // Samples `n` points uniformly by area on a triangle soup (polygons fanned), with the face normals.
 bool sample_mesh(const std::string& filename, std::size_t n, unsigned int seed, Point_set& out)
 {
@@ -165,15 +175,15 @@ int main(int argc, char** argv)
       else if(arg == "-o")
         output = value();
       else if(arg == "-k")
-        k = int(parse_number(arg, value()));
+        k = int(parse_integer(arg, value(), -1e9, 1e9));
       else if(arg == "--last-stage")
-        last_stage = int(parse_number(arg, value()));
+        last_stage = int(parse_integer(arg, value(), -1e9, 1e9));
       else if(arg == "--mesh-samples")
-        mesh_samples = std::size_t(parse_number(arg, value()));
+        mesh_samples = std::size_t(parse_integer(arg, value(), 1., 1e9));
       else if(arg == "--sdf-threshold")
         sdf_threshold = parse_number(arg, value());
       else if(arg == "--seed")
-        seed = (unsigned int)(parse_number(arg, value()));
+        seed = (unsigned int)(parse_integer(arg, value(), 0., 4294967295.));
       else if(arg == "--estimate-normals")
         force_normals = true;
       else if(arg == "--sequential")
