@@ -24,6 +24,11 @@ foreach(group IN ITEMS sample_shapes stage01 stage23 stage4 stage5 pipeline robu
     lcch_add_test(test_${group} test_${group}.cpp)
   endif()
 endforeach()
+# The robustness tests also run the lcch_segment program on hostile files.
+if(TARGET test_robustness AND TARGET lcch_segment)
+  target_compile_definitions(test_robustness PRIVATE LCCH_SEGMENT_EXECUTABLE="$<TARGET_FILE:lcch_segment>")
+  add_dependencies(test_robustness lcch_segment)
+endif()
 # The runner's charts are PNG files.
 if(TARGET test_psb_runner)
   find_package(PNG REQUIRED)
@@ -43,3 +48,35 @@ find_package(PNG REQUIRED)
 lcch_add_test(test_render test_render.cpp)
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 target_link_libraries(test_render PRIVATE PNG::PNG)
+
+# Everything a sanitized sub-build needs: the test executables and the program they run.
+add_custom_target(lcch_all_tests)
+foreach(group IN ITEMS sample_shapes stage01 stage23 stage4 stage5 pipeline robustness psb_metrics psb_runner render)
+  if(TARGET test_${group})
+    add_dependencies(lcch_all_tests test_${group})
+  endif()
+endforeach()
+
+if(NOT LCCH_SANITIZE)
+  # The whole test suite again, built with -fsanitize=address,undefined in a sub-build of its own
+  # (Debian's g++, -O1 -g, CGAL assertions on) and run clean: any ASan, UBSan or leak report fails.
+  # The Princeton-benchmark tests skip there (no data directory), they take too long under ASan.
+  add_test(NAME sanitized_tests
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sanitized
+                   -DCXX=${CMAKE_CXX_COMPILER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized_tests.cmake)
+  set_tests_properties(sanitized_tests PROPERTIES TIMEOUT 2400)
+
+  # A bounded libFuzzer run (60 s) over read_point_set and segment_point_set, built with clang
+  # in a sub-build; a crash, a sanitizer report or a broken contract fails the test. Skipped,
+  # with a message, when clang++ is missing.
+  find_program(LCCH_CLANGXX NAMES clang++ clang++-14)
+  set(LCCH_FUZZ_SECONDS 60 CACHE STRING "Duration of the fuzz_read_and_segment test, in seconds")
+  add_test(NAME fuzz_read_and_segment
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz
+                   -DCLANGXX=${LCCH_CLANGXX} -DSECONDS=${LCCH_FUZZ_SECONDS}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.cmake)
+  set_tests_properties(fuzz_read_and_segment PROPERTIES TIMEOUT 1200 SKIP_REGULAR_EXPRESSION "fuzz: skipped")
+endif()
