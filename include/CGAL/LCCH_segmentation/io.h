@@ -403,6 +403,8 @@ inline long long off_declared_vertices(const std::string& filename)
   OFF file must hold the number of vertices its header declares. So a file never loses points
   silently, and a few bytes never make the reader allocate gigabytes.
 
+  On error `point_set` is left empty.
+
   \throws Invalid_input_error if the file cannot be opened, its format is not one of the four,
           it cannot be parsed (malformed header, missing positions, wrong property types,
           truncated, more data than the header declares), it holds no point, or a coordinate is
@@ -435,6 +437,7 @@ void read_point_set(const std::string& filename, CGAL::Point_set_3<Point, Vector
   }
   catch(const std::exception& e)
   {
+    point_set.clear();
     throw Invalid_input_error("cannot parse '" + filename + "': " + e.what());
   }
   if(!ok)
@@ -458,8 +461,12 @@ void read_point_set(const std::string& filename, CGAL::Point_set_3<Point, Vector
     const Point& p = point_set.point(*it);
     if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())) ||
        !std::isfinite(CGAL::to_double(p.z())))
-      throw Invalid_input_error("'" + filename + "': point " + std::to_string(std::size_t(*it)) +
+    {
+      const std::size_t index = std::size_t(*it);
+      point_set.clear(); // an error leaves the point set empty
+      throw Invalid_input_error("'" + filename + "': point " + std::to_string(index) +
                                 " has a non-finite coordinate");
+    }
   }
   if(point_set.has_normal_map())
   {
