@@ -161,9 +161,12 @@ void estimate_normals(const std::vector<Point>& points, const Neighborhood_graph
       next_report = t + 0.01;
       return progress.report(t);
     };
+  // By reference: CGAL 5.5's jet_estimate_normals() binds a const reference to the copy that
+  // get_parameter() returns, which dies at once (ASan: stack-use-after-scope, found by the
+  // fuzzer); through std::cref the reference binds to `callback` itself.
   CGAL::jet_estimate_normals<ConcurrencyTag>(
     indices, static_cast<unsigned int>(k),
-    CGAL::parameters::point_map(point_map).normal_map(normal_map).degree_fitting(2).callback(callback));
+    CGAL::parameters::point_map(point_map).normal_map(normal_map).degree_fitting(2).callback(std::cref(callback)));
   if(progress.stopped())
     throw Cancelled();
 
@@ -197,11 +200,15 @@ void estimate_normals(const std::vector<Point>& points, const Neighborhood_graph
 template <typename NamedParameters>
 std::size_t number_of_normal_neighbors(const NamedParameters& np)
 {
+  // A degree-2 jet has 6 coefficients: CGAL's fitting needs at least 6 points (with fewer its
+  // precondition fails, or, with assertions off, it fits garbage). The default follows
+  // number_of_neighbors but is at least 6.
   const int k = CGAL::parameters::choose_parameter(
     CGAL::parameters::get_parameter(np, LCCH_segmentation::internal_np::number_of_normal_neighbors),
-    int(number_of_neighbors(np)));
-  if(k < 3)
-    throw Invalid_input_error("number_of_normal_neighbors must be at least 3, got " + std::to_string(k));
+    (std::max)(6, int(number_of_neighbors(np))));
+  if(k < 6)
+    throw Invalid_input_error("number_of_normal_neighbors must be at least 6 (a degree-2 jet has 6 coefficients), got " +
+                              std::to_string(k));
   return std::size_t(k);
 }
 
@@ -253,8 +260,8 @@ void prepare_normal_map(CGAL::Point_set_3<P, V>& points)
     \cgalParamNEnd
     \cgalParamNBegin{number_of_normal_neighbors}
       \cgalParamDescription{the number of neighbors of the jet fitting and of the orientation graph}
-      \cgalParamType{`int`, at least 3}
-      \cgalParamDefault{the value of `number_of_neighbors`, itself 16 by default}
+      \cgalParamType{`int`, at least 6 (the coefficients of a degree-2 jet)}
+      \cgalParamDefault{the value of `number_of_neighbors` (16 by default), at least 6}
     \cgalParamNEnd
     \cgalParamNBegin{number_of_neighbors}
       \cgalParamDescription{the k of the neighborhood graph whose components are oriented outward}

@@ -191,8 +191,9 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
     }
     else
     {
-      internal::estimate_normals<ConcurrencyTag>(pts, graph, internal::number_of_normal_neighbors(np), normals,
-                                                 progress.window(0.1, 0.3));
+      const std::size_t k_normals = internal::number_of_normal_neighbors(np);
+      internal::check_point_count(pts, k_normals);
+      internal::estimate_normals<ConcurrencyTag>(pts, graph, k_normals, normals, progress.window(0.1, 0.3));
       report.normals_estimated = true;
     }
     report.seconds[0] = timer.time();
