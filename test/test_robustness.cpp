@@ -383,14 +383,23 @@ TEST_CASE("Normals missing, all zero, not unit or randomly flipped", "[robustnes
   CHECK(f1.labels == f2.labels);
 }
 
-TEST_CASE("number_of_normal_neighbors larger than the input", "[robustness][normals]")
+TEST_CASE("Normal neighborhoods too small for a jet or larger than the input: an error, never a bad fit",
+          "[robustness][normals]")
 {
+  // Fuzzer finding (test/fuzz/corpus/regression_k4_jet_needs_6_points): with
+  // number_of_neighbors(4) the jet fitting of normals got 4 points for 6 coefficients (a CGAL
+  // precondition; garbage with assertions off). The normal neighborhoods now default to at least 6.
   const auto pts = sample(LS::Sample_shape::sphere, 40);
-  const Outcome r = segment(pts, nullptr, LP::number_of_normal_neighbors(100));
-  if(r.error)
-    check_error(r, "number_of_normal_neighbors");
-  else
-    check_labelling(r, pts.size());
+  const Outcome small_k = segment(pts, nullptr, LP::number_of_neighbors(4));
+  check_labelling(small_k, pts.size());
+  CHECK(small_k.report.normals_estimated);
+  check_error(segment(pts, nullptr, LP::number_of_normal_neighbors(4)), "number_of_normal_neighbors must be at least 6");
+  check_error(segment(std::vector<Point>(pts.begin(), pts.begin() + 6), nullptr, LP::number_of_neighbors(4)),
+              "at least 7 are needed");
+  check_error(segment(pts, nullptr, LP::number_of_normal_neighbors(100)), "at least 101 are needed");
+  // Given normals need no jet: 6 points with k = 4 and normals are segmented.
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::sphere, 6, 1);
+  check_labelling(segment(cloud.points, &cloud.normals, LP::number_of_neighbors(4)), 6);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -739,6 +748,12 @@ TEST_CASE("Hostile PLY, OFF, XYZ and PWN files: read_point_set names the problem
   binary.append(reinterpret_cast<const char*>(coordinates), sizeof(coordinates));
   CHECK(contains(read_error(write_file("good_binary.ply", binary)), "no error, 3 points"));
   CHECK(contains(read_error(write_file("short_binary.ply", binary.substr(0, binary.size() - 5))), "truncated"));
+  // Fuzzer finding (test/fuzz/corpus/regression_nan_leaves_points): a non-finite coordinate threw
+  // but left the points read in the point set; read_error() checks that it is empty.
+  std::string nan_binary = binary;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  nan_binary.replace(nan_binary.size() - 4, 4, reinterpret_cast<const char*>(&nan), 4);
+  CHECK(contains(read_error(write_file("nan_binary.ply", nan_binary)), "point 2 has a non-finite coordinate"));
   CHECK(contains(read_error(write_file("long_binary.ply", binary + std::string(12, '\x01'))), "data after the last"));
   // Counts that would make the reader allocate gigabytes from a few bytes.
   CHECK(contains(read_error(write_file("huge_count.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n" +
