@@ -299,6 +299,23 @@ TEST_CASE("Duplicates mixed in: every copy labelled like its first occurrence", 
   }
 }
 
+TEST_CASE("Points of magnitude 1 and 1e37 in one cloud: every point labelled", "[robustness][outlier]")
+{
+  // Fuzzer finding (test/fuzz/corpus/regression_sdf_degenerate_ray): from a point at 1e37 a ray
+  // with a unit direction is two equal points, a degenerate ray that CGAL's intersection rejects
+  // (a precondition; undefined with assertions off).
+  std::vector<Point> pts = sample(LS::Sample_shape::sphere, 300, 4);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> exponent(15., 37.);
+  for(int i = 0; i < 20; ++i)
+    pts.emplace_back(std::pow(10., exponent(rng)), -std::pow(10., exponent(rng)), std::pow(10., exponent(rng)));
+  for(int k : {3, 5, 16})
+  {
+    INFO("k " << k);
+    check_labelling(segment(pts, nullptr, LP::number_of_neighbors(k)), pts.size());
+  }
+}
+
 TEST_CASE("One far outlier gets a label and does not change the others", "[robustness][outlier]")
 {
   const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::dumbbell, 4000, 7);

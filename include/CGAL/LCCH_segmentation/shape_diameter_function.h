@@ -262,7 +262,11 @@ public:
       for(std::size_t c = 0; c < 6; ++c)
         m_triangles.emplace_back(points[i], corner[c], corner[(c + 1) % 6]);
     }
-    m_tree.insert(m_triangles.begin(), m_triangles.end());
+    // A splat far smaller than its coordinates (a point at 1e37 whose neighbors are 1e20 away)
+    // rounds to a degenerate triangle, which CGAL's ray intersection rejects: leave it out.
+    for(Triangle_iterator it = m_triangles.begin(); it != m_triangles.end(); ++it)
+      if(!it->is_degenerate())
+        m_tree.insert(Primitive(it));
     // Built now, once: the queries that follow may run in parallel.
     m_tree.build();
   }
@@ -418,11 +422,16 @@ void shape_diameter_function(const std::vector<Point>& points, const std::vector
       Vector u, v;
       tangent_frame(normals[i], u, v);
       const Splat_skip skip{&splats, &graph, &normals, i, options.keep_opposite_neighbors};
+      // A ray is stored as two points: with a unit direction from a point at 1e37 they would
+      // coincide (a degenerate ray, a CGAL precondition; fuzzer finding). Only the direction of
+      // `direction` is used below; below 1e15 it stays unit, so results do not change.
+      const double magnitude = (std::max)({std::abs(p.x()), std::abs(p.y()), std::abs(p.z())});
+      const double reach = magnitude > 1e15 ? magnitude : 1.;
       const double too_close = 1e-9 * graph.spacing(i);
       rays.clear();
       for(std::size_t k = 0; k < m; ++k)
       {
-        const Vector direction = pattern[k].a * u + pattern[k].b * v + pattern[k].c * inward;
+        const Vector direction = reach * (pattern[k].a * u + pattern[k].b * v + pattern[k].c * inward);
         const boost::optional<Hit> hit = splats.tree().first_intersection(Ray(p, direction), skip);
         if(!hit)
           continue; // escaped
