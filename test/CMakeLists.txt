@@ -66,7 +66,8 @@ if(NOT LCCH_SANITIZE)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sanitized
                    -DCXX=${CMAKE_CXX_COMPILER}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized_tests.cmake)
-  set_tests_properties(sanitized_tests PROPERTIES TIMEOUT 2400)
+  # High costs: ctest -j2 starts the two long sub-builds first, beside the unit tests.
+  set_tests_properties(sanitized_tests PROPERTIES TIMEOUT 2400 COST 10000)
 
   # A bounded libFuzzer run (60 s) over read_point_set and segment_point_set, built with clang
   # in a sub-build; a crash, a sanitizer report or a broken contract fails the test. Skipped,
@@ -78,5 +79,5 @@ if(NOT LCCH_SANITIZE)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz
                    -DCLANGXX=${LCCH_CLANGXX} -DSECONDS=${LCCH_FUZZ_SECONDS}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.cmake)
-  set_tests_properties(fuzz_read_and_segment PROPERTIES TIMEOUT 1200 SKIP_REGULAR_EXPRESSION "fuzz: skipped")
+  set_tests_properties(fuzz_read_and_segment PROPERTIES TIMEOUT 1200 COST 5000 SKIP_REGULAR_EXPRESSION "fuzz: skipped")
 endif()
