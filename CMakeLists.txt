@@ -18,7 +18,7 @@ option(LCCH_BUILD_FUZZERS "Build the libFuzzer harness of test/fuzz (needs clang
 
 if(LCCH_SANITIZE)
   # Any finding stops the program: UBSan does not recover, ASan's leak checker runs at exit.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 

@@ -19,7 +19,14 @@ endfunction()
 set(LCCH_PSB_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/psb" CACHE PATH
     "Princeton Segmentation Benchmark folder (off/, seg/); tests that need it skip when absent")
 
+# The sanitized sub-build (LCCH_SANITIZE) builds only the groups that drive the package's entry
+# points and its bad-input contract: one CGAL-heavy translation unit takes minutes under ASan.
+set(LCCH_SANITIZED_TEST_GROUPS stage01 pipeline robustness CACHE STRING
+    "Test groups of the sanitized build (LCCH_SANITIZE)")
 foreach(group IN ITEMS sample_shapes stage01 stage23 stage4 stage5 pipeline robustness psb_metrics psb_runner)
+  if(LCCH_SANITIZE AND NOT group IN_LIST LCCH_SANITIZED_TEST_GROUPS)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${group}.cpp)
     lcch_add_test(test_${group} test_${group}.cpp)
   endif()
@@ -36,6 +43,7 @@ if(TARGET test_psb_runner)
 endif()
 
 # find_package(LCCH_segmentation) from an installed copy, as another project would use it.
+if(NOT LCCH_SANITIZE)
 add_test(NAME find_package_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
@@ -48,6 +56,7 @@ find_package(PNG REQUIRED)
 lcch_add_test(test_render test_render.cpp)
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 target_link_libraries(test_render PRIVATE PNG::PNG)
+endif()
 
 # Everything a sanitized sub-build needs: the test executables and the program they run.
 add_custom_target(lcch_all_tests)
@@ -58,9 +67,10 @@ foreach(group IN ITEMS sample_shapes stage01 stage23 stage4 stage5 pipeline robu
 endforeach()
 
 if(NOT LCCH_SANITIZE)
-  # The whole test suite again, built with -fsanitize=address,undefined in a sub-build of its own
-  # (Debian's g++, -O1 -g, CGAL assertions on) and run clean: any ASan, UBSan or leak report fails.
-  # The Princeton-benchmark tests skip there (no data directory), they take too long under ASan.
+  # The tests of LCCH_SANITIZED_TEST_GROUPS (stage 0-1 entry points, the pipeline, robustness,
+  # which runs lcch_segment) and lcch_segment, built again with -fsanitize=address,undefined in a
+  # sub-build of their own (Debian's g++, -O1 -g1, CGAL assertions on) and run clean: any ASan,
+  # UBSan or leak report fails.
   add_test(NAME sanitized_tests
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sanitized

@@ -1,11 +1,12 @@
 # Configures SOURCE_DIR into WORK_DIR/build with LCCH_SANITIZE=ON (-fsanitize=address,undefined,
-# -O1 -g, CGAL assertions on), builds the tests and lcch_segment with -j2 and runs their ctest.
+# -O1 -g1, CGAL assertions on), builds the tests of LCCH_SANITIZED_TEST_GROUPS and lcch_segment
+# with -j2 and runs their ctest.
 # Fails on the first ASan, UBSan or LeakSanitizer report (they make the test programs fail).
 set(build "${WORK_DIR}/build")
 string(TIMESTAMP start "%s")
 execute_process(COMMAND "${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${build}"
                         -DCMAKE_CXX_COMPILER=${CXX}
-                        -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
+                        -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
                         -DLCCH_SANITIZE=ON -DLCCH_BUILD_TESTS=ON -DLCCH_BUILD_EXAMPLES=ON
                         -DLCCH_PSB_DATA_DIR=${WORK_DIR}/no_psb_data
                 RESULT_VARIABLE rc)
