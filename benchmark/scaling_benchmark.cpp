@@ -377,6 +377,12 @@ int main(int argc, char** argv)
            << exponent(e.second) << " over " << e.second.size() << " sizes\n";
   }
   std::ostringstream out;
+  out << "Command: `";
+  for(int a = 0; a < argc; ++a)
+    out << (a ? " " : "") << argv[a];
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  out << "` on " << host << " (" << sysconf(_SC_NPROCESSORS_ONLN) << " cores).\n\n";
   out << "Median of " << runs << " runs, " << (sequential ? "one thread" : "all threads")
       << ", end to end from points in memory to labels, normals estimated (PCL: normals given, not timed); "
          "peak RSS of the process that made the cloud and ran.\n\n"

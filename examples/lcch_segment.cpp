@@ -69,6 +69,16 @@ double parse_number(const std::string& flag, const char* text)
   return v;
 }
 
+// An integer option in [low, high]: a cast of an out-of-range double is undefined behaviour.
+long long parse_integer(const std::string& flag, const char* text, double low, double high)
+{
+  const double v = parse_number(flag, text);
+  if(v != std::floor(v) || v < low || v > high)
+    throw std::invalid_argument(flag + " expects an integer in [" + std::to_string((long long)low) + ", " +
+                                std::to_string((long long)high) + "], got '" + text + "'");
+  return (long long)v;
+}
+
 // Samples `n` points uniformly by area on a triangle soup (polygons fanned), with the face normals.
 bool sample_mesh(const std::string& filename, std::size_t n, unsigned int seed, Point_set& out)
 {
@@ -169,17 +179,17 @@ int main(int argc, char** argv)
       else if(arg == "-o")
         output = value();
       else if(arg == "-k")
-        k = int(parse_number(arg, value()));
+        k = int(parse_integer(arg, value(), -1e9, 1e9));
       else if(arg == "--last-stage")
-        last_stage = int(parse_number(arg, value()));
+        last_stage = int(parse_integer(arg, value(), -1e9, 1e9));
       else if(arg == "--mesh-samples")
-        mesh_samples = std::size_t(parse_number(arg, value()));
+        mesh_samples = std::size_t(parse_integer(arg, value(), 1., 1e9));
       else if(arg == "--sdf-threshold")
         sdf_threshold = parse_number(arg, value());
       else if(arg == "--simplify")
         simplification_size = int(parse_number(arg, value()));
       else if(arg == "--seed")
-        seed = (unsigned int)(parse_number(arg, value()));
+        seed = (unsigned int)(parse_integer(arg, value(), 0., 4294967295.));
       else if(arg == "--estimate-normals")
         force_normals = true;
       else if(arg == "--sequential")
@@ -212,16 +222,16 @@ int main(int argc, char** argv)
   try
   {
     Point_set points;
+    // read_point_set() checks the file first (a PLY with integer coordinates would crash CGAL's
+    // mesh reader), so it runs before the probe for faces.
+    LS::read_point_set(input, points);
     if(has_faces(input))
     {
       sample_mesh(input, mesh_samples, seed, points);
       std::cout << "sampled " << points.size() << " points on the mesh " << input << "\n";
     }
     else
-    {
-      LS::read_point_set(input, points);
       std::cout << "read " << points.size() << " points from " << input << "\n";
-    }
     if(force_normals && points.has_normal_map())
       points.remove_normal_map();
     auto truth = points.property_map<int>("label");

@@ -20,6 +20,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <atomic>
+#include <functional>
 #include <utility>
 #include <numeric>
 #include <vector>
@@ -139,9 +141,10 @@ inline void orient_along_spanning_tree(const std::vector<Point>& points, const N
 }
 
 // Jet-fitted normals, oriented along a spanning tree, then outward per component of `graph`.
+// The jet fitting, the long part, reports to `progress`; throws Cancelled when it asks to stop.
 template <typename ConcurrencyTag>
 void estimate_normals(const std::vector<Point>& points, const Neighborhood_graph& graph,
-                      std::size_t k, std::vector<Vector>& normals)
+                      std::size_t k, std::vector<Vector>& normals, const Progress& progress = Progress())
 {
   typedef Neighborhood_graph::Index Index;
   typedef Indexed_map<Point> Point_map;
@@ -161,7 +164,17 @@ void estimate_normals(const std::vector<Point>& points, const Neighborhood_graph
   if(k + 1 >= minimum_fit && k <= graph.k())
   {
     typedef CGAL::Monge_via_jet_fitting<Kernel, CGAL::Simple_cartesian<double>, CGAL::Eigen_svd> Monge_fitting;
+    std::atomic<std::size_t> done(0);
+    std::atomic<bool> stop(false);
     CGAL::for_each<ConcurrencyTag>(indices, [&](Index i) {
+      if(stop)
+        return false;
+      // Progress every 1024 points (the reports are serialized by Progress).
+      if(progress.callback && (++done % 1024) == 0 && !progress.report(double(done) / double(n)))
+      {
+        stop = true;
+        return false;
+      }
       std::vector<std::pair<double, Index>> near;
       for(Index j : graph.neighbors(i))
         near.emplace_back(CGAL::squared_distance(points[i], points[j]), j);
@@ -180,9 +193,29 @@ void estimate_normals(const std::vector<Point>& points, const Neighborhood_graph
     });
   }
   else
+  {
+    // CGAL calls its callback at every point (from a helper thread every 10 microseconds in
+    // parallel): the user's callback hears of every 1%.
+    double next_report = 0.;
+    std::function<bool(double)> callback;
+    if(progress.callback)
+      callback = [&progress, &next_report](double t) {
+        if(t < next_report && t < 1.)
+          return true;
+        next_report = t + 0.01;
+        return progress.report(t);
+      };
+    // By reference: CGAL 5.5's jet_estimate_normals() binds a const reference to the copy that
+    // get_parameter() returns, which dies at once (ASan: stack-use-after-scope, found by the
+    // fuzzer); through std::cref the reference binds to `callback` itself.
     CGAL::jet_estimate_normals<ConcurrencyTag>(
       indices, static_cast<unsigned int>(k),
-      CGAL::parameters::point_map(point_map).normal_map(normal_map).degree_fitting(degree));
+      CGAL::parameters::point_map(point_map).normal_map(normal_map).degree_fitting(2).callback(std::cref(callback)));
+    if(progress.stopped())
+      throw Cancelled();
+  }
+  if(progress.stopped())
+    throw Cancelled();
 
   // A degenerate neighborhood (collinear or coincident neighbors) can leave a normal that is
   // not finite: take the normal of the nearest neighbor that has one.
@@ -214,11 +247,15 @@ void estimate_normals(const std::vector<Point>& points, const Neighborhood_graph
 template <typename NamedParameters>
 std::size_t number_of_normal_neighbors(const NamedParameters& np)
 {
+  // A degree-2 jet has 6 coefficients: CGAL's fitting needs at least 6 points (with fewer its
+  // precondition fails, or, with assertions off, it fits garbage). The default follows
+  // number_of_neighbors but is at least 6.
   const int k = CGAL::parameters::choose_parameter(
     CGAL::parameters::get_parameter(np, LCCH_segmentation::internal_np::number_of_normal_neighbors),
-    int(number_of_neighbors(np)));
-  if(k < 3)
-    throw Invalid_input_error("number_of_normal_neighbors must be at least 3, got " + std::to_string(k));
+    (std::max)(6, int(number_of_neighbors(np))));
+  if(k < 6)
+    throw Invalid_input_error("number_of_normal_neighbors must be at least 6 (a degree-2 jet has 6 coefficients), got " +
+                              std::to_string(k));
   return std::size_t(k);
 }
 
@@ -270,8 +307,8 @@ void prepare_normal_map(CGAL::Point_set_3<P, V>& points)
     \cgalParamNEnd
     \cgalParamNBegin{number_of_normal_neighbors}
       \cgalParamDescription{the number of neighbors of the jet fitting and of the orientation graph}
-      \cgalParamType{`int`, at least 3}
-      \cgalParamDefault{the value of `number_of_neighbors`, itself 16 by default}
+      \cgalParamType{`int`, at least 6 (the coefficients of a degree-2 jet)}
+      \cgalParamDefault{the value of `number_of_neighbors` (16 by default), at least 6}
     \cgalParamNEnd
     \cgalParamNBegin{number_of_neighbors}
       \cgalParamDescription{the k of the neighborhood graph whose components are oriented outward}

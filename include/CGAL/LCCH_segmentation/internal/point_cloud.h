@@ -14,11 +14,15 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <iterator>
+#include <limits>
+#include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -105,17 +109,39 @@ constexpr bool has_parameter()
 
 // Progress reporting with CGAL's `callback` convention; `report` returns false when the user
 // asked to stop. A stage maps its own [0,1] into the window [begin, end] of the whole job.
+// Windows share one state: calls to the user's callback never overlap (parallel loops report
+// from worker threads), the advancement it receives never decreases, and once it has returned
+// false it is not called again and every later `report` returns false.
 struct Progress
 {
+  struct State
+  {
+    std::mutex mutex;
+    double last = 0.;
+    bool stopped = false;
+  };
   std::function<bool(double)> callback;
   double begin = 0.;
   double end = 1.;
+  std::shared_ptr<State> state = std::make_shared<State>();
 
   bool report(double advancement) const
   {
     if(!callback)
       return true;
-    return callback(begin + (end - begin) * (std::min)(1., (std::max)(0., advancement)));
+    std::lock_guard<std::mutex> lock(state->mutex);
+    if(state->stopped)
+      return false;
+    const double t = begin + (end - begin) * (std::min)(1., (std::max)(0., advancement));
+    state->last = (std::max)(state->last, t);
+    state->stopped = !callback(state->last);
+    return !state->stopped;
+  }
+
+  bool stopped() const
+  {
+    std::lock_guard<std::mutex> lock(state->mutex);
+    return state->stopped;
   }
 
   Progress window(double from, double to) const
@@ -124,6 +150,7 @@ struct Progress
     p.callback = callback;
     p.begin = begin + (end - begin) * from;
     p.end = begin + (end - begin) * to;
+    p.state = state;
     return p;
   }
 };
@@ -131,6 +158,9 @@ struct Progress
 // Thrown inside the package when the callback returned false; public entry points catch it.
 struct Cancelled
 {};
+
+// The largest magnitude of a coordinate that the package accepts.
+constexpr double maximum_coordinate = 1e100;
 
 // Copies the positions of a range into `out`, checking that every coordinate is finite.
 template <typename PointRange, typename PointMap>
@@ -145,7 +175,46 @@ void copy_points(const PointRange& points, PointMap point_map, std::vector<Point
     if(!is_finite(p))
       throw Invalid_input_error("point " + std::to_string(index) + " has a non-finite coordinate " +
                                 to_string(p));
+    // Beyond this, the products of three coordinates in the ray-triangle predicates of the SDF
+    // overflow (at 1e140 they did), and squared distances soon after.
+    if(!(std::abs(p.x()) <= maximum_coordinate && std::abs(p.y()) <= maximum_coordinate &&
+         std::abs(p.z()) <= maximum_coordinate))
+      throw Invalid_input_error("point " + std::to_string(index) + " has a coordinate of magnitude above 1e100 " +
+                                to_string(p) + "; scale the input down");
     out.push_back(p);
+  }
+}
+
+// Moves and scales the points, only when needed, so that the stages see coordinates of order
+// their extent around the origin. Far from the origin (centre of the bounding box farther than
+// its diagonal) the offset takes the digits the stages need: the snowman moved by 1e7 gave a
+// Rand index of 0.46 against itself; the points are then centred. A diagonal above 1e50 or
+// below 1e-50 makes products of three coordinates (ray-triangle predicates) overflow or
+// underflow; the points are then scaled by a power of two, which is exact. The segmentation is
+// invariant to both; a cloud around the origin of a usual size is left bit for bit. (Sizes are
+// max norms of the box.)
+inline void normalize_positions(std::vector<Point>& points)
+{
+  if(points.empty())
+    return;
+  CGAL::Bbox_3 box = points.front().bbox();
+  for(const Point& p : points)
+    box += p.bbox();
+  // Max norms: squares of tiny extents underflow.
+  const double extent = (std::max)({box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin()});
+  const Vector centre(0.5 * box.xmin() + 0.5 * box.xmax(), 0.5 * box.ymin() + 0.5 * box.ymax(),
+                      0.5 * box.zmin() + 0.5 * box.zmax());
+  const bool far = (std::max)({std::abs(centre.x()), std::abs(centre.y()), std::abs(centre.z())}) > extent;
+  const bool extreme = extent > 0. && (extent > 1e50 || extent < 1e-50);
+  if(!far && !extreme)
+    return;
+  int exponent = 0;
+  std::frexp(extent, &exponent);
+  const double scale = extreme ? std::ldexp(1., -exponent) : 1.;
+  for(Point& p : points)
+  {
+    const Vector v = far ? (p - CGAL::ORIGIN) - centre : p - CGAL::ORIGIN;
+    p = CGAL::ORIGIN + scale * v;
   }
 }
 
@@ -184,6 +253,51 @@ inline void check_point_count(const std::vector<Point>& points, std::size_t k)
     if(p != first)
       return;
   throw Invalid_input_error("all " + std::to_string(points.size()) + " input points coincide");
+}
+
+// Output maps that know how many values they hold: those of CGAL's property containers
+// (`Point_set_3`, `Surface_mesh`) have `begin()` and `end()`, and their keys convert to indices.
+template <typename Map, typename Key, typename = void>
+struct Has_extent : std::false_type
+{};
+
+template <typename Map, typename Key>
+struct Has_extent<Map, Key,
+                  std::void_t<decltype(std::declval<const Map&>().end() - std::declval<const Map&>().begin()),
+                              decltype(std::size_t(std::declval<const Key&>()))> > : std::true_type
+{};
+
+// Throws when the output map cannot take a value for every element of the range, before any
+// work: a map of a smaller point set would be written out of bounds. A map that does not know
+// its extent (one over a raw array or a std::vector, `CGAL::make_property_map()`) cannot be
+// checked; its size is the caller's precondition.
+template <typename PointRange, typename OutputMap>
+void check_output_map(const PointRange& points, const OutputMap& output_map, const char* what)
+{
+  typedef typename std::iterator_traits<decltype(points.begin())>::value_type Key;
+  if constexpr(Has_extent<OutputMap, Key>::value)
+  {
+    const std::size_t extent = std::size_t(output_map.end() - output_map.begin());
+    std::size_t index = 0, count = 0;
+    for(auto it = points.begin(); it != points.end(); ++it, ++index)
+      if(std::size_t(*it) >= extent)
+        ++count;
+    if(count > 0)
+      throw Invalid_input_error(std::string("the ") + what + " holds " + std::to_string(extent) +
+                                " values, fewer than the input needs (" + std::to_string(count) + " of its " +
+                                std::to_string(index) + " points have no place in it)");
+  }
+}
+
+// Throws when `count` ids 0..count-1 do not fit the integer value type of the output map.
+template <typename Label>
+void check_label_range(std::size_t count, const char* what)
+{
+  static_assert(std::is_arithmetic<Label>::value, "the label map must have an arithmetic value type");
+  if(count > 0 && double(count - 1) > double((std::numeric_limits<Label>::max)()))
+    throw Invalid_input_error(std::string("the ") + what + " cannot hold the " + std::to_string(count) +
+                              " ids 0.." + std::to_string(count - 1) + " of the result: its value type's largest value is " +
+                              std::to_string((std::numeric_limits<Label>::max)()));
 }
 
 // Writes `value(i)` into the user's property map for the i-th element of the range.
