@@ -373,7 +373,8 @@ int main(int argc, char** argv)
       table << " |\n";
     }
     for(const auto& e : nt)
-      fits << "- " << cloud << ", " << e.first << ": time grows as n^" << std::setprecision(2) << std::fixed
+      if(e.second.size() >= 2)
+        fits << "- " << cloud << ", " << e.first << ": time grows as n^" << std::setprecision(2) << std::fixed
            << exponent(e.second) << " over " << e.second.size() << " sizes\n";
   }
   std::ostringstream out;
