@@ -601,6 +601,20 @@ struct Merging_fixture
     }
   }
   std::size_t number_of_regions() const { return *std::max_element(regions.begin(), regions.end()) + 1; }
+
+  // The concave-convex features of the cloud, from its exact normals.
+  LS::Concave_convex_features features() const
+  {
+    std::vector<LI::Point> points;
+    std::vector<LI::Vector> normals;
+    for(std::size_t i = 0; i < cloud.size(); ++i)
+    {
+      points.push_back(LI::to_internal_point(cloud.points[i]));
+      normals.push_back(LI::to_internal_vector(cloud.normals[i]));
+    }
+    return LI::compute_features<CGAL::Sequential_tag>(points, normals, graph, LS::Relation_thresholds(),
+                                                      LS::Relation_normalization::none);
+  }
 };
 
 } // namespace
@@ -717,15 +731,7 @@ TEST_CASE("SDF merging does not merge across a concave border, even at equal thi
   // The table's legs are as thick (0.1) as its top: by SDF alone they are one part. Their
   // border with the top is a concave crease, which the features see.
   Merging_fixture f(LS::Sample_shape::table, 6000);
-  std::vector<LI::Point> points;
-  std::vector<LI::Vector> normals;
-  for(std::size_t i = 0; i < f.cloud.size(); ++i)
-  {
-    points.push_back(LI::to_internal_point(f.cloud.points[i]));
-    normals.push_back(LI::to_internal_vector(f.cloud.normals[i]));
-  }
-  const LS::Concave_convex_features features = LI::compute_features<CGAL::Sequential_tag>(
-    points, normals, f.graph, LS::Relation_thresholds(), LS::Relation_normalization::none);
+  const LS::Concave_convex_features features = f.features();
   const std::vector<char> mergeable(5, 1);
   LS::Sdf_merging_options options;
   const auto without_veto = LI::merge_regions_by_sdf(f.labels, 5, mergeable, f.graph, f.sdf, options);
@@ -745,21 +751,13 @@ TEST_CASE("SDF merging joins regions across a convex crease, whatever their thic
   // are different parts; by the minima rule they are one. The legs meet the top at a concave
   // crease and stay apart.
   Merging_fixture f(LS::Sample_shape::table, 6000);
-  std::vector<LI::Point> points;
-  std::vector<LI::Vector> normals;
-  for(std::size_t i = 0; i < f.cloud.size(); ++i)
-  {
-    points.push_back(LI::to_internal_point(f.cloud.points[i]));
-    normals.push_back(LI::to_internal_vector(f.cloud.normals[i]));
-  }
-  const LS::Concave_convex_features features = LI::compute_features<CGAL::Sequential_tag>(
-    points, normals, f.graph, LS::Relation_thresholds(), LS::Relation_normalization::none);
+  const LS::Concave_convex_features features = f.features();
   // The top (part 0) cut into its six faces by the dominant axis of the normal: regions 5..10.
   std::vector<std::size_t> faces = f.labels;
   for(std::size_t i = 0; i < faces.size(); ++i)
     if(f.labels[i] == 0)
     {
-      const LI::Vector& n = normals[i];
+      const LI::Vector n = LI::to_internal_vector(f.cloud.normals[i]);
       const double a[3] = {std::abs(n.x()), std::abs(n.y()), std::abs(n.z())};
       const int axis = int(std::max_element(a, a + 3) - a);
       const double s = axis == 0 ? n.x() : (axis == 1 ? n.y() : n.z());

@@ -143,8 +143,10 @@ inline std::size_t occupied_cells(const std::vector<Point>& points, double epsil
 // CGAL::grid_simplify_point_set(): the cell size is the smallest power of 2^(1/8) times the
 // bounding-box diagonal whose grid leaves at most `size` occupied cells. Replaces `points` by
 // the kept ones (in input order) and returns, for every former point, the index of the kept
-// point of its cell; `epsilon` receives the cell size.
-inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::size_t size, double& epsilon)
+// point of its cell; `epsilon` receives the cell size and `kept` the former index of every kept
+// point.
+inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::size_t size, double& epsilon,
+                                              std::vector<std::size_t>& kept)
 {
   const std::size_t n = points.size();
   const Bbox_3 box = CGAL::bbox_3(points.begin(), points.end());
@@ -166,7 +168,7 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
   std::iota(indices.begin(), indices.end(), std::size_t(0));
   const auto first_removed = CGAL::grid_simplify_point_set(
     indices, epsilon, CGAL::parameters::point_map(CGAL::make_property_map(points)));
-  std::vector<std::size_t> kept(indices.begin(), first_removed);
+  kept.assign(indices.begin(), first_removed);
   std::sort(kept.begin(), kept.end());
   std::unordered_map<Grid_cell, std::size_t, Grid_cell_hash> cell_of_kept;
   cell_of_kept.reserve(kept.size());
@@ -339,16 +341,15 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
   {
     CGAL::Real_timer timer;
     timer.start();
+    std::vector<std::size_t> kept_cells;
     const std::vector<std::size_t> cell =
-      internal::grid_simplify(pts, std::size_t(simplification_size), report.simplification_cell_size);
+      internal::grid_simplify(pts, std::size_t(simplification_size), report.simplification_cell_size, kept_cells);
     for(std::size_t& r : representative)
       r = cell[r];
-    // The kept points' normals: kept[] now maps a working point to an input point.
-    std::vector<std::size_t> input_of(pts.size(), std::size_t(-1));
-    for(std::size_t a = 0; a < kept.size(); ++a)
-      if(input_of[cell[a]] == std::size_t(-1) && pts[cell[a]] == all_points[kept[a]])
-        input_of[cell[a]] = kept[a];
-    kept.swap(input_of);
+    // kept[] maps a working point to an input point (for its normal).
+    for(std::size_t& c : kept_cells)
+      c = kept[c];
+    kept.swap(kept_cells);
     report.simplification_seconds = timer.time();
   }
   report.working_points = pts.size();
