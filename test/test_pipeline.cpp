@@ -18,6 +18,7 @@
 #include <functional>
 #include <limits>
 #include <numeric>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -318,4 +319,55 @@ TEST_CASE("Above simplification_size points, the stages run on a grid simplifica
   CHECK(large.working_points == 30000);
   // Too small a size is an error naming the parameter.
   CHECK_THROWS_WITH(run(10, report), Catch::Contains("simplification_size"));
+}
+
+TEST_CASE("stage 5: the restricted alpha expansion finds CGAL's labels", "[stage5]")
+{
+  // Random Potts problems on a 12 x 12 grid with 5 labels. Restricting the move of a label to
+  // the points where it is allowed solves the same expansion moves as
+  // CGAL::alpha_expansion_graphcut() over the whole graph (a forbidden label costs more than
+  // any move can save), so the labels are the same; with real-valued random costs no two cuts tie.
+  const std::size_t side = 12, N = side * side, K = 5;
+  const double forbidden = 1e6;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(0., 1.);
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  for(std::size_t y = 0; y < side; ++y)
+    for(std::size_t x = 0; x < side; ++x)
+    {
+      if(x + 1 < side)
+        edges.emplace_back(y * side + x, y * side + x + 1);
+      if(y + 1 < side)
+        edges.emplace_back(y * side + x, (y + 1) * side + x);
+    }
+  for(const double forbidden_share : {0., 0.5})
+    for(int trial = 0; trial < 5; ++trial)
+    {
+      std::vector<double> edge_costs(edges.size());
+      for(double& w : edge_costs)
+        w = 0.5 * uniform(random);
+      std::vector<std::vector<double> > cost(K, std::vector<double>(N));
+      std::vector<std::size_t> start(N);
+      for(std::size_t i = 0; i < N; ++i)
+      {
+        start[i] = std::size_t(uniform(random) * K) % K;
+        for(std::size_t l = 0; l < K; ++l)
+          cost[l][i] = l != start[i] && uniform(random) < forbidden_share ? forbidden : 2. * uniform(random);
+      }
+      std::vector<std::size_t> ours = start, theirs = start;
+      LS::internal::restricted_alpha_expansion(edges, edge_costs, cost, ours, forbidden);
+      CGAL::alpha_expansion_graphcut(edges, edge_costs, cost, theirs);
+      CHECK(ours == theirs);
+      // And the energy went down, with no forbidden label taken.
+      const auto energy = [&](const std::vector<std::size_t>& l) {
+        double e = 0.;
+        for(std::size_t i = 0; i < N; ++i)
+          e += cost[l[i]][i];
+        for(std::size_t k = 0; k < edges.size(); ++k)
+          e += l[edges[k].first] != l[edges[k].second] ? edge_costs[k] : 0.;
+        return e;
+      };
+      CHECK(energy(ours) < energy(start));
+      CHECK(energy(ours) < forbidden);
+    }
 }

@@ -720,6 +720,9 @@ TEST_CASE("SDF merging: boundary regions, regions without values, non-adjacent r
     // halves still merge, and no region is lost or split.
     LS::Sdf_merging_options o;
     o.normalization = LS::Sdf_histogram_normalization::per_region;
+    // The global default (0.08) is tuned for the global normalization; per region, the
+    // shapes of two halves' distributions differ more, up to 0.15.
+    o.threshold = 0.15;
     const std::vector<char> mergeable(R, 1);
     const std::vector<std::size_t> merged = LI::merge_regions_by_sdf(f.regions, R, mergeable, f.graph, f.sdf, o);
     CHECK(check_contiguous(merged) <= 3);
@@ -734,6 +737,8 @@ TEST_CASE("SDF merging does not merge across a concave border, even at equal thi
   const LS::Concave_convex_features features = f.features();
   const std::vector<char> mergeable(5, 1);
   LS::Sdf_merging_options options;
+  options.threshold = 1.;      // merge whatever may merge
+  options.minimum_neck = 0.;   // the legs also meet the top through narrow necks: only the veto here
   const auto without_veto = LI::merge_regions_by_sdf(f.labels, 5, mergeable, f.graph, f.sdf, options);
   CHECK(check_contiguous(without_veto) < 5);
   const auto with_veto = LI::merge_regions_by_sdf(f.labels, 5, mergeable, f.graph, f.sdf, options, &features);
@@ -780,4 +785,32 @@ TEST_CASE("SDF merging joins regions across a convex crease, whatever their thic
   options.minimum_convex_border_share = LS::Sdf_merging_options().minimum_convex_border_share;
   const auto partly = LI::merge_regions_by_sdf(faces, 11, frozen, f.graph, f.sdf, options, &features);
   CHECK(check_contiguous(partly) == 6);
+}
+
+TEST_CASE("SDF merging: a narrow neck keeps two parts of equal thickness apart", "[stage4][merging]")
+{
+  // The dumbbell with one SDF value everywhere: by thickness everything is one part. The bar
+  // meets each sphere along its cross-section, a short border beside the bar's extent; the
+  // halves of every part (cut at y = 0) share a long one. With the concave and convex border
+  // rules off, only the neck tells them apart.
+  const Merging_fixture f(LS::Sample_shape::dumbbell);
+  const LS::Concave_convex_features features = f.features();
+  const std::vector<double> flat(f.sdf.size(), 1.);
+  const std::vector<char> mergeable(f.number_of_regions(), 1);
+  LS::Sdf_merging_options options;
+  options.maximum_concave_border_share = 1.5;
+  options.minimum_convex_border_share = 1.5;
+  options.minimum_neck = 0.;
+  const auto without = LI::merge_regions_by_sdf(f.regions, f.number_of_regions(), mergeable, f.graph, flat, options,
+                                                &features);
+  CHECK(check_contiguous(without) == 1);
+  options.minimum_neck = LS::Sdf_merging_options().minimum_neck;
+  REQUIRE(options.minimum_neck > 0.);
+  const auto with = LI::merge_regions_by_sdf(f.regions, f.number_of_regions(), mergeable, f.graph, flat, options,
+                                             &features);
+  CHECK(check_contiguous(with) == 3);
+  CHECK(same_partition(with, f.labels));
+  // The neck applies to merges by thickness only: without the features there is none.
+  CHECK(check_contiguous(LI::merge_regions_by_sdf(f.regions, f.number_of_regions(), mergeable, f.graph, flat,
+                                                  options)) == 1);
 }

@@ -54,7 +54,7 @@ struct Lcch_method : Point_method {
       "number_of_neighbors", "planar_threshold", "convex_threshold", "concave_threshold",
       "relation_normalization", "reference_number_of_points", "saddle_concave_share", "saddle_planar_share", "planar_share", "maximum_planar_angle", "convex_share", "maximum_growth_concave_share",
       "weak_concave_share", "merging_error_floor", "merging_error_ceiling", "merging_noise_factor",
-      "sdf_merging_threshold", "sdf_maximum_concave_border_share", "sdf_minimum_convex_border_share", "sdf_number_of_rays", "sdf_sample_stride", "simplification_size", "last_stage"};
+      "sdf_merging_threshold", "sdf_maximum_concave_border_share", "sdf_minimum_convex_border_share", "sdf_minimum_neck", "sdf_number_of_rays", "sdf_sample_stride", "simplification_size", "last_stage"};
     for (const auto& kv : params) {
       bool known = false;
       for (const auto& key : known_keys) known = known || key == kv.first;
@@ -112,6 +112,7 @@ struct Lcch_method : Point_method {
       LP::sdf_merging_threshold(number("sdf_merging_threshold", sdf_merging.threshold)),
       LP::sdf_maximum_concave_border_share(number("sdf_maximum_concave_border_share", sdf_merging.maximum_concave_border_share)),
       LP::sdf_minimum_convex_border_share(number("sdf_minimum_convex_border_share", sdf_merging.minimum_convex_border_share)),
+      LP::sdf_minimum_neck(number("sdf_minimum_neck", sdf_merging.minimum_neck)),
       LP::sdf_number_of_rays(int(number("sdf_number_of_rays", double(LS::pipeline_sdf_number_of_rays)))),
       LP::sdf_sample_stride(int(number("sdf_sample_stride", double(LS::pipeline_sdf_sample_stride)))),
       LP::simplification_size(int(number("simplification_size", double(LS::default_simplification_size)))),

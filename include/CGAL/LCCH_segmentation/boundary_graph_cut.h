@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -50,6 +51,122 @@ struct Graph_cut_options
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
+
+// Alpha expansion (Boykov, Veksler and Zabih) of the Potts energy
+//   sum_i cost[l_i][i] + sum_(i,j) edge_cost_ij [l_i != l_j],
+// as CGAL::alpha_expansion_graphcut() computes it, with one difference: the expansion move of
+// label alpha is solved only over the points where alpha is allowed (cost below `forbidden`);
+// the others cannot take alpha, so their labels are constants of that move and their edges
+// go into the data terms of their neighbors. A label allowed on a few hundred points then
+// costs a max-flow over those points, not over the whole band. The max-flow is CGAL's own
+// (`Alpha_expansion_boost_adjacency_list_impl`, Boost's boykov_kolmogorov_max_flow()).
+// Labels are visited in increasing order, rounds repeat until no move lowers the energy.
+inline void restricted_alpha_expansion(const std::vector<std::pair<std::size_t, std::size_t> >& edges,
+                                       const std::vector<double>& edge_costs,
+                                       const std::vector<std::vector<double> >& cost,
+                                       std::vector<std::size_t>& labels, double forbidden)
+{
+  typedef CGAL::Alpha_expansion_boost_adjacency_list_impl Max_flow;
+  const std::size_t N = labels.size(), K = cost.size();
+  const std::size_t none = std::size_t(-1);
+  const double infinity = (std::numeric_limits<double>::max)();
+  std::vector<std::vector<std::size_t> > incident(N);
+  for(std::size_t e = 0; e < edges.size(); ++e)
+  {
+    incident[edges[e].first].push_back(e);
+    incident[edges[e].second].push_back(e);
+  }
+  std::vector<std::vector<std::size_t> > allowed(K);
+  for(std::size_t l = 0; l < K; ++l)
+    for(std::size_t i = 0; i < N; ++i)
+      if(cost[l][i] < forbidden)
+        allowed[l].push_back(i);
+  std::vector<std::size_t> local(N, none);
+  std::vector<Max_flow::Vertex_descriptor> inserted;
+  std::vector<std::size_t> move_labels;
+  Max_flow flow;
+  const double tolerance = 1e-10;
+  for(bool improved = true; improved;)
+  {
+    improved = false;
+    for(std::size_t alpha = 0; alpha < K; ++alpha)
+    {
+      const std::vector<std::size_t>& S = allowed[alpha];
+      bool all_alpha = true;
+      for(std::size_t i : S)
+        all_alpha = all_alpha && labels[i] == alpha;
+      if(S.empty() || all_alpha)
+        continue;
+      for(std::size_t a = 0; a < S.size(); ++a)
+        local[S[a]] = a;
+      flow.clear_graph();
+      inserted.resize(S.size());
+      move_labels.resize(S.size());
+      double energy = 0.; // of the terms the move can change, at the current labels
+      for(std::size_t a = 0; a < S.size(); ++a)
+      {
+        const std::size_t i = S[a];
+        move_labels[a] = labels[i];
+        double to_alpha = cost[alpha][i];
+        double keep = labels[i] == alpha ? infinity : cost[labels[i]][i];
+        energy += cost[labels[i]][i];
+        for(std::size_t e : incident[i])
+        {
+          const std::size_t j = edges[e].first == i ? edges[e].second : edges[e].first;
+          if(local[j] != none)
+            continue;
+          // j keeps its label during this move.
+          if(labels[j] != alpha)
+            to_alpha += edge_costs[e];
+          if(labels[i] != labels[j])
+          {
+            energy += edge_costs[e];
+            if(keep != infinity)
+              keep += edge_costs[e];
+          }
+        }
+        inserted[a] = flow.add_vertex();
+        flow.add_tweight(inserted[a], to_alpha, keep);
+      }
+      for(std::size_t a = 0; a < S.size(); ++a)
+        for(std::size_t e : incident[S[a]])
+        {
+          const std::size_t i = edges[e].first, j = edges[e].second;
+          if(i != S[a] || local[j] == none)
+            continue;
+          const double w = edge_costs[e];
+          const std::size_t li = labels[i], lj = labels[j];
+          Max_flow::Vertex_descriptor vi = inserted[local[i]], vj = inserted[local[j]];
+          if(li == lj)
+          {
+            if(li != alpha)
+              flow.add_edge(vi, vj, w, w);
+          }
+          else
+          {
+            energy += w;
+            Max_flow::Vertex_descriptor between = flow.add_vertex();
+            const double wi = li == alpha ? 0. : w, wj = lj == alpha ? 0. : w;
+            flow.add_edge(between, vi, wi, wi);
+            flow.add_edge(between, vj, wj, wj);
+            flow.add_tweight(between, 0., w);
+          }
+        }
+      flow.init_vertices();
+      const double cut = flow.max_flow();
+      if(energy - cut > tolerance * energy)
+      {
+        improved = true;
+        for(std::size_t a = 0; a < S.size(); ++a)
+          flow.update(CGAL::make_property_map(move_labels), inserted, a, a, alpha);
+        for(std::size_t a = 0; a < S.size(); ++a)
+          labels[S[a]] = move_labels[a];
+      }
+      for(std::size_t i : S)
+        local[i] = none;
+    }
+  }
+}
 
 // Splits every label into its connected components; components smaller than `minimum_size`
 // join the neighboring label they share most edges with (repeated until stable), the others
@@ -345,11 +462,72 @@ inline std::vector<std::size_t> boundary_graph_cut(const std::vector<internal::P
               cost[l][b] += w;
       }
     }
-    if(!band.empty())
+    // The energy is a sum over the connected components of the band (edges leaving the band
+    // are in the data term): each component is optimized alone, over the labels allowed on
+    // it, usually two or three, instead of one expansion per label of the shape over the
+    // whole band.
+    std::vector<std::vector<std::size_t> > band_neighbors(band.size());
+    for(std::size_t e = 0; e < edges.size(); ++e)
     {
-      CGAL::alpha_expansion_graphcut(edges, edge_costs, cost, band_labels);
-      for(std::size_t b = 0; b < band.size(); ++b)
-        label[band[b]] = band_labels[b];
+      band_neighbors[edges[e].first].push_back(e);
+      band_neighbors[edges[e].second].push_back(e);
+    }
+    std::vector<std::size_t> component(band.size(), no_region), local(band.size(), no_region);
+    std::vector<std::size_t> local_label(K, no_region);
+    for(std::size_t s = 0; s < band.size(); ++s)
+    {
+      if(component[s] != no_region)
+        continue;
+      // The component of s, its edges (each once) and its labels.
+      std::vector<std::size_t> nodes(1, s), component_edges;
+      component[s] = s;
+      for(std::size_t q = 0; q < nodes.size(); ++q)
+        for(std::size_t e : band_neighbors[nodes[q]])
+        {
+          const std::size_t t = edges[e].first == nodes[q] ? edges[e].second : edges[e].first;
+          if(component[t] == no_region)
+          {
+            component[t] = s;
+            nodes.push_back(t);
+          }
+          if(edges[e].first == nodes[q])
+            component_edges.push_back(e);
+        }
+      std::sort(nodes.begin(), nodes.end());
+      std::sort(component_edges.begin(), component_edges.end());
+      std::vector<std::size_t> labels_here;
+      for(std::size_t b : nodes)
+        for(std::size_t l = 0; l < K; ++l)
+          if(cost[l][b] < forbidden && local_label[l] == no_region)
+          {
+            local_label[l] = labels_here.size();
+            labels_here.push_back(l);
+          }
+      if(labels_here.size() > 1)
+      {
+        for(std::size_t a = 0; a < nodes.size(); ++a)
+          local[nodes[a]] = a;
+        std::vector<std::pair<std::size_t, std::size_t> > local_edges;
+        std::vector<double> local_edge_costs;
+        for(std::size_t e : component_edges)
+        {
+          local_edges.emplace_back(local[edges[e].first], local[edges[e].second]);
+          local_edge_costs.push_back(edge_costs[e]);
+        }
+        std::vector<std::vector<double> > local_cost(labels_here.size(), std::vector<double>(nodes.size()));
+        std::vector<std::size_t> local_labels(nodes.size());
+        for(std::size_t a = 0; a < nodes.size(); ++a)
+        {
+          for(std::size_t m = 0; m < labels_here.size(); ++m)
+            local_cost[m][a] = cost[labels_here[m]][nodes[a]];
+          local_labels[a] = local_label[band_labels[nodes[a]]];
+        }
+        internal::restricted_alpha_expansion(local_edges, local_edge_costs, local_cost, local_labels, forbidden);
+        for(std::size_t a = 0; a < nodes.size(); ++a)
+          label[band[nodes[a]]] = labels_here[local_labels[a]];
+      }
+      for(std::size_t l : labels_here)
+        local_label[l] = no_region;
     }
   }
   return internal::split_disconnected_segments(graph, label, minimum_size);

@@ -198,6 +198,7 @@ enum sdf_merging_threshold_t { sdf_merging_threshold };
 enum sdf_maximum_concave_border_share_t { sdf_maximum_concave_border_share };
 enum sdf_minimum_relative_range_t { sdf_minimum_relative_range };
 enum sdf_minimum_convex_border_share_t { sdf_minimum_convex_border_share };
+enum sdf_minimum_neck_t { sdf_minimum_neck };
 
 } // namespace internal_np
 
@@ -242,7 +243,7 @@ CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_number_of_bins)
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_histogram_normalization)
 /// Share of the SDF values ignored at each end when the histogram range is taken (default 0.01).
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_range_quantile)
-/// Adjacent regions merge while the earth mover's distance of their histograms is below this.
+/// Adjacent regions merge while the earth mover's distance of their histograms is below this (default 0.08).
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_merging_threshold)
 /// Concave share of a common border from which two regions never merge by SDF (default 0.5; above 1: off).
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_maximum_concave_border_share)
@@ -250,6 +251,8 @@ CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_maximum_concave_border_share)
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_minimum_relative_range)
 /// Convex share of a common border from which two regions merge whatever their SDF (default 0.3; above 1: off).
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_minimum_convex_border_share)
+/// Smallest neck of a pair merged by its SDF, border points over the square root of the smaller region's points (default 3; 0: off).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_minimum_neck)
 /// @}
 
 #undef CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER

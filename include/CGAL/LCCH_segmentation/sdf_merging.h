@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <map>
 #include <set>
 #include <string>
@@ -70,20 +71,23 @@ struct Sdf_merging_options
   /// and squeeze every region into a few bins. 0 is the plain min-max of eq. (14).
   double range_quantile = 0.01;
 
-  /// Adjacent regions merge while their distance is below this, in [0, 1]. Default 0.15, for
+  /// Adjacent regions merge while their distance is below this, in [0, 1]. Default 0.08, for
   /// the global normalization. The distance of histograms that do not overlap is the
   /// difference of their mean thickness in units of the range, and the range spans the
   /// shape's thinnest to its thickest part: two parts of distinct thickness are a large part
   /// of the range apart, while two pieces of one part differ only by sampling noise and, on a
   /// part that thickens smoothly (a cone, a limb), by the difference of their mean thickness.
-  /// 0.15 keeps apart parts whose thicknesses differ by more than 15% of the shape's
+  /// 0.08 keeps apart parts whose thicknesses differ by more than 8% of the shape's
   /// thickness range, and merges pieces of one part, whose distributions mostly overlap.
   /// Measured on the generator's shapes (`generate_sample_shape()`, 10,000 points, exact
   /// normals, or estimated ones with noise 0.002): halves of one part are 0.000-0.015 apart;
   /// the snowman's head and middle spheres (radii 0.25 and 0.35) 0.18-0.19, its middle and
-  /// bottom spheres 0.28-0.30; the dumbbell's bar and spheres 0.91-0.95. The benchmark may
-  /// tune it.
-  double threshold = 0.15;
+  /// bottom spheres 0.28-0.30; the dumbbell's bar and spheres 0.91-0.95. On the 95 Princeton
+  /// models (20,000 points, with the convex-border rule and the neck below) mean 1 - RI was
+  /// 0.2005 at 0.15, 0.1983 at 0.08 and 0.2052 at 0.04; without the neck 0.2626 at 0.15,
+  /// 0.2144 at 0.08: once the convex creases join the faces of one part, merging by
+  /// thickness only needs to join pieces of equal thickness.
+  double threshold = 0.08;
 
   /// Pairs whose common border has at least this share of concave relations (values at or
   /// below minus the planar threshold) do not merge, whatever their SDF: a concave border is a
@@ -101,6 +105,21 @@ struct Sdf_merging_options
   /// features are given to merge_regions_by_sdf().
   double minimum_convex_border_share = 0.3;
 
+  /// Pairs merged on their SDF alone (not along a convex border) must meet along a border at
+  /// least this long relative to the smaller region: the neck of a pair is the number of
+  /// border points on the side that has fewer of them, divided by the square root of the
+  /// number of points of the smaller region, a ratio of a length to the square root of an
+  /// area that does not depend on the density. By the short-cut rule parts are attached
+  /// through narrow necks: a finger meets the palm, an arm the torso, along its cross-section,
+  /// short beside its own extent, while two pieces of one part share a long border. For a
+  /// tube of radius r and length L meeting a larger part at its end, with k = 16 neighbors
+  /// (a border band about two points wide), the neck is about 2 sqrt(2 pi r / L): 3 keeps
+  /// apart tubes longer than about 2.8 radii. Default 3. On the 95 Princeton models (20,000
+  /// points, threshold 0.08) mean 1 - RI was 0.2144 without the neck, 0.2038 at 1.5, 0.2005
+  /// at 2, 0.1983 at 3, 0.2020 at 4 and 0.2103 at 6. 0 turns this off (the paper's stage 4).
+  /// Used only when the features are given to merge_regions_by_sdf().
+  double minimum_neck = 3.;
+
   /// The global range of the histograms spans at least this times the median SDF (see
   /// `merge_regions_by_sdf()`); 0 is the plain trimmed min-max.
   double minimum_relative_range = 1.;
@@ -117,6 +136,8 @@ inline void check_sdf_merging_options(const Sdf_merging_options& o)
     throw Invalid_input_error("sdf_maximum_concave_border_share must be non-negative");
   if(!(o.minimum_convex_border_share >= 0.))
     throw Invalid_input_error("sdf_minimum_convex_border_share must be non-negative");
+  if(!(o.minimum_neck >= 0.))
+    throw Invalid_input_error("sdf_minimum_neck must be non-negative");
   if(o.number_of_bins < 1)
     throw Invalid_input_error("the SDF histograms need at least one bin");
   if(!(o.range_quantile >= 0. && o.range_quantile < 0.5))
@@ -264,6 +285,8 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
   struct Border_count
   {
     std::size_t concave = 0, convex = 0, total = 0;
+    // The points of the smaller and of the larger id that have a neighbor across the border.
+    std::vector<std::size_t> side[2];
   };
   std::vector<std::set<std::size_t>> adjacent(R);
   std::map<std::pair<std::size_t, std::size_t>, Border_count> border;
@@ -279,6 +302,9 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
         {
           Border_count& count = border[std::make_pair((std::min)(a, b), (std::max)(a, b))];
           ++count.total;
+          std::vector<std::size_t>& side = count.side[a < b ? 0 : 1];
+          if(side.empty() || side.back() != i)
+            side.push_back(i);
           const double c = features->relation(e);
           if(c <= -features->thresholds().planar)
             ++count.concave;
@@ -305,6 +331,19 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
            10. * double(it->second.concave) <= double(it->second.convex);
   };
 
+  std::vector<std::size_t> size(R, 0);
+  for(std::size_t r : region_of_point)
+    ++size[r];
+  const auto narrow_neck = [&](std::size_t a, std::size_t b) {
+    if(features == nullptr || options.minimum_neck <= 0.)
+      return false;
+    const auto it = border.find(std::make_pair((std::min)(a, b), (std::max)(a, b)));
+    if(it == border.end())
+      return true;
+    const double side = double((std::min)(it->second.side[0].size(), it->second.side[1].size()));
+    return side < options.minimum_neck * std::sqrt(double((std::min)(size[a], size[b])));
+  };
+
   const auto candidate = [&](std::size_t r) { return mergeable[r] != 0 && !values[r].empty(); };
   typedef std::tuple<double, std::size_t, std::size_t> Entry; // (distance, smaller id, larger id)
   std::set<Entry> queue;
@@ -314,8 +353,12 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
       std::swap(a, b);
     if(concave_border(a, b))
       return;
-    // A convex border merges first (distance -1, below any threshold).
-    const double d = convex_border(a, b) ? -1. : earth_movers_distance(cumulative[a], cumulative[b]);
+    // A convex border merges first (distance -1, below any threshold); other pairs merge on
+    // their SDF, if their border is not a narrow neck.
+    const bool convex = convex_border(a, b);
+    if(!convex && narrow_neck(a, b))
+      return;
+    const double d = convex ? -1. : earth_movers_distance(cumulative[a], cumulative[b]);
     queue.insert(Entry(d, a, b));
     distance_of[std::make_pair(a, b)] = d;
   };
@@ -355,6 +398,19 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
           to.concave += from->second.concave;
           to.convex += from->second.convex;
           to.total += from->second.total;
+          // b's side of (b, x) joins a's side of (a, x); x's sides are merged as sets, as a
+          // point of x may have neighbors in both a and b.
+          const std::vector<std::size_t>& from_b = from->second.side[b < x ? 0 : 1];
+          const std::vector<std::size_t>& from_x = from->second.side[b < x ? 1 : 0];
+          std::vector<std::size_t>& to_a = to.side[a < x ? 0 : 1];
+          std::vector<std::size_t>& to_x = to.side[a < x ? 1 : 0];
+          std::vector<std::size_t> joined;
+          std::merge(to_a.begin(), to_a.end(), from_b.begin(), from_b.end(), std::back_inserter(joined));
+          to_a.swap(joined);
+          joined.clear();
+          std::set_union(to_x.begin(), to_x.end(), from_x.begin(), from_x.end(), std::back_inserter(joined));
+          to_x.swap(joined);
+          border.erase(from);
         }
       }
       adjacent[x].erase(b);
@@ -366,6 +422,7 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
     }
     adjacent[a].erase(b);
     adjacent[b].clear();
+    size[a] += size[b];
     values[a].insert(values[a].end(), values[b].begin(), values[b].end());
     std::vector<double>().swap(values[b]);
     update_histogram(a);
@@ -406,6 +463,7 @@ Sdf_merging_options sdf_merging_options_from(const NamedParameters& np,
     choose_parameter(get_parameter(np, lnp::sdf_minimum_relative_range), o.minimum_relative_range);
   o.minimum_convex_border_share =
     choose_parameter(get_parameter(np, lnp::sdf_minimum_convex_border_share), o.minimum_convex_border_share);
+  o.minimum_neck = choose_parameter(get_parameter(np, lnp::sdf_minimum_neck), o.minimum_neck);
   check_sdf_merging_options(o);
   return o;
 }

@@ -231,8 +231,8 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
          `merging_threshold`, `merging_pair_cost` (`variational_merging()`); stage 4 the `sdf_*`
          parameters of `compute_shape_diameter_function()` and of `Sdf_merging_options`
          (`sdf_number_of_bins` 20, `sdf_histogram_normalization` global, `sdf_range_quantile`
-         0.01, `sdf_merging_threshold` 0.15, `sdf_maximum_concave_border_share` 0.5,
-         `sdf_minimum_convex_border_share` 0.3, `sdf_minimum_relative_range` 1). Stage 5 uses the defaults of `Graph_cut_options`.
+         0.01, `sdf_merging_threshold` 0.08, `sdf_maximum_concave_border_share` 0.5,
+         `sdf_minimum_convex_border_share` 0.3, `sdf_minimum_neck` 3, `sdf_minimum_relative_range` 1). Stage 5 uses the defaults of `Graph_cut_options`.
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map}
       \cgalParamDescription{a property map associating points to the elements of `points`}
