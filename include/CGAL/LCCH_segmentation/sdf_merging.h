@@ -313,17 +313,21 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
         }
       }
     }
+  // The border count of a pair, either order.
+  const auto find_border = [&](std::size_t a, std::size_t b) {
+    return border.find(std::make_pair((std::min)(a, b), (std::max)(a, b)));
+  };
   const auto concave_border = [&](std::size_t a, std::size_t b) {
     if(features == nullptr)
       return false;
-    const auto it = border.find(std::make_pair((std::min)(a, b), (std::max)(a, b)));
+    const auto it = find_border(a, b);
     return it != border.end() && it->second.total > 0 &&
            double(it->second.concave) >= options.maximum_concave_border_share * double(it->second.total);
   };
   const auto convex_border = [&](std::size_t a, std::size_t b) {
     if(features == nullptr)
       return false;
-    const auto it = border.find(std::make_pair((std::min)(a, b), (std::max)(a, b)));
+    const auto it = find_border(a, b);
     if(it == border.end() || it->second.total == 0)
       return false;
     const double total = double(it->second.total);
@@ -337,7 +341,7 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
   const auto narrow_neck = [&](std::size_t a, std::size_t b) {
     if(features == nullptr || options.minimum_neck <= 0.)
       return false;
-    const auto it = border.find(std::make_pair((std::min)(a, b), (std::max)(a, b)));
+    const auto it = find_border(a, b);
     if(it == border.end())
       return true;
     const double side = double((std::min)(it->second.side[0].size(), it->second.side[1].size()));
@@ -391,7 +395,7 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
       erase(b, x);
       if(features != nullptr && x != a)
       {
-        const auto from = border.find(std::make_pair((std::min)(b, x), (std::max)(b, x)));
+        const auto from = find_border(b, x);
         if(from != border.end())
         {
           Border_count& to = border[std::make_pair((std::min)(a, x), (std::max)(a, x))];
