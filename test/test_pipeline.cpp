@@ -266,6 +266,49 @@ TEST_CASE("Duplicates share labels, every input point is labelled, bad input nam
     CHECK(label[idx] == -1);
 }
 
+TEST_CASE("The stage-5 named parameters reach the graph cut; bad values name the parameter", "[pipeline][stage5]")
+{
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::snowman, 4000, 3);
+  std::vector<std::size_t> indices(cloud.points.size());
+  std::iota(indices.begin(), indices.end(), std::size_t(0));
+  const auto point_map = CGAL::make_property_map(const_cast<std::vector<Point>&>(cloud.points));
+  const auto run = [&](const auto& np, std::vector<int>& labels) {
+    labels.assign(cloud.points.size(), -1);
+    return LS::segment_point_set(indices, CGAL::make_property_map(labels),
+                                 LP::combine(CGAL::parameters::point_map(point_map), np));
+  };
+  std::vector<int> labels;
+  const std::size_t K_default = run(LP::minimum_segment_size(0), labels);
+  REQUIRE(K_default == 3);
+  std::vector<std::size_t> count(K_default, 0);
+  for(int l : labels)
+    ++count[std::size_t(l)];
+  const std::size_t smallest = *std::min_element(count.begin(), count.end());
+  // A minimum segment size above the smallest segment gives that segment to a neighbor.
+  std::vector<int> fewer;
+  CHECK(run(LP::minimum_segment_size(int(smallest) + 1), fewer) == K_default - 1);
+  CHECK(std::count(fewer.begin(), fewer.end(), -1) == 0);
+
+  const auto message_of = [&](const auto& np) -> std::string {
+    std::vector<int> unused;
+    try
+    {
+      run(np, unused);
+    }
+    catch(const LS::Invalid_input_error& e)
+    {
+      return e.what();
+    }
+    return "no error";
+  };
+  CHECK_THAT(message_of(LP::graph_cut_band_rings(-1)), Catch::Contains("graph_cut_band_rings"));
+  CHECK_THAT(message_of(LP::graph_cut_smoothness(-1.)), Catch::Contains("graph_cut_smoothness"));
+  CHECK_THAT(message_of(LP::graph_cut_concavity_scale(0.)), Catch::Contains("graph_cut_concavity_scale"));
+  CHECK_THAT(message_of(LP::graph_cut_data_cap(std::numeric_limits<double>::quiet_NaN())),
+             Catch::Contains("graph_cut_data_cap"));
+  CHECK_THAT(message_of(LP::minimum_segment_size(-5)), Catch::Contains("minimum_segment_size"));
+}
+
 TEST_CASE("Above simplification_size points, the stages run on a grid simplification and every point gets its cell's label",
           "[pipeline][simplification]")
 {

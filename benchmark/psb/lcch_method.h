@@ -54,7 +54,9 @@ struct Lcch_method : Point_method {
       "number_of_neighbors", "planar_threshold", "convex_threshold", "concave_threshold",
       "relation_normalization", "reference_number_of_points", "saddle_concave_share", "saddle_planar_share", "planar_share", "maximum_planar_angle", "convex_share", "maximum_growth_concave_share",
       "weak_concave_share", "merging_error_floor", "merging_error_ceiling", "merging_noise_factor",
-      "sdf_merging_threshold", "sdf_maximum_concave_border_share", "sdf_minimum_convex_border_share", "sdf_minimum_neck", "sdf_number_of_rays", "sdf_sample_stride", "simplification_size", "last_stage"};
+      "sdf_merging_threshold", "sdf_maximum_concave_border_share", "sdf_minimum_convex_border_share", "sdf_minimum_neck", "sdf_number_of_rays", "sdf_sample_stride",
+      "graph_cut_band_rings", "graph_cut_smoothness", "graph_cut_concavity_scale", "graph_cut_data_cap", "minimum_segment_size",
+      "simplification_size", "last_stage"};
     for (const auto& kv : params) {
       bool known = false;
       for (const auto& key : known_keys) known = known || key == kv.first;
@@ -65,6 +67,7 @@ struct Lcch_method : Point_method {
     const LS::Semantic_clustering_options clustering;
     const LS::Variational_merging_options merging;
     const LS::Sdf_merging_options sdf_merging;
+    const LS::Graph_cut_options graph_cut;
     const auto number = [&](const std::string& key, double fallback) {
       auto it = params.find(key);
       if (it == params.end()) return fallback;
@@ -115,6 +118,11 @@ struct Lcch_method : Point_method {
       LP::sdf_minimum_neck(number("sdf_minimum_neck", sdf_merging.minimum_neck)),
       LP::sdf_number_of_rays(int(number("sdf_number_of_rays", double(LS::pipeline_sdf_number_of_rays)))),
       LP::sdf_sample_stride(int(number("sdf_sample_stride", double(LS::pipeline_sdf_sample_stride)))),
+      LP::graph_cut_band_rings(int(number("graph_cut_band_rings", double(graph_cut.band_rings)))),
+      LP::graph_cut_smoothness(number("graph_cut_smoothness", graph_cut.smoothness)),
+      LP::graph_cut_concavity_scale(number("graph_cut_concavity_scale", graph_cut.concavity_scale)),
+      LP::graph_cut_data_cap(number("graph_cut_data_cap", graph_cut.data_cap)),
+      LP::minimum_segment_size(int(number("minimum_segment_size", double(graph_cut.minimum_segment_size)))),
       LP::simplification_size(int(number("simplification_size", double(LS::default_simplification_size)))),
       LP::last_stage(int(number("last_stage", 5))), LP::segmentation_report(&report));
     // An index range with maps into the copy: the labels land in `labels` by index.

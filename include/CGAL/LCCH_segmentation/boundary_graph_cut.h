@@ -8,6 +8,7 @@
 #define CGAL_LCCH_SEGMENTATION_BOUNDARY_GRAPH_CUT_H
 
 #include <CGAL/LCCH_segmentation/concave_convex_features.h>
+#include <CGAL/LCCH_segmentation/internal/named_parameter.h>
 #include <CGAL/LCCH_segmentation/internal/point_cloud.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
 #include <CGAL/LCCH_segmentation/quadric_proxy.h>
@@ -21,6 +22,13 @@
 #include <limits>
 #include <utility>
 #include <vector>
+
+// Named parameters of stage 5 (`segment_point_set()` reads them into `Graph_cut_options`).
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(graph_cut_band_rings)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(graph_cut_smoothness)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(graph_cut_concavity_scale)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(graph_cut_data_cap)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(minimum_segment_size)
 
 namespace CGAL {
 namespace LCCH_segmentation {
@@ -532,6 +540,39 @@ inline std::vector<std::size_t> boundary_graph_cut(const std::vector<internal::P
   }
   return internal::split_disconnected_segments(graph, label, minimum_size);
 }
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// The stage-5 named parameters (`graph_cut_band_rings`, `graph_cut_smoothness`,
+// `graph_cut_concavity_scale`, `graph_cut_data_cap`, `minimum_segment_size`) over the defaults.
+template <typename NamedParameters>
+Graph_cut_options graph_cut_options(const NamedParameters& np)
+{
+  Graph_cut_options o;
+  const int rings = CGAL_LCCH_GET_PARAMETER(np, graph_cut_band_rings, int(o.band_rings));
+  if(rings < 0)
+    throw Invalid_input_error("graph_cut_band_rings must be non-negative, got " + std::to_string(rings));
+  o.band_rings = std::size_t(rings);
+  o.smoothness = CGAL_LCCH_GET_PARAMETER(np, graph_cut_smoothness, o.smoothness);
+  if(!(o.smoothness >= 0.) || !std::isfinite(o.smoothness))
+    throw Invalid_input_error("graph_cut_smoothness must be finite and non-negative, got " + std::to_string(o.smoothness));
+  o.concavity_scale = CGAL_LCCH_GET_PARAMETER(np, graph_cut_concavity_scale, o.concavity_scale);
+  if(!(o.concavity_scale > 0.) || !std::isfinite(o.concavity_scale))
+    throw Invalid_input_error("graph_cut_concavity_scale must be finite and positive, got " +
+                              std::to_string(o.concavity_scale));
+  o.data_cap = CGAL_LCCH_GET_PARAMETER(np, graph_cut_data_cap, o.data_cap);
+  if(!(o.data_cap > 0.) || !std::isfinite(o.data_cap))
+    throw Invalid_input_error("graph_cut_data_cap must be finite and positive, got " + std::to_string(o.data_cap));
+  const int minimum = CGAL_LCCH_GET_PARAMETER(np, minimum_segment_size, int(o.minimum_segment_size));
+  if(minimum < 0)
+    throw Invalid_input_error("minimum_segment_size must be non-negative, got " + std::to_string(minimum));
+  o.minimum_segment_size = std::size_t(minimum);
+  return o;
+}
+
+} // namespace internal
+/// \endcond
 
 } // namespace LCCH_segmentation
 } // namespace CGAL

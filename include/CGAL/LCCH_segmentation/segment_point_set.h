@@ -232,7 +232,9 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
          parameters of `compute_shape_diameter_function()` and of `Sdf_merging_options`
          (`sdf_number_of_bins` 20, `sdf_histogram_normalization` global, `sdf_range_quantile`
          0.01, `sdf_merging_threshold` 0.08, `sdf_maximum_concave_border_share` 0.5,
-         `sdf_minimum_convex_border_share` 0.3, `sdf_minimum_neck` 3, `sdf_minimum_relative_range` 1). Stage 5 uses the defaults of `Graph_cut_options`.
+         `sdf_minimum_convex_border_share` 0.3, `sdf_minimum_neck` 3, `sdf_minimum_relative_range` 1); stage 5 `graph_cut_band_rings`,
+         `graph_cut_smoothness`, `graph_cut_concavity_scale`, `graph_cut_data_cap` and
+         `minimum_segment_size`, the fields of `Graph_cut_options` (`boundary_graph_cut()`).
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map}
       \cgalParamDescription{a property map associating points to the elements of `points`}
@@ -451,7 +453,7 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
     if(last_stage >= 5)
     {
       timer.reset();
-      segment = boundary_graph_cut(pts, graph, features, regions);
+      segment = boundary_graph_cut(pts, graph, features, regions, internal::graph_cut_options(np));
       report.seconds[5] = timer.time();
     }
     else
