@@ -23,6 +23,7 @@
 #include <CGAL/LCCH_segmentation/estimate_normals.h>
 #include <CGAL/LCCH_segmentation/io.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
+#include <CGAL/LCCH_segmentation/semantic_clustering.h>
 #include <CGAL/LCCH_segmentation/segment_point_set.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -116,8 +117,10 @@ void snowman_figure(const Options& o) {
 // Stage 1 drawn as the class of each point: saddle feature points, then the dominant relation.
 std::vector<int> feature_labels(const LS::Concave_convex_features& f) {
   std::vector<int> labels(f.number_of_points(), -1);
+  const LS::Semantic_clustering_options clustering;  // the saddle thresholds of the pipeline
   for (std::size_t i = 0; i < labels.size(); ++i) {
-    if (LS::is_saddle_feature_point(f, i)) labels[i] = 0;  // red
+    if (LS::is_saddle_feature_point(f, i, clustering.saddle_concave_share, clustering.saddle_planar_share))
+      labels[i] = 0;  // red
     else {
       const double planar = f.share(i, LS::Relation_class::planar);
       const double convex = f.convex_share(i), concave = f.concave_share(i);

@@ -9,6 +9,7 @@
 #include <CGAL/LCCH_segmentation/estimate_normals.h>
 #include <CGAL/LCCH_segmentation/io.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
+#include <CGAL/LCCH_segmentation/semantic_clustering.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
@@ -166,6 +167,8 @@ int main(int argc, char** argv)
     auto blue = points.add_property_map<unsigned char>("blue", 0).first;
     std::array<std::size_t, 6> dominant{};
     std::size_t saddle_count = 0;
+    // Saddle feature points as the pipeline's stage 2 finds them.
+    const LS::Semantic_clustering_options clustering;
     for(std::size_t i = 0; i < points.size(); ++i)
     {
       const Point_set::Index idx = *(points.begin() + std::ptrdiff_t(i));
@@ -176,7 +179,8 @@ int main(int argc, char** argv)
       red[idx] = colours[d][0];
       green[idx] = colours[d][1];
       blue[idx] = colours[d][2];
-      saddle[idx] = LS::is_saddle_feature_point(features, i) ? 1 : 0;
+      saddle[idx] = LS::is_saddle_feature_point(features, i, clustering.saddle_concave_share,
+                                                clustering.saddle_planar_share) ? 1 : 0;
       saddle_count += saddle[idx];
     }
     std::cout << "dominant classes:";

@@ -37,9 +37,14 @@ namespace LCCH_segmentation {
 */
 struct Semantic_clustering_options
 {
-  /// A saddle feature point has at least this share of concave and weak concave relations
-  /// (the paper's 0.48).
-  double saddle_concave_share = 0.48;
+  /// A saddle feature point has at least this share of concave and weak concave relations.
+  /// The paper's value is 0.48; the default is 0.54. Boundary regions never merge in stages 3
+  /// and 4, so a saddle region on a crease inside a part (a wrinkle, the fold of a plier's
+  /// joint) cuts that part for good; a slightly stricter share keeps to the deeper creases. On
+  /// the 95 Princeton models (20,000 points, `convex_share` 0.65) mean 1 - RI was 0.1785 at
+  /// 0.48, 0.1743 at 0.51, 0.1698 at 0.54 and 0.1711 at 0.6 (at `convex_share` 0.5: 0.1982 at
+  /// 0.48, 0.2034 at 0.42, 0.1959 at 0.54).
+  double saddle_concave_share = 0.54;
   /// ... and less than this share of planar relations (the paper's 0.15).
   double saddle_planar_share = 0.15;
   /// Boundary components with fewer points are dropped (the paper's step 4 of Algorithm 1).
@@ -56,7 +61,15 @@ struct Semantic_clustering_options
   /// 1 - RI 0.423 against 0.342 for 0 (0.385 for 0.1, 0.400 for 0.15).
   double maximum_growth_concave_share = 0.;
   /// A point meets the convex attribute when its convex and weak convex share is at least this.
-  double convex_share = 0.5;
+  /// On a tube, relations are convex around the axis and planar along it, so about half of a
+  /// point's relations are convex: at 0.5 tube points are convex points, and a convex region
+  /// runs along the tubes and over their joints (fingers into the palm, a leg into the seat, the
+  /// temples round the hinges of glasses), which no later stage can split. Above it convex
+  /// regions keep to the doubly curved spots and the tubes go to the other kinds and the
+  /// competition, to be joined by stages 3 and 4 where that fits. Default 0.65. On the 95
+  /// Princeton models (20,000 points, defaults otherwise) mean 1 - RI was 0.2182 at 0.4, 0.1982
+  /// at 0.5, 0.1890 at 0.6, 0.1785 at 0.65, 0.1815 at 0.7, 0.1837 at 0.8, 0.2118 at 0.9.
+  double convex_share = 0.65;
   /// A point meets the weak-concave attribute when its weak concave share is at least this.
   double weak_concave_share = 0.3;
   /// Planar, convex and weak-concave regions with fewer points are dissolved and their points
@@ -324,7 +337,7 @@ inline Regions semantic_clustering(const Neighborhood_graph& graph, const Concav
   \cgalNamedParamsBegin
     \cgalParamNBegin{saddle_concave_share}
       \cgalParamDescription{a saddle feature point has at least this share of concave and weak concave relations}
-      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.48 (the paper's)}
+      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.54 (the paper's is 0.48)}
     \cgalParamNEnd
     \cgalParamNBegin{saddle_planar_share}
       \cgalParamDescription{... and less than this share of planar relations}
@@ -345,7 +358,7 @@ inline Regions semantic_clustering(const Neighborhood_graph& graph, const Concav
     \cgalParamNEnd
     \cgalParamNBegin{convex_share}
       \cgalParamDescription{the convex and weak convex share from which a point meets the convex attribute}
-      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.5}
+      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.65}
     \cgalParamNEnd
     \cgalParamNBegin{maximum_growth_concave_share}
       \cgalParamDescription{planar and convex regions take no point whose concave share exceeds this}
