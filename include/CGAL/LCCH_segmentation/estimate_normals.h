@@ -12,7 +12,9 @@
 
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/Monge_via_jet_fitting.h>
-#include <CGAL/Eigen_svd.h>
+#include <CGAL/Eigen_matrix.h>
+#include <CGAL/Eigen_vector.h>
+#include <Eigen/QR>
 #include <CGAL/for_each.h>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/kruskal_min_spanning_tree.hpp>
@@ -22,6 +24,7 @@
 #include <cstddef>
 #include <atomic>
 #include <functional>
+#include <limits>
 #include <utility>
 #include <numeric>
 #include <vector>
@@ -140,6 +143,30 @@ inline void orient_along_spanning_tree(const std::vector<Point>& points, const N
   }
 }
 
+// A model of CGAL's `SvdTraits` for the jet fit: the least-squares solution of the (k+1) x 6
+// system by a column-pivoting Householder QR instead of `CGAL::Eigen_svd`'s Jacobi SVD. Both
+// solve the same system; on a full-rank one (any neighborhood that is not degenerate) their
+// solutions agree to rounding, and the QR costs a fraction of the SVD, which was 1.25 of the
+// 6.47 G instructions of the whole pipeline on 50,000 points (callgrind, sequential). A
+// rank-deficient system (all neighbors on a line) gets a basic solution instead of the
+// minimum-norm one; its normal is meaningless either way. The returned condition number is the
+// ratio of the extreme diagonal entries of R (Monge_via_jet_fitting only stores it).
+struct Jet_fitting_qr_traits
+{
+  typedef double FT;
+  typedef CGAL::Eigen_vector<FT> Vector;
+  typedef CGAL::Eigen_matrix<FT> Matrix;
+
+  static FT solve(const Matrix& M, Vector& B)
+  {
+    const Eigen::ColPivHouseholderQR<Matrix::EigenType> qr(M.eigen_object());
+    B.eigen_object() = qr.solve(Vector::EigenType(B.eigen_object()));
+    const auto diagonal = qr.matrixQR().diagonal().cwiseAbs();
+    const FT smallest = diagonal.minCoeff();
+    return smallest > 0. ? diagonal.maxCoeff() / smallest : std::numeric_limits<FT>::infinity();
+  }
+};
+
 // Jet-fitted normals, oriented along a spanning tree, then outward per component of `graph`.
 // The jet fitting, the long part, reports to `progress`; throws Cancelled when it asks to stop.
 template <typename ConcurrencyTag>
@@ -163,7 +190,7 @@ void estimate_normals(const std::vector<Point>& points, const Neighborhood_graph
   const std::size_t degree = 2, minimum_fit = (degree + 1) * (degree + 2) / 2;
   if(k + 1 >= minimum_fit && k <= graph.k())
   {
-    typedef CGAL::Monge_via_jet_fitting<Kernel, CGAL::Simple_cartesian<double>, CGAL::Eigen_svd> Monge_fitting;
+    typedef CGAL::Monge_via_jet_fitting<Kernel, CGAL::Simple_cartesian<double>, Jet_fitting_qr_traits> Monge_fitting;
     std::atomic<std::size_t> done(0);
     std::atomic<bool> stop(false);
     CGAL::for_each<ConcurrencyTag>(indices, [&](Index i) {
