@@ -179,16 +179,42 @@ inline Variational_merging_report variational_merging(const std::vector<internal
   if(R < 2)
     return report;
 
-  std::vector<std::vector<std::size_t> > members(R);
-  for(std::size_t i = 0; i < regions.region_of_point.size(); ++i)
+  // A far outlier joins the region of its nearest points, but it must not shape that region's
+  // proxy: a single point 1,000 sizes away makes the fit's RMS size, by which pair costs are
+  // divided, a thousand times too large, and every pair of that region then merges. Points whose
+  // spacing exceeds `isolation_factor` times the median spacing are left out of the fits and of
+  // the errors (they keep their region); a sampling never varies that much between neighbors.
+  const double isolation_factor = 20.;
+  const std::size_t n = regions.region_of_point.size();
+  std::vector<char> isolated(n, 0);
+  if(n > 0)
+  {
+    std::vector<double> spacing(n);
+    for(std::size_t i = 0; i < n; ++i)
+      spacing[i] = graph.spacing(i);
+    std::nth_element(spacing.begin(), spacing.begin() + std::ptrdiff_t(n / 2), spacing.end());
+    const double limit = isolation_factor * spacing[n / 2];
+    for(std::size_t i = 0; i < n; ++i)
+      isolated[i] = graph.spacing(i) > limit ? 1 : 0;
+  }
+  // members: the points of a region, all of them (sorted); fitted: those that shape its proxy.
+  std::vector<std::vector<std::size_t> > members(R), fitted(R);
+  for(std::size_t i = 0; i < n; ++i)
+  {
     members[regions.region_of_point[i]].push_back(i);
+    if(!isolated[i])
+      fitted[regions.region_of_point[i]].push_back(i);
+  }
+  for(std::size_t r = 0; r < R; ++r)
+    if(fitted[r].empty())
+      fitted[r] = members[r]; // a region of isolated points only: fit what there is
   const auto mergeable = [&](std::size_t r) { return regions.region_kind[r] != Region_kind::boundary; };
 
   std::vector<Quadric_proxy> proxy(R);
   for(std::size_t r = 0; r < R; ++r)
     if(mergeable(r))
     {
-      proxy[r].fit(points, members[r]);
+      proxy[r].fit(points, fitted[r]);
       ++report.proxy_fits;
     }
   const double noise2 = internal::squared_noise_level(points, graph);
@@ -205,16 +231,16 @@ inline Variational_merging_report variational_merging(const std::vector<internal
   // `allowance` is the relative cost the noise alone explains.
   std::vector<std::size_t> merged_members;
   const auto price = [&](std::size_t a, std::size_t b, double& allowance) -> double {
-    merged_members.assign(members[a].begin(), members[a].end());
-    merged_members.insert(merged_members.end(), members[b].begin(), members[b].end());
+    merged_members.assign(fitted[a].begin(), fitted[a].end());
+    merged_members.insert(merged_members.end(), fitted[b].begin(), fitted[b].end());
     Quadric_proxy q;
     q.fit(points, merged_members);
     ++report.proxy_fits;
     const double size2 = q.scale() * q.scale();
     allowance = options.noise_factor * noise2 / size2;
     if(options.pair_cost == Merging_pair_cost::cross_error)
-      return (std::max)(proxy[a].mean_squared_distance(points, members[b]),
-                        proxy[b].mean_squared_distance(points, members[a])) / size2;
+      return (std::max)(proxy[a].mean_squared_distance(points, fitted[b]),
+                        proxy[b].mean_squared_distance(points, fitted[a])) / size2;
     return q.mean_squared_distance(points, merged_members) / size2;
   };
 
@@ -259,10 +285,13 @@ inline Variational_merging_report variational_merging(const std::vector<internal
     members[a].insert(members[a].end(), members[b].begin(), members[b].end());
     std::sort(members[a].begin(), members[a].end());
     std::vector<std::size_t>().swap(members[b]);
+    fitted[a].insert(fitted[a].end(), fitted[b].begin(), fitted[b].end());
+    std::sort(fitted[a].begin(), fitted[a].end());
+    std::vector<std::size_t>().swap(fitted[b]);
     alive[b] = 0;
     ++version[a];
     ++report.merges;
-    proxy[a].fit(points, members[a]);
+    proxy[a].fit(points, fitted[a]);
     ++report.proxy_fits;
     std::vector<std::size_t> joined;
     std::set_union(neighbors[a].begin(), neighbors[a].end(), neighbors[b].begin(), neighbors[b].end(),
