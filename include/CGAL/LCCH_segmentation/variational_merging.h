@@ -197,7 +197,9 @@ inline Variational_merging_report variational_merging(const std::vector<internal
     for(std::size_t i = 0; i < n; ++i)
       isolated[i] = graph.spacing(i) > limit ? 1 : 0;
   }
-  // members: the points of a region, all of them (sorted); fitted: those that shape its proxy.
+  // members: the points of a region, all of them (sorted); fitted: those not isolated. A region
+  // of isolated points only is fitted on all its points, but they never enter another region's
+  // fit: fitted[] stays free of isolated points through the merges.
   std::vector<std::vector<std::size_t> > members(R), fitted(R);
   for(std::size_t i = 0; i < n; ++i)
   {
@@ -205,16 +207,16 @@ inline Variational_merging_report variational_merging(const std::vector<internal
     if(!isolated[i])
       fitted[regions.region_of_point[i]].push_back(i);
   }
-  for(std::size_t r = 0; r < R; ++r)
-    if(fitted[r].empty())
-      fitted[r] = members[r]; // a region of isolated points only: fit what there is
+  const auto fit_points = [&](std::size_t r) -> const std::vector<std::size_t>& {
+    return fitted[r].empty() ? members[r] : fitted[r];
+  };
   const auto mergeable = [&](std::size_t r) { return regions.region_kind[r] != Region_kind::boundary; };
 
   std::vector<Quadric_proxy> proxy(R);
   for(std::size_t r = 0; r < R; ++r)
     if(mergeable(r))
     {
-      proxy[r].fit(points, fitted[r]);
+      proxy[r].fit(points, fit_points(r));
       ++report.proxy_fits;
     }
   const double noise2 = internal::squared_noise_level(points, graph);
@@ -233,14 +235,19 @@ inline Variational_merging_report variational_merging(const std::vector<internal
   const auto price = [&](std::size_t a, std::size_t b, double& allowance) -> double {
     merged_members.assign(fitted[a].begin(), fitted[a].end());
     merged_members.insert(merged_members.end(), fitted[b].begin(), fitted[b].end());
+    if(merged_members.empty())
+    {
+      merged_members.assign(members[a].begin(), members[a].end());
+      merged_members.insert(merged_members.end(), members[b].begin(), members[b].end());
+    }
     Quadric_proxy q;
     q.fit(points, merged_members);
     ++report.proxy_fits;
     const double size2 = q.scale() * q.scale();
     allowance = options.noise_factor * noise2 / size2;
     if(options.pair_cost == Merging_pair_cost::cross_error)
-      return (std::max)(proxy[a].mean_squared_distance(points, fitted[b]),
-                        proxy[b].mean_squared_distance(points, fitted[a])) / size2;
+      return (std::max)(proxy[a].mean_squared_distance(points, fit_points(b)),
+                        proxy[b].mean_squared_distance(points, fit_points(a))) / size2;
     return q.mean_squared_distance(points, merged_members) / size2;
   };
 
@@ -291,7 +298,7 @@ inline Variational_merging_report variational_merging(const std::vector<internal
     alive[b] = 0;
     ++version[a];
     ++report.merges;
-    proxy[a].fit(points, fitted[a]);
+    proxy[a].fit(points, fit_points(a));
     ++report.proxy_fits;
     std::vector<std::size_t> joined;
     std::set_union(neighbors[a].begin(), neighbors[a].end(), neighbors[b].begin(), neighbors[b].end(),
