@@ -309,6 +309,114 @@ TEST_CASE("The stage-5 named parameters reach the graph cut; bad values name the
   CHECK_THAT(message_of(LP::minimum_segment_size(-5)), Catch::Contains("minimum_segment_size"));
 }
 
+namespace {
+
+// Stages 0 and 1 on a generated shape, for the stage-5 building blocks.
+struct Stages_01
+{
+  std::vector<LS::internal::Point> points;
+  std::vector<int> truth;
+  LS::Neighborhood_graph graph;
+  std::vector<LS::internal::Vector> normals;
+  LS::Concave_convex_features features;
+};
+
+Stages_01 stages_01(LS::Sample_shape shape, std::size_t n)
+{
+  namespace LI = LS::internal;
+  Stages_01 s;
+  const auto cloud = LS::generate_sample_shape<K>(shape, n, 1);
+  for(const auto& q : cloud.points)
+    s.points.push_back(LI::to_internal_point(q));
+  s.truth = cloud.labels;
+  s.graph = LI::build_neighborhood_graph<CGAL::Sequential_tag>(s.points, 16);
+  LI::estimate_normals<CGAL::Sequential_tag>(s.points, s.graph, 16, s.normals);
+  s.features = LI::compute_features<CGAL::Sequential_tag>(s.points, s.normals, s.graph, LS::Relation_thresholds(),
+                                                         LS::Relation_normalization::none);
+  return s;
+}
+
+} // namespace
+
+TEST_CASE("Concave splitting cuts one segment over the table into its top and legs, and leaves a sphere, "
+          "a torus and a C shape whole", "[pipeline][split]")
+{
+  const Stages_01 table = stages_01(LS::Sample_shape::table, 6000);
+  const std::vector<std::size_t> one(table.points.size(), 0);
+  const std::vector<std::size_t> split = LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {});
+  const std::set<std::size_t> parts(split.begin(), split.end());
+  CHECK(parts.size() == 5);
+  CHECK(LS::rand_index(split, table.truth) >= 0.95);
+  // Old labels keep their numbers; new parts are numbered from the old count on.
+  CHECK(*parts.begin() == 0);
+  CHECK(*parts.rbegin() == parts.size() - 1);
+  // A frozen label is left alone, and so is everything when splitting is off.
+  CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {1}) == one);
+  LS::Concave_split_options off;
+  off.enabled = false;
+  CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, off) == one);
+  // No part below the minimum share: with a share of 0.3, at most two parts (of >= 30 % each)
+  // fit, and the legs (about 8 % each) cannot be cut off.
+  LS::Concave_split_options large;
+  large.minimum_part_share = 0.3;
+  const std::vector<std::size_t> coarse =
+    LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, large);
+  std::map<std::size_t, std::size_t> coarse_sizes;
+  for(std::size_t l : coarse)
+    ++coarse_sizes[l];
+  for(const auto& c : coarse_sizes)
+    CHECK(double(c.second) >= 0.3 * double(coarse.size()));
+
+  for(LS::Sample_shape shape : {LS::Sample_shape::sphere, LS::Sample_shape::torus, LS::Sample_shape::c_shape})
+  {
+    INFO(LS::to_string(shape));
+    const Stages_01 s = stages_01(shape, 6000);
+    const std::vector<std::size_t> whole(s.points.size(), 0);
+    CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}) == whole);
+  }
+}
+
+TEST_CASE("The splitting's named parameters reach it; bad values name the parameter", "[pipeline][split]")
+{
+  // The table's top and legs are found with and without splitting (the legs meet the top along
+  // closed concave rings, which the region growing already follows).
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::table, 6000, 1);
+  std::vector<std::size_t> indices(cloud.points.size());
+  std::iota(indices.begin(), indices.end(), std::size_t(0));
+  const auto point_map = CGAL::make_property_map(const_cast<std::vector<Point>&>(cloud.points));
+  const auto run = [&](const auto& np, std::vector<int>& labels) {
+    labels.assign(cloud.points.size(), -1);
+    return LS::segment_point_set(indices, CGAL::make_property_map(labels),
+                                 LP::combine(CGAL::parameters::point_map(point_map), np));
+  };
+  std::vector<int> with, without, zero;
+  run(LP::split_segments(true), with);
+  run(LP::split_segments(false), without);
+  CHECK(LS::rand_index(with, cloud.labels) >= 0.97);
+  CHECK(LS::rand_index(without, cloud.labels) >= 0.97);
+  // A threshold of 0 takes no cut with a positive normalized cut: as if splitting were off.
+  run(LP::split_maximum_normalized_cut(0.), zero);
+  CHECK(zero == without);
+
+  const auto message_of = [&](const auto& np) -> std::string {
+    std::vector<int> unused;
+    try
+    {
+      run(np, unused);
+    }
+    catch(const LS::Invalid_input_error& e)
+    {
+      return e.what();
+    }
+    return "no error";
+  };
+  CHECK_THAT(message_of(LP::split_maximum_normalized_cut(-1.)), Catch::Contains("split_maximum_normalized_cut"));
+  CHECK_THAT(message_of(LP::split_maximum_normalized_cut(std::numeric_limits<double>::infinity())),
+             Catch::Contains("split_maximum_normalized_cut"));
+  CHECK_THAT(message_of(LP::split_minimum_part_share(0.)), Catch::Contains("split_minimum_part_share"));
+  CHECK_THAT(message_of(LP::split_minimum_part_share(0.5)), Catch::Contains("split_minimum_part_share"));
+}
+
 TEST_CASE("Above simplification_size points, the stages run on a grid simplification and every point gets its cell's label",
           "[pipeline][simplification]")
 {

@@ -56,6 +56,7 @@ struct Lcch_method : Point_method {
       "weak_concave_share", "merging_error_floor", "merging_error_ceiling", "merging_noise_factor",
       "sdf_merging_threshold", "sdf_maximum_concave_border_share", "sdf_minimum_convex_border_share", "sdf_minimum_neck", "sdf_number_of_rays", "sdf_sample_stride",
       "graph_cut_band_rings", "graph_cut_smoothness", "graph_cut_concavity_scale", "graph_cut_data_cap", "minimum_segment_size",
+      "split_segments", "split_maximum_normalized_cut", "split_minimum_part_share", "split_minimum_convex_share",
       "simplification_size", "last_stage"};
     for (const auto& kv : params) {
       bool known = false;
@@ -68,6 +69,7 @@ struct Lcch_method : Point_method {
     const LS::Variational_merging_options merging;
     const LS::Sdf_merging_options sdf_merging;
     const LS::Graph_cut_options graph_cut;
+    const LS::Concave_split_options split;
     const auto number = [&](const std::string& key, double fallback) {
       auto it = params.find(key);
       if (it == params.end()) return fallback;
@@ -123,6 +125,10 @@ struct Lcch_method : Point_method {
       LP::graph_cut_concavity_scale(number("graph_cut_concavity_scale", graph_cut.concavity_scale)),
       LP::graph_cut_data_cap(number("graph_cut_data_cap", graph_cut.data_cap)),
       LP::minimum_segment_size(int(number("minimum_segment_size", double(graph_cut.minimum_segment_size)))),
+      LP::split_segments(number("split_segments", split.enabled ? 1. : 0.) != 0.),
+      LP::split_maximum_normalized_cut(number("split_maximum_normalized_cut", split.maximum_normalized_cut)),
+      LP::split_minimum_part_share(number("split_minimum_part_share", split.minimum_part_share)),
+      LP::split_minimum_convex_share(number("split_minimum_convex_share", split.minimum_convex_share)),
       LP::simplification_size(int(number("simplification_size", double(LS::default_simplification_size)))),
       LP::last_stage(int(number("last_stage", 5))), LP::segmentation_report(&report));
     // An index range with maps into the copy: the labels land in `labels` by index.

@@ -7,6 +7,7 @@
 #define CGAL_LCCH_SEGMENTATION_SEGMENT_POINT_SET_H
 
 #include <CGAL/LCCH_segmentation/boundary_graph_cut.h>
+#include <CGAL/LCCH_segmentation/concave_splitting.h>
 #include <CGAL/LCCH_segmentation/concave_convex_features.h>
 #include <CGAL/LCCH_segmentation/estimate_normals.h>
 #include <CGAL/LCCH_segmentation/internal/named_parameter.h>
@@ -196,7 +197,8 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
 
   Segments a point set into parts with the whole method: neighborhoods and normals (stage 0),
   concave-convex features (1), semantic clustering (2), variational merging (3), shape
-  diameter function and SDF remerging (4), graph-cut boundaries (5). Every stage is also
+  diameter function and SDF remerging (4), graph-cut boundaries (5), which begins with the
+  concave splitting of `split_at_concave_cuts()`. Every stage is also
   callable alone (see their headers).
 
   Every input point gets a label `0..K-1`, written to `label_map` in the order of the range;
@@ -234,7 +236,9 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
          0.01, `sdf_merging_threshold` 0.08, `sdf_maximum_concave_border_share` 0.5,
          `sdf_minimum_convex_border_share` 0.3, `sdf_minimum_neck` 3, `sdf_minimum_relative_range` 1); stage 5 `graph_cut_band_rings`,
          `graph_cut_smoothness`, `graph_cut_concavity_scale`, `graph_cut_data_cap` and
-         `minimum_segment_size`, the fields of `Graph_cut_options` (`boundary_graph_cut()`).
+         `minimum_segment_size`, the fields of `Graph_cut_options` (`boundary_graph_cut()`),
+         preceded by the concave splitting's `split_segments`, `split_maximum_normalized_cut`,
+         `split_minimum_part_share` and `split_minimum_convex_share` (`split_at_concave_cuts()`).
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map}
       \cgalParamDescription{a property map associating points to the elements of `points`}
@@ -453,6 +457,21 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
     if(last_stage >= 5)
     {
       timer.reset();
+      // Concave splitting: cuts the region growing could not close.
+      {
+        std::vector<char> frozen(regions.number_of_regions());
+        for(std::size_t r = 0; r < frozen.size(); ++r)
+          frozen[r] = regions.region_kind[r] == Region_kind::boundary;
+        std::vector<std::size_t> split = split_at_concave_cuts(pts, graph, features, regions.region_of_point, frozen,
+                                                               internal::concave_split_options(np));
+        std::size_t count = regions.number_of_regions();
+        for(std::size_t l : split)
+          count = (std::max)(count, l + 1);
+        regions.region_kind.resize(count, Region_kind::unclassified);
+        for(std::size_t i = 0; i < split.size(); ++i)
+          regions.region_kind[split[i]] = regions.region_kind[regions.region_of_point[i]];
+        regions.region_of_point.swap(split);
+      }
       segment = boundary_graph_cut(pts, graph, features, regions, internal::graph_cut_options(np));
       report.seconds[5] = timer.time();
     }
