@@ -18,6 +18,7 @@
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -72,47 +73,44 @@ struct Concave_split_options
 
 namespace internal {
 
-// The Fiedler vector of the generalized problem L x = lambda D x on one segment's subgraph:
-// inverse iteration on (L + delta D), D-orthogonal to the constant vector. `rows` holds, per
-// local node, (neighbor, weight) pairs; `start` is the first iterate.
+// The Fiedler vector of the generalized problem L x = lambda D x: inverse iteration on
+// (L + delta D), D-orthogonal to the constant vector. `rows` holds, per node, (neighbor, weight)
+// pairs of a symmetric weighted graph (L = diag(row sums) - W), `mass` the diagonal of D; `x`
+// is the first iterate.
 inline std::vector<double> fiedler_vector(const std::vector<std::vector<std::pair<std::size_t, double> > >& rows,
-                                          std::vector<double> x, std::size_t iterations)
+                                          const std::vector<double>& mass, std::vector<double> x,
+                                          std::size_t iterations)
 {
   const std::size_t m = rows.size();
-  std::vector<double> degree(m, 0.);
   std::vector<Eigen::Triplet<double> > triplets;
+  double total_mass = 0.;
   for(std::size_t a = 0; a < m; ++a)
+  {
+    double degree = 0.;
     for(const auto& e : rows[a])
     {
-      degree[a] += e.second;
+      degree += e.second;
       triplets.emplace_back(int(a), int(e.first), -e.second);
     }
-  double mean_degree = 0.;
-  for(double d : degree)
-    mean_degree += d;
-  mean_degree /= double(m);
-  const double delta = 1e-7;
-  for(std::size_t a = 0; a < m; ++a)
-    triplets.emplace_back(int(a), int(a), degree[a] * (1. + delta) + 1e-12 * mean_degree);
+    triplets.emplace_back(int(a), int(a), degree + 1e-7 * mass[a]);
+    total_mass += mass[a];
+  }
   const Eigen::Index size = static_cast<Eigen::Index>(m);
   Eigen::SparseMatrix<double> A(size, size);
   A.setFromTriplets(triplets.begin(), triplets.end());
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > solver(A);
-  if(solver.info() != Eigen::Success)
+  if(solver.info() != Eigen::Success || !(total_mass > 0.))
     return x;
-  double volume = 0.;
-  for(double d : degree)
-    volume += d;
   const auto orthonormalize = [&](std::vector<double>& v) {
     double mean = 0.;
     for(std::size_t a = 0; a < m; ++a)
-      mean += degree[a] * v[a];
-    mean /= volume;
+      mean += mass[a] * v[a];
+    mean /= total_mass;
     double norm = 0.;
     for(std::size_t a = 0; a < m; ++a)
     {
       v[a] -= mean;
-      norm += degree[a] * v[a] * v[a];
+      norm += mass[a] * v[a] * v[a];
     }
     norm = std::sqrt(norm);
     if(norm > 0.)
@@ -124,7 +122,7 @@ inline std::vector<double> fiedler_vector(const std::vector<std::vector<std::pai
   for(std::size_t it = 0; it < iterations; ++it)
   {
     for(std::size_t a = 0; a < m; ++a)
-      b[int(a)] = degree[a] * x[a];
+      b[Eigen::Index(a)] = mass[a] * x[a];
     const Eigen::VectorXd y = solver.solve(b);
     if(solver.info() != Eigen::Success || !y.allFinite())
       break;
@@ -132,9 +130,9 @@ inline std::vector<double> fiedler_vector(const std::vector<std::vector<std::pai
     orthonormalize(next);
     double overlap = 0.;
     for(std::size_t a = 0; a < m; ++a)
-      overlap += degree[a] * next[a] * x[a];
+      overlap += mass[a] * next[a] * x[a];
     x.swap(next);
-    if(std::abs(overlap) > 1. - 1e-10)
+    if(std::abs(overlap) > 1. - 1e-8)
       break;
   }
   return x;
@@ -145,20 +143,27 @@ inline std::vector<double> fiedler_vector(const std::vector<std::vector<std::pai
 /*!
   \ingroup PkgLCCHSegmentationStage5
 
-  Splits segments along short, mostly concave cuts. For each segment (a label of `labels`;
-  labels flagged in `frozen` are left alone), the Fiedler vector of its subgraph of the kNN
-  graph, weighted as `Concave_split_options` says, is computed by inverse iteration; the sweep
-  over its values gives the cut of least normalized cut whose parts both hold at least
-  `minimum_part_share` of the points. The cut is taken when its mean weight and its normalized
-  cut are below their maxima; both parts are then split again, until no cut is taken.
+  Splits segments along short cuts round necks, cheaper where they run along concave relations.
+  For each segment (a label of `labels`; labels flagged in `frozen` are left alone), its points
+  are grouped into the cells of a grid of 1.5 mean spacings (about five points each), and the
+  Fiedler vector of the graph of these cells (weighted by the kNN edges between them, as
+  `Concave_split_options` says) is computed by inverse iteration; the sweep over its values gives
+  the cut of least normalized cut whose parts both hold at least `minimum_part_share` of the
+  points. The cut is taken when `sqrt(n)` times its normalized cut is at most
+  `maximum_normalized_cut` and the points along it have at least `minimum_convex_share` convex
+  relations; both parts are then looked at again, until no cut is taken. The cells only make
+  the eigenproblem smaller: a union of cells has the normalized cut of its points.
 
   Deterministic: the segments are taken in label order, the first iterate is each segment's
-  coordinate along its principal axis, ties of the sweep are broken by point index.
+  coordinate along its principal axis, ties of the sweep are broken by cell order.
 
   \return the labels after splitting: old labels keep their numbers, new parts get `K, K+1, ...`
-  \param graph the kNN graph, \param features the stage-1 features over it,
-  \param labels one label per point, \param frozen per label, true if it must not be split
-  (may be empty), \param points the points (for the principal axis).
+  \param points the points (for the grid and the principal axis)
+  \param graph the kNN graph
+  \param features the stage-1 features over it
+  \param labels one label per point, `0..K-1`
+  \param frozen per label, true if it must not be split (may be shorter than `K`, even empty)
+  \param options the parameters
 */
 inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal::Point>& points,
                                                       const Neighborhood_graph& graph,
@@ -175,15 +180,21 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
     K = (std::max)(K, l + 1);
   const std::size_t minimum_part = (std::max)(std::size_t(2 * (graph.k() + 1)),
                                               std::size_t(std::ceil(options.minimum_part_share * double(n))));
-  const auto edge_weight = [&](std::size_t entry) {
-    const double concave = (std::max)(0., -double(features.relation(entry)));
+  const double cell_size = 1.5 * graph.mean_spacing();
+  // Edge weights, once: the relation value is symmetric, so both entries of an edge agree.
+  std::vector<double> weight(graph.number_of_entries());
+  for(std::size_t e = 0; e < weight.size(); ++e)
+  {
+    const double concave = (std::max)(0., -double(features.relation(e)));
     const double c = std::isfinite(concave) ? concave / options.concavity_scale : 0.;
-    return std::exp(-c * c);
-  };
+    weight[e] = options.weight_floor + (1. - options.weight_floor) * std::exp(-c * c);
+  }
 
   std::vector<std::size_t> queue(K);
   std::iota(queue.begin(), queue.end(), std::size_t(0));
-  std::vector<std::size_t> local(n, std::size_t(-1));
+  std::vector<std::size_t> node_of_point(n, std::size_t(-1)), local(n, std::size_t(-1));
+  std::vector<std::size_t> mark;
+  std::vector<double> accumulated;
   for(std::size_t q = 0; q < queue.size(); ++q)
   {
     const std::size_t label = queue[q];
@@ -198,83 +209,130 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
       continue;
     for(std::size_t a = 0; a < m; ++a)
       local[members[a]] = a;
-    // Symmetric weights: each direction of an edge brings half of its weight.
-    std::vector<std::vector<std::pair<std::size_t, double> > > rows(m);
-    for(std::size_t a = 0; a < m; ++a)
-    {
+    // The entries of point a that stay in the segment.
+    const auto for_each_edge = [&](std::size_t a, const auto& f) {
       const std::size_t i = members[a];
       for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
       {
         const std::size_t j = graph.target(e);
-        if(j == i || labels[j] != label)
-          continue;
-        const double w = options.weight_floor + (1. - options.weight_floor) * edge_weight(e);
-        rows[a].emplace_back(local[j], 0.5 * w);
-        rows[local[j]].emplace_back(a, 0.5 * w);
+        if(j != i && labels[j] == label)
+          f(local[j], weight[e]);
       }
-    }
-    // Merge duplicate (neighbor) entries of a row.
-    for(auto& row : rows)
+    };
+
+    // Nodes: the cells of a grid of 1.5 mean spacings (about 5 points each); a node's mass is
+    // the summed weight of its points' edges, the weight between nodes that of the edges between
+    // them, so the normalized cut of a union of nodes is that of its points.
+    std::vector<std::array<long, 3> > cell_of(m);
+    for(std::size_t a = 0; a < m; ++a)
     {
-      std::sort(row.begin(), row.end());
-      std::size_t out = 0;
-      for(std::size_t t = 0; t < row.size(); ++t)
-        if(out > 0 && row[out - 1].first == row[t].first)
-          row[out - 1].second += row[t].second;
-        else
-          row[out++] = row[t];
-      row.resize(out);
+      const internal::Point& p = points[members[a]];
+      cell_of[a] = {{long(std::floor(p.x() / cell_size)), long(std::floor(p.y() / cell_size)),
+                     long(std::floor(p.z() / cell_size))}};
+    }
+    std::vector<std::size_t> by_cell(m);
+    std::iota(by_cell.begin(), by_cell.end(), std::size_t(0));
+    std::stable_sort(by_cell.begin(), by_cell.end(),
+                     [&](std::size_t a, std::size_t b) { return cell_of[a] < cell_of[b]; });
+    std::vector<std::size_t> node_start(1, 0);
+    for(std::size_t t = 0; t < m; ++t)
+    {
+      if(t > 0 && cell_of[by_cell[t]] != cell_of[by_cell[t - 1]])
+        node_start.push_back(t);
+      node_of_point[by_cell[t]] = node_start.size() - 1;
+    }
+    const std::size_t M = node_start.size();
+    node_start.push_back(m);
+    std::vector<std::vector<std::pair<std::size_t, double> > > rows(M);
+    std::vector<double> mass(M, 0.);
+    std::vector<Eigen::Vector3d> node_centroid(M, Eigen::Vector3d::Zero());
+    mark.assign(M, std::size_t(-1));
+    accumulated.assign(M, 0.);
+    for(std::size_t u = 0; u < M; ++u)
+    {
+      std::vector<std::size_t> touched;
+      for(std::size_t t = node_start[u]; t < node_start[u + 1]; ++t)
+      {
+        const std::size_t a = by_cell[t];
+        const internal::Point& p = points[members[a]];
+        node_centroid[u] += Eigen::Vector3d(p.x(), p.y(), p.z());
+        for_each_edge(a, [&](std::size_t b, double w) {
+          mass[u] += w;
+          const std::size_t v = node_of_point[b];
+          if(v == u)
+            return;
+          if(mark[v] != u)
+          {
+            mark[v] = u;
+            accumulated[v] = 0.;
+            touched.push_back(v);
+          }
+          accumulated[v] += w;
+        });
+      }
+      rows[u].reserve(touched.size());
+      for(std::size_t v : touched)
+        rows[u].emplace_back(v, accumulated[v]);
     }
     // First iterate: the coordinate along the principal axis.
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for(std::size_t i : members)
-      centroid += Eigen::Vector3d(points[i].x(), points[i].y(), points[i].z());
+    for(std::size_t u = 0; u < M; ++u)
+    {
+      centroid += node_centroid[u];
+      node_centroid[u] /= double(node_start[u + 1] - node_start[u]);
+    }
     centroid /= double(m);
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for(std::size_t i : members)
+    for(std::size_t u = 0; u < M; ++u)
     {
-      const Eigen::Vector3d d = Eigen::Vector3d(points[i].x(), points[i].y(), points[i].z()) - centroid;
-      covariance += d * d.transpose();
+      const Eigen::Vector3d d = node_centroid[u] - centroid;
+      covariance += double(node_start[u + 1] - node_start[u]) * d * d.transpose();
     }
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
     const Eigen::Vector3d axis = eigen.eigenvectors().col(2);
-    std::vector<double> x(m);
-    for(std::size_t a = 0; a < m; ++a)
-      x[a] = (Eigen::Vector3d(points[members[a]].x(), points[members[a]].y(), points[members[a]].z()) - centroid).dot(axis);
-    x = internal::fiedler_vector(rows, std::move(x), options.iterations);
+    std::vector<double> x(M);
+    for(std::size_t u = 0; u < M; ++u)
+      x[u] = (node_centroid[u] - centroid).dot(axis);
+    x = internal::fiedler_vector(rows, mass, std::move(x), options.iterations);
 
-    // Sweep.
-    std::vector<std::size_t> order(m);
-    std::iota(order.begin(), order.end(), std::size_t(0));
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
-    double total_volume = 0.;
-    std::vector<double> degree(m, 0.);
+    // Back to the points: each takes its cell's value, smoothed over the point graph (a few
+    // Jacobi steps; the weights keep the jumps across concave relations), and the sweep runs over
+    // the points, so cuts are not bound to the cells' staircase.
+    std::vector<double> degree(m, 0.), y(m), next(m);
     for(std::size_t a = 0; a < m; ++a)
     {
-      for(const auto& e : rows[a])
-        degree[a] += e.second;
-      total_volume += degree[a];
+      for_each_edge(a, [&](std::size_t, double w) { degree[a] += w; });
+      y[a] = x[node_of_point[a]];
     }
-    std::vector<char> in_a(m, 0);
-    double cut = 0., volume_a = 0.;
+    for(std::size_t step = 0; step < 8; ++step)
+    {
+      for(std::size_t a = 0; a < m; ++a)
+      {
+        double sum = 0.;
+        for_each_edge(a, [&](std::size_t b, double w) { sum += w * y[b]; });
+        next[a] = degree[a] > 0. ? 0.5 * (y[a] + sum / degree[a]) : y[a];
+      }
+      y.swap(next);
+    }
+    std::vector<std::size_t> order(m);
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return y[a] < y[b]; });
+    double total_mass = 0.;
+    for(double v : degree)
+      total_mass += v;
+    std::vector<char> side(m, 0);
+    double cut = 0., mass_a = 0.;
     double best = std::numeric_limits<double>::infinity();
     std::size_t best_prefix = 0;
     for(std::size_t p = 0; p + 1 < m; ++p)
     {
       const std::size_t v = order[p];
-      in_a[v] = 1;
-      volume_a += degree[v];
-      for(std::size_t t = 0; t < rows[v].size(); ++t)
-      {
-        if(in_a[rows[v][t].first])
-          cut -= rows[v][t].second;
-        else
-          cut += rows[v][t].second;
-      }
+      side[v] = 1;
+      mass_a += degree[v];
+      for_each_edge(v, [&](std::size_t b, double w) { cut += side[b] ? -w : w; });
       if(p + 1 < minimum_part || m - p - 1 < minimum_part)
         continue;
-      const double volume_b = total_volume - volume_a;
-      const double ncut = cut / volume_a + cut / volume_b;
+      const double ncut = cut / mass_a + cut / (total_mass - mass_a);
       if(ncut < best)
       {
         best = ncut;
@@ -285,7 +343,7 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
       continue;
     if(!(best * std::sqrt(double(n)) <= options.maximum_normalized_cut))
       continue;
-    std::vector<char> side(m, 0);
+    std::fill(side.begin(), side.end(), 0);
     for(std::size_t p = 0; p < best_prefix; ++p)
       side[order[p]] = 1;
     double convex = 0.;
@@ -293,8 +351,7 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
     for(std::size_t a = 0; a < m; ++a)
     {
       bool across = false;
-      for(const auto& e : rows[a])
-        across = across || side[e.first] != side[a];
+      for_each_edge(a, [&](std::size_t b, double) { across = across || side[b] != side[a]; });
       if(!across)
         continue;
       const std::size_t i = members[a];
@@ -304,8 +361,9 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
     if(!(convex >= options.minimum_convex_share * double(along)))
       continue;
     const std::size_t fresh = K++;
-    for(std::size_t p = 0; p < best_prefix; ++p)
-      labels[members[order[p]]] = fresh;
+    for(std::size_t a = 0; a < m; ++a)
+      if(side[a])
+        labels[members[a]] = fresh;
     queue.push_back(label);
     queue.push_back(fresh);
   }
