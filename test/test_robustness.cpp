@@ -334,6 +334,22 @@ TEST_CASE("One far outlier gets a label and does not change the others", "[robus
   }
 }
 
+TEST_CASE("Twenty scattered far outliers get labels and do not change the others", "[robustness][outlier]")
+{
+  // More outliers than k + 1 = 17: some are each other's neighbors and can make regions of
+  // their own, the case where stage 3 has no fitted point in a region.
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::dumbbell, 4000, 7);
+  const Outcome base = segment(cloud.points);
+  check_labelling(base, cloud.points.size());
+  std::vector<Point> pts = cloud.points;
+  for(int o = 0; o < 20; ++o)
+    pts.emplace_back(1e3 * (1 + o), -2e3 * (1 + o % 3), 5e2 * (1 + o % 7));
+  const Outcome r = segment(pts);
+  check_labelling(r, pts.size());
+  const std::vector<int> rest(r.labels.begin(), r.labels.begin() + std::ptrdiff_t(cloud.points.size()));
+  CHECK(LS::rand_index(rest, base.labels) > 0.99);
+}
+
 TEST_CASE("Coordinate scales of 1e-6 and 1e6 and a far translation give the same parts", "[robustness][scale]")
 {
   const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::snowman, 4000, 8);

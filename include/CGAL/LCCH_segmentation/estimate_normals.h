@@ -45,9 +45,21 @@ inline void orient_outward(const std::vector<Point>& points, const Neighborhood_
 {
   std::vector<std::size_t> component;
   const std::size_t count = graph.connected_components(component);
+  // Far outliers do not vote: one point 1,000 sizes away stands for a million times the area of
+  // a point of the shape, and its normal would decide the shape's orientation. A component of
+  // outliers only votes with all its points.
+  std::vector<char> voter = isolated_points(graph, 20.);
+  std::vector<char> has_inlier(count, 0);
+  for(std::size_t i = 0; i < points.size(); ++i)
+    if(!voter[i])
+      has_inlier[component[i]] = 1;
+  for(std::size_t i = 0; i < points.size(); ++i)
+    voter[i] = !voter[i] || !has_inlier[component[i]];
   std::vector<double> weight(count, 0.), cx(count, 0.), cy(count, 0.), cz(count, 0.);
   for(std::size_t i = 0; i < points.size(); ++i)
   {
+    if(!voter[i])
+      continue;
     const double a = graph.spacing(i) * graph.spacing(i) + 1e-300;
     const std::size_t c = component[i];
     weight[c] += a;
@@ -58,6 +70,8 @@ inline void orient_outward(const std::vector<Point>& points, const Neighborhood_
   std::vector<double> flux(count, 0.);
   for(std::size_t i = 0; i < points.size(); ++i)
   {
+    if(!voter[i])
+      continue;
     const std::size_t c = component[i];
     const Point centroid(cx[c] / weight[c], cy[c] / weight[c], cz[c] / weight[c]);
     const double a = graph.spacing(i) * graph.spacing(i);

@@ -135,6 +135,26 @@ private:
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
+// Far outliers: points whose spacing exceeds `factor` times the median spacing. A sampling
+// never varies that much between neighbors, and such a point must not weigh in the votes and
+// fits of the points it happens to be joined to (its spacing, or area, is huge).
+inline std::vector<char> isolated_points(const Neighborhood_graph& graph, double factor = 20.)
+{
+  const std::size_t n = graph.number_of_points();
+  std::vector<char> isolated(n, 0);
+  if(n == 0)
+    return isolated;
+  std::vector<double> spacing(n);
+  for(std::size_t i = 0; i < n; ++i)
+    spacing[i] = graph.spacing(i);
+  std::nth_element(spacing.begin(), spacing.begin() + std::ptrdiff_t(n / 2), spacing.end());
+  const double limit = factor * spacing[n / 2];
+  for(std::size_t i = 0; i < n; ++i)
+    isolated[i] = graph.spacing(i) > limit ? 1 : 0;
+  return isolated;
+}
+
+
 // The k nearest neighbors of every point (self excluded), sorted by (distance, index), and the
 // mean distance to them. Ties are broken by index so that results never depend on the tree.
 template <typename ConcurrencyTag>

@@ -182,21 +182,10 @@ inline Variational_merging_report variational_merging(const std::vector<internal
   // A far outlier joins the region of its nearest points, but it must not shape that region's
   // proxy: a single point 1,000 sizes away makes the fit's RMS size, by which pair costs are
   // divided, a thousand times too large, and every pair of that region then merges. Points whose
-  // spacing exceeds `isolation_factor` times the median spacing are left out of the fits and of
+  // spacing exceeds 20 times the median spacing are left out of the fits and of
   // the errors (they keep their region); a sampling never varies that much between neighbors.
-  const double isolation_factor = 20.;
   const std::size_t n = regions.region_of_point.size();
-  std::vector<char> isolated(n, 0);
-  if(n > 0)
-  {
-    std::vector<double> spacing(n);
-    for(std::size_t i = 0; i < n; ++i)
-      spacing[i] = graph.spacing(i);
-    std::nth_element(spacing.begin(), spacing.begin() + std::ptrdiff_t(n / 2), spacing.end());
-    const double limit = isolation_factor * spacing[n / 2];
-    for(std::size_t i = 0; i < n; ++i)
-      isolated[i] = graph.spacing(i) > limit ? 1 : 0;
-  }
+  const std::vector<char> isolated = internal::isolated_points(graph, 20.);
   // members: the points of a region, all of them (sorted); fitted: those not isolated. A region
   // of isolated points only is fitted on all its points, but they never enter another region's
   // fit: fitted[] stays free of isolated points through the merges.
