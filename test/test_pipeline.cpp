@@ -51,6 +51,22 @@ Result segment(const std::vector<Point>& points, int last_stage = 5)
   return r;
 }
 
+// The message of the Invalid_input_error that run(np, labels) throws, or "no error".
+template <typename Run, typename NamedParameters>
+std::string error_message(const Run& run, const NamedParameters& np)
+{
+  std::vector<int> unused;
+  try
+  {
+    run(np, unused);
+  }
+  catch(const LS::Invalid_input_error& e)
+  {
+    return e.what();
+  }
+  return "no error";
+}
+
 // Every id in 0..K-1 is used, and the points of one id are connected in the kNN graph.
 void check_segments(const std::vector<Point>& points, const Result& r)
 {
@@ -289,18 +305,7 @@ TEST_CASE("The stage-5 named parameters reach the graph cut; bad values name the
   CHECK(run(LP::minimum_segment_size(int(smallest) + 1), fewer) == K_default - 1);
   CHECK(std::count(fewer.begin(), fewer.end(), -1) == 0);
 
-  const auto message_of = [&](const auto& np) -> std::string {
-    std::vector<int> unused;
-    try
-    {
-      run(np, unused);
-    }
-    catch(const LS::Invalid_input_error& e)
-    {
-      return e.what();
-    }
-    return "no error";
-  };
+  const auto message_of = [&](const auto& np) { return error_message(run, np); };
   CHECK_THAT(message_of(LP::graph_cut_band_rings(-1)), Catch::Contains("graph_cut_band_rings"));
   CHECK_THAT(message_of(LP::graph_cut_smoothness(-1.)), Catch::Contains("graph_cut_smoothness"));
   CHECK_THAT(message_of(LP::graph_cut_concavity_scale(0.)), Catch::Contains("graph_cut_concavity_scale"));
@@ -398,18 +403,7 @@ TEST_CASE("The splitting's named parameters reach it; bad values name the parame
   run(LP::split_maximum_normalized_cut(0.), zero);
   CHECK(zero == without);
 
-  const auto message_of = [&](const auto& np) -> std::string {
-    std::vector<int> unused;
-    try
-    {
-      run(np, unused);
-    }
-    catch(const LS::Invalid_input_error& e)
-    {
-      return e.what();
-    }
-    return "no error";
-  };
+  const auto message_of = [&](const auto& np) { return error_message(run, np); };
   CHECK_THAT(message_of(LP::split_maximum_normalized_cut(-1.)), Catch::Contains("split_maximum_normalized_cut"));
   CHECK_THAT(message_of(LP::split_maximum_normalized_cut(std::numeric_limits<double>::infinity())),
              Catch::Contains("split_maximum_normalized_cut"));

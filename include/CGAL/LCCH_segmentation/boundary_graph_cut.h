@@ -426,9 +426,7 @@ inline std::vector<std::size_t> boundary_graph_cut(const std::vector<internal::P
     const double unit = (std::max)(graph.mean_spacing() * graph.mean_spacing(), 1e-300);
     const double forbidden = 1e6;
     const auto edge_cost = [&](std::size_t entry) {
-      const double concave = (std::max)(0., -features.relation(entry));
-      const double c = std::isfinite(concave) ? concave / options.concavity_scale : 0.;
-      return options.smoothness * std::exp(-c * c);
+      return options.smoothness * internal::concavity_weight(features.relation(entry), options.concavity_scale);
     };
 
     std::vector<std::vector<double> > cost(K, std::vector<double>(band.size(), forbidden));

@@ -13,6 +13,7 @@
 
 #include <CGAL/for_each.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -181,6 +182,16 @@ inline bool is_saddle_feature_point(const Concave_convex_features& features, std
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
+
+// The cost of cutting an edge of relation value `relation`, in (0, 1]: exp(-(max(0, -c) / scale)^2),
+// 1 across convex and planar relations, near 0 across concave ones (stage 5 and the splitting).
+inline double concavity_weight(double relation, double scale)
+{
+  const double concave = (std::max)(0., -relation);
+  const double c = std::isfinite(concave) ? concave / scale : 0.;
+  return std::exp(-c * c);
+}
+
 
 template <typename NamedParameters>
 Relation_thresholds relation_thresholds(const NamedParameters& np)

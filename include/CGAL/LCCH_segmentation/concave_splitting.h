@@ -184,11 +184,8 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
   // Edge weights, once: the relation value is symmetric, so both entries of an edge agree.
   std::vector<double> weight(graph.number_of_entries());
   for(std::size_t e = 0; e < weight.size(); ++e)
-  {
-    const double concave = (std::max)(0., -double(features.relation(e)));
-    const double c = std::isfinite(concave) ? concave / options.concavity_scale : 0.;
-    weight[e] = options.weight_floor + (1. - options.weight_floor) * std::exp(-c * c);
-  }
+    weight[e] = options.weight_floor +
+                (1. - options.weight_floor) * internal::concavity_weight(features.relation(e), options.concavity_scale);
 
   std::vector<std::size_t> queue(K);
   std::iota(queue.begin(), queue.end(), std::size_t(0));
