@@ -411,6 +411,104 @@ TEST_CASE("The splitting's named parameters reach it; bad values name the parame
   CHECK_THAT(message_of(LP::split_minimum_part_share(0.5)), Catch::Contains("split_minimum_part_share"));
 }
 
+TEST_CASE("Merging across weak cuts joins patches cut off along smooth lines, and keeps parts apart at "
+          "concave creases", "[pipeline][merge]")
+{
+  // Parts meeting at concave creases stay apart: the table's top and legs, the snowman's balls.
+  for(LS::Sample_shape shape : {LS::Sample_shape::table, LS::Sample_shape::snowman})
+  {
+    INFO(LS::to_string(shape));
+    const Stages_01 s = stages_01(shape, 6000);
+    const std::vector<std::size_t> truth(s.truth.begin(), s.truth.end());
+    const std::vector<std::size_t> merged = LS::merge_across_weak_cuts(s.graph, s.features, truth);
+    CHECK(std::set<std::size_t>(merged.begin(), merged.end()).size() ==
+          std::set<std::size_t>(truth.begin(), truth.end()).size());
+    CHECK(LS::rand_index(merged, truth) == 1.);
+  }
+  // A small patch cut off along a smooth line joins its neighbor: the sphere's cap above 0.9 of
+  // its height and a wedge of 0.3 rad of the torus (each about 5 % of the points). Two large
+  // halves would not: their border is short against their size (a sphere's halves score about 3.6).
+  const auto wedge = [](const LS::internal::Point& p) {
+    const double angle = std::atan2(p.y(), p.x());
+    return angle >= 0. && angle < 0.3;
+  };
+  for(LS::Sample_shape shape : {LS::Sample_shape::sphere, LS::Sample_shape::torus})
+  {
+    INFO(LS::to_string(shape));
+    const Stages_01 s = stages_01(shape, 6000);
+    double top = -std::numeric_limits<double>::infinity();
+    for(const auto& p : s.points)
+      top = (std::max)(top, p.z());
+    std::vector<std::size_t> patch(s.points.size());
+    for(std::size_t i = 0; i < s.points.size(); ++i)
+      patch[i] = shape == LS::Sample_shape::sphere ? s.points[i].z() > 0.9 * top : wedge(s.points[i]);
+    const auto in_patch = std::count(patch.begin(), patch.end(), std::size_t(1));
+    CHECK(in_patch > 150);
+    CHECK(in_patch < 600);
+    CHECK(LS::merge_across_weak_cuts(s.graph, s.features, patch) == std::vector<std::size_t>(s.points.size(), 0));
+  }
+  // The same wedge of the table's top joins the top again; the legs stay apart. The labels come
+  // out contiguous in order of first appearance.
+  const Stages_01 table = stages_01(LS::Sample_shape::table, 6000);
+  std::vector<std::size_t> labels(table.points.size());
+  const int top_part = table.truth[std::size_t(std::max_element(table.points.begin(), table.points.end(),
+                                                                 [](const auto& a, const auto& b) { return a.z() < b.z(); }) -
+                                               table.points.begin())];
+  for(std::size_t i = 0; i < labels.size(); ++i)
+    labels[i] = table.truth[i] == top_part && wedge(table.points[i]) ? 5 : std::size_t(table.truth[i]);
+  CHECK(std::count(labels.begin(), labels.end(), std::size_t(5)) > 100);
+  const std::vector<std::size_t> merged = LS::merge_across_weak_cuts(table.graph, table.features, labels);
+  const std::vector<std::size_t> truth(table.truth.begin(), table.truth.end());
+  CHECK(LS::rand_index(merged, truth) == 1.);
+  std::size_t next = 0;
+  bool contiguous = true;
+  for(std::size_t l : merged)
+  {
+    contiguous = contiguous && l <= next;
+    next = (std::max)(next, l + 1);
+  }
+  CHECK(contiguous);
+  CHECK(next == 5);
+  // Off, or with an infinite threshold, nothing merges (the ids are only made contiguous).
+  LS::Weak_cut_merging_options off;
+  off.enabled = false;
+  CHECK(LS::rand_index(LS::merge_across_weak_cuts(table.graph, table.features, labels, off), labels) == 1.);
+  LS::Weak_cut_merging_options never;
+  never.minimum_normalized_cut = std::numeric_limits<double>::infinity();
+  CHECK(LS::merge_across_weak_cuts(table.graph, table.features, labels, never) ==
+        LS::merge_across_weak_cuts(table.graph, table.features, labels, off));
+  CHECK(std::set<std::size_t>(labels.begin(), labels.end()).size() == 6);
+}
+
+TEST_CASE("The merging's named parameters reach it; bad values name the parameter", "[pipeline][merge]")
+{
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::table, 6000, 1);
+  std::vector<std::size_t> indices(cloud.points.size());
+  std::iota(indices.begin(), indices.end(), std::size_t(0));
+  const auto point_map = CGAL::make_property_map(const_cast<std::vector<Point>&>(cloud.points));
+  const auto run = [&](const auto& np, std::vector<int>& labels) {
+    labels.assign(cloud.points.size(), -1);
+    return LS::segment_point_set(indices, CGAL::make_property_map(labels),
+                                 LP::combine(CGAL::parameters::point_map(point_map), np));
+  };
+  std::vector<int> with, without, never, everything;
+  run(LP::merge_segments(true), with);
+  run(LP::merge_segments(false), without);
+  CHECK(LS::rand_index(with, cloud.labels) >= 0.97);
+  CHECK(LS::rand_index(without, cloud.labels) >= 0.97);
+  // An infinite threshold merges nothing: as if merging were off. A threshold of 0 merges every
+  // pair of adjacent segments: one segment (the table is connected).
+  run(LP::merge_minimum_normalized_cut(std::numeric_limits<double>::infinity()), never);
+  CHECK(never == without);
+  CHECK(run(LP::merge_minimum_normalized_cut(0.), everything) == 1);
+  CHECK(std::set<int>(everything.begin(), everything.end()) == std::set<int>{0});
+
+  const auto message_of = [&](const auto& np) { return error_message(run, np); };
+  CHECK_THAT(message_of(LP::merge_minimum_normalized_cut(-1.)), Catch::Contains("merge_minimum_normalized_cut"));
+  CHECK_THAT(message_of(LP::merge_minimum_normalized_cut(std::numeric_limits<double>::quiet_NaN())),
+             Catch::Contains("merge_minimum_normalized_cut"));
+}
+
 TEST_CASE("Above simplification_size points, the stages run on a grid simplification and every point gets its cell's label",
           "[pipeline][simplification]")
 {

@@ -57,7 +57,7 @@ struct Lcch_method : Point_method {
       "sdf_merging_threshold", "sdf_maximum_concave_border_share", "sdf_minimum_convex_border_share", "sdf_minimum_neck", "sdf_number_of_rays", "sdf_sample_stride",
       "graph_cut_band_rings", "graph_cut_smoothness", "graph_cut_concavity_scale", "graph_cut_data_cap", "minimum_segment_size",
       "split_segments", "split_maximum_normalized_cut", "split_minimum_part_share", "split_minimum_convex_share",
-      "simplification_size", "last_stage"};
+      "merge_segments", "merge_minimum_normalized_cut", "simplification_size", "last_stage"};
     for (const auto& kv : params) {
       bool known = false;
       for (const auto& key : known_keys) known = known || key == kv.first;
@@ -70,6 +70,7 @@ struct Lcch_method : Point_method {
     const LS::Sdf_merging_options sdf_merging;
     const LS::Graph_cut_options graph_cut;
     const LS::Concave_split_options split;
+    const LS::Weak_cut_merging_options weak_merge;
     const auto number = [&](const std::string& key, double fallback) {
       auto it = params.find(key);
       if (it == params.end()) return fallback;
@@ -129,6 +130,8 @@ struct Lcch_method : Point_method {
       LP::split_maximum_normalized_cut(number("split_maximum_normalized_cut", split.maximum_normalized_cut)),
       LP::split_minimum_part_share(number("split_minimum_part_share", split.minimum_part_share)),
       LP::split_minimum_convex_share(number("split_minimum_convex_share", split.minimum_convex_share)),
+      LP::merge_segments(number("merge_segments", weak_merge.enabled ? 1. : 0.) != 0.),
+      LP::merge_minimum_normalized_cut(number("merge_minimum_normalized_cut", weak_merge.minimum_normalized_cut)),
       LP::simplification_size(int(number("simplification_size", double(LS::default_simplification_size)))),
       LP::last_stage(int(number("last_stage", 5))), LP::segmentation_report(&report));
     // An index range with maps into the copy: the labels land in `labels` by index.

@@ -32,6 +32,8 @@ CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_segments)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_maximum_normalized_cut)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_minimum_part_share)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_minimum_convex_share)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_segments)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_minimum_normalized_cut)
 
 namespace CGAL {
 namespace LCCH_segmentation {
@@ -367,6 +369,177 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
   return labels;
 }
 
+/*!
+  \ingroup PkgLCCHSegmentationStage5
+  The parameters of the merging across weak cuts (see `merge_across_weak_cuts()`).
+*/
+struct Weak_cut_merging_options
+{
+  /// Merge at all (the pipeline's named parameter `merge_segments`).
+  bool enabled = true;
+  /// Two adjacent segments `A` and `B` merge when `sqrt(n)` times the normalized cut between
+  /// them (in the graph of `A` and `B` alone, weighted as in `Concave_split_options`) is at
+  /// least this, `n` the number of points: their border is too long, or too little concave, to
+  /// be a cut the splitting would take. Default 5.
+  double minimum_normalized_cut = 5.;
+  /// Scale of the concavity in the edge weight, as in stage 5. Default 0.05.
+  double concavity_scale = 0.05;
+  /// Weight floor, as in `Concave_split_options`.
+  double weight_floor = 1e-3;
+};
+
+/*!
+  \ingroup PkgLCCHSegmentationStage5
+
+  Merges adjacent segments whose border is not a cheap cut: the converse of
+  `split_at_concave_cuts()`. For two adjacent segments `A` and `B`, with `W` the summed weight of
+  the kNN edges between them and `vol(A)`, `vol(B)` those of the edges of each within `A` and
+  `B`, the score is `sqrt(n) (W / vol(A) + W / vol(B))`. The pair of highest score merges while
+  a score is at least `minimum_normalized_cut`, the scores of the merged segment are updated, and
+  so on: a small patch, or a patch of a smooth body cut off along a line that is hardly concave,
+  joins its neighbor; parts separated by a concave crease or a neck stay apart.
+
+  Deterministic: ties are broken by the smaller labels.
+
+  \return the labels after merging, contiguous `0..K'-1` in order of first appearance
+  \param graph the kNN graph
+  \param features the stage-1 features over it
+  \param labels one label per point
+  \param options the parameters
+*/
+inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph& graph,
+                                                       const Concave_convex_features& features,
+                                                       std::vector<std::size_t> labels,
+                                                       const Weak_cut_merging_options& options = Weak_cut_merging_options())
+{
+  const std::size_t n = graph.number_of_points();
+  std::size_t K = 0;
+  for(std::size_t l : labels)
+    K = (std::max)(K, l + 1);
+  if(options.enabled && n > 0 && K > 1)
+  {
+    // inside[a]: weight of the entries within a (both directions); cut[a][b]: of the entries from a to b.
+    std::vector<double> inside(K, 0.);
+    std::vector<std::vector<std::pair<std::size_t, double> > > cut(K);
+    for(std::size_t i = 0; i < n; ++i)
+      for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
+      {
+        const std::size_t j = graph.target(e);
+        if(j == i)
+          continue;
+        const double w = options.weight_floor + (1. - options.weight_floor) *
+                                                  internal::concavity_weight(features.relation(e), options.concavity_scale);
+        const std::size_t a = labels[i], b = labels[j];
+        if(a == b)
+          inside[a] += w;
+        else
+          cut[a].emplace_back(b, w);
+      }
+    // Rows sorted by neighbor with summed weights.
+    const auto normalize = [](std::vector<std::pair<std::size_t, double> >& row) {
+      std::sort(row.begin(), row.end(),
+                [](const std::pair<std::size_t, double>& x, const std::pair<std::size_t, double>& y) { return x.first < y.first; });
+      std::size_t out = 0;
+      for(std::size_t t = 0; t < row.size(); ++t)
+      {
+        if(out > 0 && row[out - 1].first == row[t].first)
+          row[out - 1].second += row[t].second;
+        else
+          row[out++] = row[t];
+      }
+      row.resize(out);
+    };
+    for(auto& row : cut)
+      normalize(row);
+    const auto weight_between = [&](std::size_t a, std::size_t b) {
+      // The graph is symmetric, so the two directions agree up to rounding: average them.
+      double w = 0.;
+      for(const auto& e : cut[a])
+        if(e.first == b)
+          w += 0.5 * e.second;
+      for(const auto& e : cut[b])
+        if(e.first == a)
+          w += 0.5 * e.second;
+      return w;
+    };
+    const double root_n = std::sqrt(double(n));
+    const auto score = [&](std::size_t a, std::size_t b) {
+      const double w = weight_between(a, b);
+      const double va = inside[a] + w, vb = inside[b] + w;
+      return va > 0. && vb > 0. ? root_n * (w / va + w / vb) : 0.;
+    };
+    std::vector<std::size_t> parent(K);
+    std::iota(parent.begin(), parent.end(), std::size_t(0));
+    std::vector<char> alive(K, 1);
+    for(;;)
+    {
+      double best = -1.;
+      std::size_t best_a = 0, best_b = 0;
+      for(std::size_t a = 0; a < K; ++a)
+        if(alive[a])
+          for(const auto& e : cut[a])
+            if(e.first > a)
+            {
+              const double s = score(a, e.first);
+              if(s > best)
+              {
+                best = s;
+                best_a = a;
+                best_b = e.first;
+              }
+            }
+      if(!(best >= options.minimum_normalized_cut))
+        break;
+      // b into a.
+      const std::size_t a = best_a, b = best_b;
+      inside[a] += inside[b] + weight_between(a, b) * 2.;
+      std::vector<std::pair<std::size_t, double> > row;
+      for(const auto& e : cut[a])
+        if(e.first != b)
+          row.push_back(e);
+      for(const auto& e : cut[b])
+        if(e.first != a)
+          row.push_back(e);
+      normalize(row);
+      cut[a] = std::move(row);
+      cut[b].clear();
+      alive[b] = 0;
+      parent[b] = a;
+      for(std::size_t c = 0; c < K; ++c)
+      {
+        if(!alive[c] || c == a)
+          continue;
+        bool touched = false;
+        for(auto& e : cut[c])
+          if(e.first == b)
+          {
+            e.first = a;
+            touched = true;
+          }
+        if(touched)
+          normalize(cut[c]);
+      }
+    }
+    for(std::size_t& l : labels)
+    {
+      std::size_t r = l;
+      while(parent[r] != r)
+        r = parent[r];
+      l = r;
+    }
+  }
+  // Contiguous ids in order of first appearance.
+  std::vector<std::size_t> id(K, std::size_t(-1));
+  std::size_t next = 0;
+  for(std::size_t& l : labels)
+  {
+    if(id[l] == std::size_t(-1))
+      id[l] = next++;
+    l = id[l];
+  }
+  return labels;
+}
+
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
@@ -386,6 +559,19 @@ Concave_split_options concave_split_options(const NamedParameters& np)
   o.minimum_convex_share = CGAL_LCCH_GET_PARAMETER(np, split_minimum_convex_share, o.minimum_convex_share);
   if(!(o.minimum_convex_share >= 0.) || !(o.minimum_convex_share <= 1.))
     throw Invalid_input_error("split_minimum_convex_share must lie in [0, 1], got " + std::to_string(o.minimum_convex_share));
+  return o;
+}
+
+// The named parameters of the merging across weak cuts over the defaults.
+template <typename NamedParameters>
+Weak_cut_merging_options weak_cut_merging_options(const NamedParameters& np)
+{
+  Weak_cut_merging_options o;
+  o.enabled = CGAL_LCCH_GET_PARAMETER(np, merge_segments, o.enabled);
+  o.minimum_normalized_cut = CGAL_LCCH_GET_PARAMETER(np, merge_minimum_normalized_cut, o.minimum_normalized_cut);
+  if(!(o.minimum_normalized_cut >= 0.) || std::isnan(o.minimum_normalized_cut))
+    throw Invalid_input_error("merge_minimum_normalized_cut must be non-negative, got " +
+                              std::to_string(o.minimum_normalized_cut));
   return o;
 }
 

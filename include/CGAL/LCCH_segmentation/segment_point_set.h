@@ -198,7 +198,8 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
   Segments a point set into parts with the whole method: neighborhoods and normals (stage 0),
   concave-convex features (1), semantic clustering (2), variational merging (3), shape
   diameter function and SDF remerging (4), graph-cut boundaries (5), which begins with the
-  concave splitting of `split_at_concave_cuts()`. Every stage is also
+  concave splitting of `split_at_concave_cuts()` and ends with the merging of
+  `merge_across_weak_cuts()`. Every stage is also
   callable alone (see their headers).
 
   Every input point gets a label `0..K-1`, written to `label_map` in the order of the range;
@@ -238,7 +239,9 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
          `graph_cut_smoothness`, `graph_cut_concavity_scale`, `graph_cut_data_cap` and
          `minimum_segment_size`, the fields of `Graph_cut_options` (`boundary_graph_cut()`),
          preceded by the concave splitting's `split_segments`, `split_maximum_normalized_cut`,
-         `split_minimum_part_share` and `split_minimum_convex_share` (`split_at_concave_cuts()`).
+         `split_minimum_part_share` and `split_minimum_convex_share` (`split_at_concave_cuts()`)
+         and followed by the merging's `merge_segments` and `merge_minimum_normalized_cut`
+         (`merge_across_weak_cuts()`).
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map}
       \cgalParamDescription{a property map associating points to the elements of `points`}
@@ -473,6 +476,8 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
         regions.region_of_point.swap(split);
       }
       segment = boundary_graph_cut(pts, graph, features, regions, internal::graph_cut_options(np));
+      // Merging across weak cuts: the converse of the splitting, once the borders lie on the creases.
+      segment = merge_across_weak_cuts(graph, features, std::move(segment), internal::weak_cut_merging_options(np));
       report.seconds[5] = timer.time();
     }
     else
