@@ -51,6 +51,30 @@ Result segment(const std::vector<Point>& points, int last_stage = 5)
   return r;
 }
 
+// A generated shape and segment_point_set over it: run(np, labels) writes the labels with the
+// named parameters np and returns the number of segments.
+struct Shape_run
+{
+  LS::Labeled_point_cloud<K> cloud;
+  std::vector<std::size_t> indices;
+
+  Shape_run(LS::Sample_shape shape, std::size_t n, unsigned int seed)
+    : cloud(LS::generate_sample_shape<K>(shape, n, seed)), indices(cloud.points.size())
+  {
+    std::iota(indices.begin(), indices.end(), std::size_t(0));
+  }
+
+  template <typename NamedParameters>
+  std::size_t operator()(const NamedParameters& np, std::vector<int>& labels) const
+  {
+    labels.assign(cloud.points.size(), -1);
+    return LS::segment_point_set(
+      indices, CGAL::make_property_map(labels),
+      LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(const_cast<std::vector<Point>&>(cloud.points))),
+                  np));
+  }
+};
+
 // The message of the Invalid_input_error that run(np, labels) throws, or "no error".
 template <typename Run, typename NamedParameters>
 std::string error_message(const Run& run, const NamedParameters& np)
@@ -284,15 +308,8 @@ TEST_CASE("Duplicates share labels, every input point is labelled, bad input nam
 
 TEST_CASE("The stage-5 named parameters reach the graph cut; bad values name the parameter", "[pipeline][stage5]")
 {
-  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::snowman, 4000, 3);
-  std::vector<std::size_t> indices(cloud.points.size());
-  std::iota(indices.begin(), indices.end(), std::size_t(0));
-  const auto point_map = CGAL::make_property_map(const_cast<std::vector<Point>&>(cloud.points));
-  const auto run = [&](const auto& np, std::vector<int>& labels) {
-    labels.assign(cloud.points.size(), -1);
-    return LS::segment_point_set(indices, CGAL::make_property_map(labels),
-                                 LP::combine(CGAL::parameters::point_map(point_map), np));
-  };
+  const Shape_run run(LS::Sample_shape::snowman, 4000, 3);
+  const auto& cloud = run.cloud;
   std::vector<int> labels;
   const std::size_t K_default = run(LP::minimum_segment_size(0), labels);
   REQUIRE(K_default == 3);
@@ -385,15 +402,8 @@ TEST_CASE("The splitting's named parameters reach it; bad values name the parame
 {
   // The table's top and legs are found with and without splitting (the legs meet the top along
   // closed concave rings, which the region growing already follows).
-  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::table, 6000, 1);
-  std::vector<std::size_t> indices(cloud.points.size());
-  std::iota(indices.begin(), indices.end(), std::size_t(0));
-  const auto point_map = CGAL::make_property_map(const_cast<std::vector<Point>&>(cloud.points));
-  const auto run = [&](const auto& np, std::vector<int>& labels) {
-    labels.assign(cloud.points.size(), -1);
-    return LS::segment_point_set(indices, CGAL::make_property_map(labels),
-                                 LP::combine(CGAL::parameters::point_map(point_map), np));
-  };
+  const Shape_run run(LS::Sample_shape::table, 6000, 1);
+  const auto& cloud = run.cloud;
   std::vector<int> with, without, zero;
   run(LP::split_segments(true), with);
   run(LP::split_segments(false), without);
@@ -482,15 +492,8 @@ TEST_CASE("Merging across weak cuts joins patches cut off along smooth lines, an
 
 TEST_CASE("The merging's named parameters reach it; bad values name the parameter", "[pipeline][merge]")
 {
-  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::table, 6000, 1);
-  std::vector<std::size_t> indices(cloud.points.size());
-  std::iota(indices.begin(), indices.end(), std::size_t(0));
-  const auto point_map = CGAL::make_property_map(const_cast<std::vector<Point>&>(cloud.points));
-  const auto run = [&](const auto& np, std::vector<int>& labels) {
-    labels.assign(cloud.points.size(), -1);
-    return LS::segment_point_set(indices, CGAL::make_property_map(labels),
-                                 LP::combine(CGAL::parameters::point_map(point_map), np));
-  };
+  const Shape_run run(LS::Sample_shape::table, 6000, 1);
+  const auto& cloud = run.cloud;
   std::vector<int> with, without, never, everything;
   run(LP::merge_segments(true), with);
   run(LP::merge_segments(false), without);

@@ -11,6 +11,7 @@
 
 #include <CGAL/LCCH_segmentation/concave_convex_features.h>
 #include <CGAL/LCCH_segmentation/internal/named_parameter.h>
+#include <CGAL/LCCH_segmentation/internal/point_cloud.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
 #include <CGAL/LCCH_segmentation/parameters.h>
 
@@ -74,6 +75,13 @@ struct Concave_split_options
 };
 
 namespace internal {
+
+// The edge weight of the splitting and of the merging across weak cuts: the concavity weight
+// lifted to at least `floor`.
+inline double cut_weight(double relation, double concavity_scale, double floor)
+{
+  return floor + (1. - floor) * concavity_weight(relation, concavity_scale);
+}
 
 // The Fiedler vector of the generalized problem L x = lambda D x: inverse iteration on
 // (L + delta D), D-orthogonal to the constant vector. `rows` holds, per node, (neighbor, weight)
@@ -186,8 +194,7 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
   // Edge weights, once: the relation value is symmetric, so both entries of an edge agree.
   std::vector<double> weight(graph.number_of_entries());
   for(std::size_t e = 0; e < weight.size(); ++e)
-    weight[e] = options.weight_floor +
-                (1. - options.weight_floor) * internal::concavity_weight(features.relation(e), options.concavity_scale);
+    weight[e] = internal::cut_weight(features.relation(e), options.concavity_scale, options.weight_floor);
 
   std::vector<std::size_t> queue(K);
   std::iota(queue.begin(), queue.end(), std::size_t(0));
@@ -427,8 +434,7 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
         const std::size_t j = graph.target(e);
         if(j == i)
           continue;
-        const double w = options.weight_floor + (1. - options.weight_floor) *
-                                                  internal::concavity_weight(features.relation(e), options.concavity_scale);
+        const double w = internal::cut_weight(features.relation(e), options.concavity_scale, options.weight_floor);
         const std::size_t a = labels[i], b = labels[j];
         if(a == b)
           inside[a] += w;
@@ -528,16 +534,7 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
       l = r;
     }
   }
-  // Contiguous ids in order of first appearance.
-  std::vector<std::size_t> id(K, std::size_t(-1));
-  std::size_t next = 0;
-  for(std::size_t& l : labels)
-  {
-    if(id[l] == std::size_t(-1))
-      id[l] = next++;
-    l = id[l];
-  }
-  return labels;
+  return internal::relabel_by_first_appearance(labels, K);
 }
 
 /// \cond SKIP_IN_MANUAL

@@ -199,23 +199,6 @@ inline double earth_movers_distance(const std::vector<double>& cumulative_a,
   return sum / double(cumulative_a.size());
 }
 
-// Relabels region ids contiguously, in the order of first appearance by point index.
-inline std::vector<std::size_t> relabel_by_first_appearance(const std::vector<std::size_t>& ids,
-                                                            std::size_t number_of_ids)
-{
-  std::vector<std::size_t> map(number_of_ids, std::size_t(-1));
-  std::vector<std::size_t> out(ids.size());
-  std::size_t next = 0;
-  for(std::size_t i = 0; i < ids.size(); ++i)
-  {
-    std::size_t& m = map[ids[i]];
-    if(m == std::size_t(-1))
-      m = next++;
-    out[i] = m;
-  }
-  return out;
-}
-
 // Stage 4 remerging. `region_of_point[i]` in 0..number_of_regions-1; `mergeable[r] == 0` for
 // regions that never merge (the boundary regions); `sdf` may hold `no_sdf_value`. Repeatedly
 // merges the adjacent pair of mergeable regions (adjacent: some graph edge joins them) whose

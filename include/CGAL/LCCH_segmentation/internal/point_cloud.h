@@ -67,6 +67,24 @@ inline std::string to_string(const Point& p)
   return out.str();
 }
 
+// Relabels region ids contiguously, in the order of first appearance by point index (stage 4
+// and the merging across weak cuts).
+inline std::vector<std::size_t> relabel_by_first_appearance(const std::vector<std::size_t>& ids,
+                                                            std::size_t number_of_ids)
+{
+  std::vector<std::size_t> map(number_of_ids, std::size_t(-1));
+  std::vector<std::size_t> out(ids.size());
+  std::size_t next = 0;
+  for(std::size_t i = 0; i < ids.size(); ++i)
+  {
+    std::size_t& m = map[ids[i]];
+    if(m == std::size_t(-1))
+      m = next++;
+    out[i] = m;
+  }
+  return out;
+}
+
 // A property map from an index 0..n-1 to an element of an array (points, normals, ...).
 template <typename T>
 struct Indexed_map
