@@ -4,7 +4,7 @@
 //
 //   scaling_benchmark [--sizes 10000,50000,200000,1000000] [--shapes snowman,table]
 //                     [--psb DIR --models 1,141] [--runs 5] [--sequential] [--no-pcl]
-//                     [--markdown FILE]
+//                     [--pcl-voxel R] [--pcl-seed S] [--markdown FILE]
 //
 // Every (cloud, size, method) runs in a child process of its own (this program, re-executed with
 // --child), so that its peak resident memory (getrusage of the child) is its own; the child
@@ -89,7 +89,7 @@ std::vector<Point> make_cloud(const std::string& spec, std::size_t n, const std:
 // One line per run: total seconds, then the simplification and the six stages, working points,
 // segments.
 int child(const std::string& spec, std::size_t n, int runs, const std::string& method, bool sequential,
-          const std::string& psb_dir)
+          const std::string& psb_dir, double pcl_voxel, double pcl_seed)
 {
   const std::vector<Point> points = make_cloud(spec, n, psb_dir);
   std::vector<std::size_t> indices(points.size());
@@ -118,20 +118,29 @@ int child(const std::string& spec, std::size_t n, int runs, const std::string& m
     return 0;
   }
 #ifdef LCCH_HAVE_PCL
-  // The PCL peers get oriented normals estimated beforehand (not timed), as in psb_benchmark.
+  // The PCL peers get oriented normals estimated beforehand, as in psb_benchmark; their time is
+  // reported apart (second column), not in the peers' total.
   std::vector<std::pair<Point, K::Vector_3>> pwn;
   for(const Point& p : points)
     pwn.emplace_back(p, K::Vector_3(0, 0, 0));
+  CGAL::Real_timer normal_timer;
+  normal_timer.start();
   LS::estimate_normals(pwn, CGAL::parameters::point_map(CGAL::First_of_pair_property_map<std::pair<Point, K::Vector_3>>())
                               .normal_map(CGAL::Second_of_pair_property_map<std::pair<Point, K::Vector_3>>()));
+  const double normal_seconds = normal_timer.time();
   psb::Point_list list, normals;
   for(const auto& p : pwn)
   {
     list.push_back({{p.first.x(), p.first.y(), p.first.z()}});
     normals.push_back({{p.second.x(), p.second.y(), p.second.z()}});
   }
+  psb::Pcl_parameters parameters;
+  if(pcl_voxel > 0.)
+    parameters.voxel_resolution = pcl_voxel;
+  if(pcl_seed > 0.)
+    parameters.seed_resolution = pcl_seed;
   std::unique_ptr<psb::Point_method> m =
-    method == "pcl_lccp" ? psb::make_pcl_lccp_method() : psb::make_pcl_cpc_method();
+    method == "pcl_lccp" ? psb::make_pcl_lccp_method(parameters) : psb::make_pcl_cpc_method(parameters);
   for(int r = 0; r < runs; ++r)
   {
     psb::Stage_times times;
@@ -142,10 +151,12 @@ int child(const std::string& spec, std::size_t n, int runs, const std::string& m
     int K = 0;
     for(int l : labels)
       K = (std::max)(K, l + 1);
-    std::cout << total << " 0 0 0 0 0 0 0 " << points.size() << " " << K << "\n";
+    std::cout << total << " " << normal_seconds << " 0 0 0 0 0 0 " << points.size() << " " << K << "\n";
   }
   return 0;
 #else
+  (void)pcl_voxel;
+  (void)pcl_seed;
   std::cerr << "scaling_benchmark: built without PCL\n";
   return 1;
 #endif
@@ -168,7 +179,7 @@ double median(std::vector<double> v)
 }
 
 Measure measure(const std::string& self, const std::string& spec, std::size_t n, int runs, const std::string& method,
-                bool sequential, const std::string& psb_dir)
+                bool sequential, const std::string& psb_dir, const std::string& pcl_voxel, const std::string& pcl_seed)
 {
   Measure m;
   int fd[2];
@@ -182,7 +193,8 @@ Measure measure(const std::string& self, const std::string& spec, std::size_t n,
     close(fd[1]);
     const std::string size = std::to_string(n), count = std::to_string(runs);
     std::vector<const char*> args = {self.c_str(), "--child", spec.c_str(), size.c_str(), count.c_str(),
-                                     method.c_str(), sequential ? "1" : "0", psb_dir.c_str(), nullptr};
+                                     method.c_str(), sequential ? "1" : "0", psb_dir.c_str(),
+                                     pcl_voxel.c_str(), pcl_seed.c_str(), nullptr};
     execv(self.c_str(), const_cast<char* const*>(args.data()));
     _exit(127);
   }
@@ -244,12 +256,12 @@ double exponent(const std::vector<std::pair<double, double>>& nt)
 
 int main(int argc, char** argv)
 {
-  if(argc == 8 && std::string(argv[1]) == "--child")
+  if(argc == 10 && std::string(argv[1]) == "--child")
   {
     try
     {
       return child(argv[2], std::size_t(std::atof(argv[3])), std::atoi(argv[4]), argv[5], std::string(argv[6]) == "1",
-                   argv[7]);
+                   argv[7], std::atof(argv[8]), std::atof(argv[9]));
     }
     catch(const std::exception& e)
     {
@@ -261,6 +273,9 @@ int main(int argc, char** argv)
   std::vector<std::string> shapes = {"snowman", "table"};
   std::vector<std::string> models;
   std::string psb_dir, markdown;
+  // Supervoxel resolutions of the PCL peers, relative to the bounding-box diagonal; "0": the
+  // runner's (psb::Pcl_parameters).
+  std::string pcl_voxel = "0", pcl_seed = "0";
   int runs = 5;
   bool sequential = false, pcl = true;
   for(int a = 1; a < argc; ++a)
@@ -289,10 +304,22 @@ int main(int argc, char** argv)
         pcl = false;
       else if(arg == "--markdown")
         markdown = value();
+      else if(arg == "--pcl-voxel" || arg == "--pcl-seed")
+      {
+        std::string& target = arg == "--pcl-voxel" ? pcl_voxel : pcl_seed;
+        target = value();
+        char* end = nullptr;
+        const double v = std::strtod(target.c_str(), &end);
+        if(end == target.c_str() || *end != '\0' || !(v > 0.) || !std::isfinite(v))
+          throw std::invalid_argument(arg + " expects a positive number, got '" + target + "'");
+      }
       else
       {
         std::cerr << "usage: scaling_benchmark [--sizes 10000,50000,200000,1000000] [--shapes snowman,table]\n"
-                     "       [--psb DIR --models 1,141] [--runs 5] [--sequential] [--no-pcl] [--markdown FILE]\n";
+                     "       [--psb DIR --models 1,141] [--runs 5] [--sequential] [--no-pcl]\n"
+                     "       [--pcl-voxel R] [--pcl-seed S] [--markdown FILE]\n"
+                     "  --pcl-voxel, --pcl-seed: supervoxel resolutions of the PCL peers, relative to the\n"
+                     "  bounding-box diagonal (default: the runner's, 0.01 and 0.05)\n";
         return arg == "-h" || arg == "--help" ? 0 : 2;
       }
     }
@@ -329,9 +356,13 @@ int main(int argc, char** argv)
   table << "| cloud | points | working points | segments | simplification | stage 0 | 1 | 2 | 3 | 4 | 5 | total (s) | peak RSS (MB)";
   for(std::size_t m = 1; m < methods.size(); ++m)
     table << " | " << methods[m] << " (s) | " << methods[m] << " RSS (MB)";
+  if(methods.size() > 1)
+    table << " | PCL's normals (s)";
   table << " |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|";
   for(std::size_t m = 1; m < methods.size(); ++m)
     table << "---|---|";
+  if(methods.size() > 1)
+    table << "---|";
   table << "\n";
   std::ostringstream fits;
   for(const auto& cloud : clouds)
@@ -343,7 +374,7 @@ int main(int argc, char** argv)
       std::vector<Measure> ms;
       for(const auto& method : methods)
       {
-        ms.push_back(measure(self, cloud, n, runs, method, sequential, psb_dir));
+        ms.push_back(measure(self, cloud, n, runs, method, sequential, psb_dir, pcl_voxel, pcl_seed));
         if(ms.back().ok)
           nt[method].emplace_back(double(n), column_median(ms.back(), 0));
         std::cerr << cloud << " " << n << " " << method << ": "
@@ -370,6 +401,14 @@ int main(int argc, char** argv)
         else
           table << " | failed | ";
       }
+      if(ms.size() > 1)
+      {
+        // The normals the PCL peers are given, estimated once per run before the peer (not in its total).
+        if(ms[1].ok)
+          table << " | " << std::setprecision(3) << column_median(ms[1], 1);
+        else
+          table << " | failed";
+      }
       table << " |\n";
     }
     for(const auto& e : nt)
@@ -385,8 +424,19 @@ int main(int argc, char** argv)
   gethostname(host, sizeof host - 1);
   out << "` on " << host << " (" << sysconf(_SC_NPROCESSORS_ONLN) << " cores).\n\n";
   out << "Median of " << runs << " runs, " << (sequential ? "one thread" : "all threads")
-      << ", end to end from points in memory to labels, normals estimated (PCL: normals given, not timed); "
-         "peak RSS of the process that made the cloud and ran.\n\n"
+      << ", end to end from points in memory to labels, normals estimated (PCL: normals given, their "
+         "estimation timed apart in the last column); peak RSS of the process that made the cloud and ran.";
+#ifdef LCCH_HAVE_PCL
+  if(methods.size() > 1)
+  {
+    const psb::Pcl_parameters runner;
+    out << " PCL supervoxels: voxel resolution "
+        << (pcl_voxel == "0" ? std::to_string(runner.voxel_resolution) : pcl_voxel) << " and seed resolution "
+        << (pcl_seed == "0" ? std::to_string(runner.seed_resolution) : pcl_seed) << " of the bounding-box diagonal"
+        << (pcl_voxel == "0" && pcl_seed == "0" ? " (the runner's)." : ".");
+  }
+#endif
+  out << "\n\n"
       << table.str() << "\n" << fits.str();
   std::cout << out.str();
   if(!markdown.empty())

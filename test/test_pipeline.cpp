@@ -180,6 +180,14 @@ TEST_CASE("End to end: the table is its top and four legs; a torus and a C shape
     const auto cloud = LS::generate_sample_shape<K>(shape, 6000, 1);
     CHECK(segment(cloud.points).segments == 1);
   }
+  // The C shape's best cut, across its middle, is short against the tube's length: on other
+  // samplings too it is kept whole because it is no neck (the splitting's neck rule).
+  for(unsigned int seed : {2u, 3u})
+  {
+    INFO("C shape, seed " << seed);
+    const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::c_shape, 6000, seed);
+    CHECK(segment(cloud.points).segments == 1);
+  }
 }
 
 TEST_CASE("Every stage can be the last one; each later stage has at most as many regions", "[pipeline]")
@@ -409,8 +417,8 @@ TEST_CASE("The splitting's named parameters reach it; bad values name the parame
   run(LP::split_segments(false), without);
   CHECK(LS::rand_index(with, cloud.labels) >= 0.97);
   CHECK(LS::rand_index(without, cloud.labels) >= 0.97);
-  // A threshold of 0 takes no cut with a positive normalized cut: as if splitting were off.
-  run(LP::split_maximum_normalized_cut(0.), zero);
+  // Thresholds of 0 take no cut with a positive normalized cut: as if splitting were off.
+  run(LP::combine(LP::split_maximum_normalized_cut(0.), LP::split_neck_maximum_normalized_cut(0.)), zero);
   CHECK(zero == without);
 
   const auto message_of = [&](const auto& np) { return error_message(run, np); };
@@ -419,6 +427,47 @@ TEST_CASE("The splitting's named parameters reach it; bad values name the parame
              Catch::Contains("split_maximum_normalized_cut"));
   CHECK_THAT(message_of(LP::split_minimum_part_share(0.)), Catch::Contains("split_minimum_part_share"));
   CHECK_THAT(message_of(LP::split_minimum_part_share(0.5)), Catch::Contains("split_minimum_part_share"));
+  CHECK_THAT(message_of(LP::split_neck_maximum_normalized_cut(-1.)), Catch::Contains("split_neck_maximum_normalized_cut"));
+  CHECK_THAT(message_of(LP::split_neck_maximum_normalized_cut(std::numeric_limits<double>::quiet_NaN())),
+             Catch::Contains("split_neck_maximum_normalized_cut"));
+  CHECK_THAT(message_of(LP::split_neck_maximum_ratio(-0.5)), Catch::Contains("split_neck_maximum_ratio"));
+  CHECK_THAT(message_of(LP::split_neck_maximum_ratio(std::numeric_limits<double>::infinity())),
+             Catch::Contains("split_neck_maximum_ratio"));
+}
+
+TEST_CASE("The neck rule takes longer cuts only at clear necks: the table's legs, not a tube's middle",
+          "[pipeline][split]")
+{
+  // Only the neck rule may cut: the plain threshold is 0. The table's legs are cut off at
+  // normalized cuts of about 0.25, the legs' own best cuts lie at 2.9 and more.
+  LS::Concave_split_options neck_only;
+  neck_only.maximum_normalized_cut = 0.;
+  neck_only.neck_maximum_normalized_cut = 2.;
+  // The legs meet the top at concave rims: each cut there weighs well under 0.7 of the cuts
+  // further into the leg and into the top.
+  const Stages_01 table = stages_01(LS::Sample_shape::table, 6000);
+  const std::vector<std::size_t> one(table.points.size(), 0);
+  const std::vector<std::size_t> split = LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {},
+                                                                   neck_only);
+  CHECK(std::set<std::size_t>(split.begin(), split.end()).size() == 5);
+  CHECK(LS::rand_index(split, table.truth) >= 0.95);
+  // A ratio of 0.1 is stricter than any of the legs' cuts (0.16 to 0.20 of their surroundings).
+  LS::Concave_split_options strict = neck_only;
+  strict.neck_maximum_ratio = 0.1;
+  CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
+  // A bent tube of uniform thickness (best cut about 0.9) and a sphere (about 2.8) have no neck:
+  // kept whole below the thresholds; without the ratio they are cut.
+  for(LS::Sample_shape shape : {LS::Sample_shape::c_shape, LS::Sample_shape::sphere})
+  {
+    INFO(LS::to_string(shape));
+    const Stages_01 s = stages_01(shape, 6000);
+    const std::vector<std::size_t> whole(s.points.size(), 0);
+    LS::Concave_split_options options = neck_only;
+    options.neck_maximum_normalized_cut = shape == LS::Sample_shape::c_shape ? 2. : 5.;
+    CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) == whole);
+    options.neck_maximum_ratio = 100.;
+    CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) != whole);
+  }
 }
 
 TEST_CASE("Merging across weak cuts joins patches cut off along smooth lines, and keeps parts apart at "

@@ -33,6 +33,8 @@ CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_segments)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_maximum_normalized_cut)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_minimum_part_share)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_minimum_convex_share)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_neck_maximum_normalized_cut)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_neck_maximum_ratio)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_segments)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_minimum_normalized_cut)
 
@@ -56,9 +58,19 @@ struct Concave_split_options
 {
   /// Split at all (the pipeline's named parameter `split_segments`).
   bool enabled = true;
-  /// A cut is taken only if `sqrt(n)` times its normalized cut is at most this, `n` the number
-  /// of points. Default 0.85.
-  double maximum_normalized_cut = 0.85;
+  /// A cut is taken if `sqrt(n)` times its normalized cut is at most this, `n` the number of
+  /// points, whatever its shape along the sweep. Default 0.6.
+  double maximum_normalized_cut = 0.6;
+  /// A longer cut is taken, up to this, where it runs round a clear neck (see
+  /// `neck_maximum_ratio`). Default 1.2.
+  double neck_maximum_normalized_cut = 1.2;
+  /// A cut is a clear neck when its weight `W` is at most this share of the weights of the cuts
+  /// further along the sweep on either side: on each side, the median weight of the cuts a
+  /// quarter to a half of the smaller part's points away; the smaller of the two medians
+  /// counts. Across the middle of the generator's C shape, a bent tube of uniform thickness, it
+  /// is 0.76 to 0.89 from 6,000 points on (0.61 to 0.74 at 2,000: the sweep's level sets are more
+  /// ragged away from the best cut); at the legs of its table 0.16 to 0.20. Default 0.7.
+  double neck_maximum_ratio = 0.7;
   /// A cut is taken only if it runs round a neck: the points along it (those with a neighbor
   /// across it) have on average at least this share of convex and weak-convex relations. It
   /// keeps the floor of a cavity (a cup's bottom, bounded by a concave ring inside a concave
@@ -148,6 +160,28 @@ inline std::vector<double> fiedler_vector(const std::vector<std::vector<std::pai
   return x;
 }
 
+// How much lighter the cut after the first `prefix` points of a sweep is than the cuts further
+// along on either side: `cut_at[prefix]` over the smaller of the median weights of the cuts a
+// quarter to a half of the smaller part's points away on each side (`cut_at[p]` the weight
+// between the first `p` points of the sweep and the rest). Infinite when the parts are too small
+// to tell.
+inline double neck_ratio(const std::vector<double>& cut_at, std::size_t prefix)
+{
+  const std::size_t m = cut_at.size();
+  const std::size_t reach = (std::min)(prefix, m - prefix) / 2;
+  if(prefix == 0 || prefix >= m || reach < 2)
+    return std::numeric_limits<double>::infinity();
+  const auto median = [&](std::size_t lo, std::size_t hi) {
+    std::vector<double> v(cut_at.begin() + std::ptrdiff_t(lo), cut_at.begin() + std::ptrdiff_t(hi) + 1);
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const double before = median(prefix - reach, prefix - reach / 2);
+  const double after = median(prefix + reach / 2, (std::min)(prefix + reach, m - 1));
+  const double around = (std::min)(before, after);
+  return around > 0. ? cut_at[prefix] / around : std::numeric_limits<double>::infinity();
+}
+
 } // namespace internal
 
 /*!
@@ -160,8 +194,9 @@ inline std::vector<double> fiedler_vector(const std::vector<std::vector<std::pai
   `Concave_split_options` says) is computed by inverse iteration; the sweep over its values gives
   the cut of least normalized cut whose parts both hold at least `minimum_part_share` of the
   points. The cut is taken when `sqrt(n)` times its normalized cut is at most
-  `maximum_normalized_cut` and the points along it have at least `minimum_convex_share` convex
-  relations; both parts are then looked at again, until no cut is taken. The cells only make
+  `maximum_normalized_cut`, or at most `neck_maximum_normalized_cut` where the cut is a clear
+  neck along the sweep (`neck_maximum_ratio`), and the points along it have at least
+  `minimum_convex_share` convex relations; both parts are then looked at again, until no cut is taken. The cells only make
   the eigenproblem smaller: a union of cells has the normalized cut of its points.
 
   Deterministic: the segments are taken in label order, the first iterate is each segment's
@@ -330,12 +365,14 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
     double cut = 0., mass_a = 0.;
     double best = std::numeric_limits<double>::infinity();
     std::size_t best_prefix = 0;
+    std::vector<double> cut_at(m, 0.); // cut_at[p]: W of the first p points against the rest
     for(std::size_t p = 0; p + 1 < m; ++p)
     {
       const std::size_t v = order[p];
       side[v] = 1;
       mass_a += degree[v];
       for_each_edge(v, [&](std::size_t b, double w) { cut += side[b] ? -w : w; });
+      cut_at[p + 1] = cut;
       if(p + 1 < minimum_part || m - p - 1 < minimum_part)
         continue;
       const double ncut = cut / mass_a + cut / (total_mass - mass_a);
@@ -347,7 +384,10 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
     }
     if(best_prefix == 0)
       continue;
-    if(!(best * std::sqrt(double(n)) <= options.maximum_normalized_cut))
+    const double score = best * std::sqrt(double(n));
+    if(!(score <= options.maximum_normalized_cut) &&
+       !(score <= options.neck_maximum_normalized_cut &&
+         internal::neck_ratio(cut_at, best_prefix) <= options.neck_maximum_ratio))
       continue;
     std::fill(side.begin(), side.end(), 0);
     for(std::size_t p = 0; p < best_prefix; ++p)
@@ -550,6 +590,15 @@ Concave_split_options concave_split_options(const NamedParameters& np)
   if(!(o.maximum_normalized_cut >= 0.) || !std::isfinite(o.maximum_normalized_cut))
     throw Invalid_input_error("split_maximum_normalized_cut must be finite and non-negative, got " +
                               std::to_string(o.maximum_normalized_cut));
+  o.neck_maximum_normalized_cut =
+    CGAL_LCCH_GET_PARAMETER(np, split_neck_maximum_normalized_cut, o.neck_maximum_normalized_cut);
+  if(!(o.neck_maximum_normalized_cut >= 0.) || !std::isfinite(o.neck_maximum_normalized_cut))
+    throw Invalid_input_error("split_neck_maximum_normalized_cut must be finite and non-negative, got " +
+                              std::to_string(o.neck_maximum_normalized_cut));
+  o.neck_maximum_ratio = CGAL_LCCH_GET_PARAMETER(np, split_neck_maximum_ratio, o.neck_maximum_ratio);
+  if(!(o.neck_maximum_ratio >= 0.) || !std::isfinite(o.neck_maximum_ratio))
+    throw Invalid_input_error("split_neck_maximum_ratio must be finite and non-negative, got " +
+                              std::to_string(o.neck_maximum_ratio));
   o.minimum_part_share = CGAL_LCCH_GET_PARAMETER(np, split_minimum_part_share, o.minimum_part_share);
   if(!(o.minimum_part_share > 0.) || !(o.minimum_part_share < 0.5))
     throw Invalid_input_error("split_minimum_part_share must lie in (0, 0.5), got " + std::to_string(o.minimum_part_share));
