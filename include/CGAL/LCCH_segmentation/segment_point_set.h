@@ -239,6 +239,7 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
          `graph_cut_smoothness`, `graph_cut_concavity_scale`, `graph_cut_data_cap` and
          `minimum_segment_size`, the fields of `Graph_cut_options` (`boundary_graph_cut()`),
          preceded by the concave splitting's `split_segments`, `split_maximum_normalized_cut`,
+         `split_neck_maximum_normalized_cut`, `split_neck_maximum_ratio`,
          `split_minimum_part_share` and `split_minimum_convex_share` (`split_at_concave_cuts()`)
          and followed by the merging's `merge_segments` and `merge_minimum_normalized_cut`
          (`merge_across_weak_cuts()`).
