@@ -319,7 +319,7 @@ int main(int argc, char** argv)
                      "       [--psb DIR --models 1,141] [--runs 5] [--sequential] [--no-pcl]\n"
                      "       [--pcl-voxel R] [--pcl-seed S] [--markdown FILE]\n"
                      "  --pcl-voxel, --pcl-seed: supervoxel resolutions of the PCL peers, relative to the\n"
-                     "  bounding-box diagonal (default: the runner's, 0.01 and 0.05)\n";
+                     "  bounding-box diagonal (default: the runner's, psb::Pcl_parameters)\n";
         return arg == "-h" || arg == "--help" ? 0 : 2;
       }
     }

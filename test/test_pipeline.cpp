@@ -20,6 +20,7 @@
 #include <numeric>
 #include <random>
 #include <set>
+#include <utility>
 #include <vector>
 
 namespace LS = CGAL::LCCH_segmentation;
@@ -174,18 +175,16 @@ TEST_CASE("End to end: the table is its top and four legs; a torus and a C shape
   check_segments(table.points, t);
   CHECK(t.segments == 5);
   CHECK(LS::rand_index(t.labels, table.labels) >= 0.97);
-  for(LS::Sample_shape shape : {LS::Sample_shape::torus, LS::Sample_shape::c_shape})
+  // The C shape's best cut, across its middle, is short against the tube's length: on several
+  // samplings it is kept whole because it is no neck (the splitting's neck rule).
+  const std::pair<LS::Sample_shape, unsigned int> whole[] = {{LS::Sample_shape::torus, 1u},
+                                                             {LS::Sample_shape::c_shape, 1u},
+                                                             {LS::Sample_shape::c_shape, 2u},
+                                                             {LS::Sample_shape::c_shape, 3u}};
+  for(const auto& shape_seed : whole)
   {
-    INFO(LS::to_string(shape));
-    const auto cloud = LS::generate_sample_shape<K>(shape, 6000, 1);
-    CHECK(segment(cloud.points).segments == 1);
-  }
-  // The C shape's best cut, across its middle, is short against the tube's length: on other
-  // samplings too it is kept whole because it is no neck (the splitting's neck rule).
-  for(unsigned int seed : {2u, 3u})
-  {
-    INFO("C shape, seed " << seed);
-    const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::c_shape, 6000, seed);
+    INFO(LS::to_string(shape_seed.first) << ", seed " << shape_seed.second);
+    const auto cloud = LS::generate_sample_shape<K>(shape_seed.first, 6000, shape_seed.second);
     CHECK(segment(cloud.points).segments == 1);
   }
 }
