@@ -504,6 +504,31 @@ TEST_CASE("Merging across weak cuts joins patches cut off along smooth lines, an
     CHECK(in_patch > 150);
     CHECK(in_patch < 600);
     CHECK(LS::merge_across_weak_cuts(s.graph, s.features, patch) == std::vector<std::size_t>(s.points.size(), 0));
+    // The thickness guard: given shape diameters (on every other point, the others without one),
+    // the patch stays apart when its median is more than 3 times the rest's, in either direction,
+    // and joins when the factor is 2.5 or when the patch has no value at all.
+    const std::vector<std::size_t> joined(s.points.size(), 0);
+    const auto with_sdf = [&](double patch_sdf, double rest_sdf,
+                              const LS::Weak_cut_merging_options& options = LS::Weak_cut_merging_options()) {
+      std::vector<double> sdf(s.points.size());
+      for(std::size_t i = 0; i < sdf.size(); ++i)
+        sdf[i] = i % 2 == 1 ? LS::no_sdf_value : patch[i] ? patch_sdf : rest_sdf;
+      return LS::merge_across_weak_cuts(s.graph, s.features, patch, options, &sdf);
+    };
+    const auto kept_apart = [&](const std::vector<std::size_t>& merged) {
+      return std::set<std::size_t>(merged.begin(), merged.end()).size() == 2 && LS::rand_index(merged, patch) == 1.;
+    };
+    CHECK(kept_apart(with_sdf(0.35, 0.1)));
+    CHECK(kept_apart(with_sdf(0.1, 0.35)));
+    CHECK(with_sdf(0.25, 0.1) == joined);
+    CHECK(with_sdf(LS::no_sdf_value, 0.1) == joined);
+    LS::Weak_cut_merging_options unguarded;
+    unguarded.maximum_sdf_ratio = std::numeric_limits<double>::infinity();
+    CHECK(with_sdf(1., 0.1, unguarded) == joined);
+    // A shape diameter per point or none: another size is an error that says so.
+    std::vector<double> short_sdf(s.points.size() - 1, 0.1);
+    CHECK_THROWS_WITH(LS::merge_across_weak_cuts(s.graph, s.features, patch, LS::Weak_cut_merging_options(), &short_sdf),
+                      Catch::Contains("shape diameters"));
   }
   // The same wedge of the table's top joins the top again; the legs stay apart. The labels come
   // out contiguous in order of first appearance.
@@ -551,13 +576,23 @@ TEST_CASE("The merging's named parameters reach it; bad values name the paramete
   // pair of adjacent segments: one segment (the table is connected).
   run(LP::merge_minimum_normalized_cut(std::numeric_limits<double>::infinity()), never);
   CHECK(never == without);
-  CHECK(run(LP::merge_minimum_normalized_cut(0.), everything) == 1);
+  // A threshold of 0 with the thickness guard off merges every pair of adjacent segments: one
+  // segment (the table is connected).
+  CHECK(run(LP::combine(LP::merge_minimum_normalized_cut(0.), LP::merge_maximum_sdf_ratio(std::numeric_limits<double>::infinity())),
+            everything) == 1);
   CHECK(std::set<int>(everything.begin(), everything.end()) == std::set<int>{0});
+  // With the strictest guard (medians equal) nothing merges even at threshold 0: the guard reaches
+  // the merging, given stage 4's shape diameters.
+  std::vector<int> strict;
+  CHECK(run(LP::combine(LP::merge_minimum_normalized_cut(0.), LP::merge_maximum_sdf_ratio(1.)), strict) > 1);
 
   const auto message_of = [&](const auto& np) { return error_message(run, np); };
   CHECK_THAT(message_of(LP::merge_minimum_normalized_cut(-1.)), Catch::Contains("merge_minimum_normalized_cut"));
   CHECK_THAT(message_of(LP::merge_minimum_normalized_cut(std::numeric_limits<double>::quiet_NaN())),
              Catch::Contains("merge_minimum_normalized_cut"));
+  CHECK_THAT(message_of(LP::merge_maximum_sdf_ratio(0.5)), Catch::Contains("merge_maximum_sdf_ratio"));
+  CHECK_THAT(message_of(LP::merge_maximum_sdf_ratio(std::numeric_limits<double>::quiet_NaN())),
+             Catch::Contains("merge_maximum_sdf_ratio"));
 }
 
 TEST_CASE("Above simplification_size points, the stages run on a grid simplification and every point gets its cell's label",

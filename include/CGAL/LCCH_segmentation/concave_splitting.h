@@ -37,6 +37,7 @@ CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_neck_maximum_normalized_cut)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_neck_maximum_ratio)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_segments)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_minimum_normalized_cut)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_maximum_sdf_ratio)
 
 namespace CGAL {
 namespace LCCH_segmentation {
@@ -433,6 +434,10 @@ struct Weak_cut_merging_options
   double concavity_scale = 0.05;
   /// Weight floor, as in `Concave_split_options`.
   double weight_floor = 1e-3;
+  /// When shape diameters are given, two segments whose median shape diameters differ by more
+  /// than this factor never merge: parts of clearly different thickness stay apart, such as a
+  /// fish's fin and its body, whose border is smooth. Infinity: off. Default 3.
+  double maximum_sdf_ratio = 3.;
 };
 
 /*!
@@ -444,7 +449,9 @@ struct Weak_cut_merging_options
   `B`, the score is `sqrt(n) (W / vol(A) + W / vol(B))`. The pair of highest score merges while
   a score is at least `minimum_normalized_cut`, the scores of the merged segment are updated, and
   so on: a small patch, or a patch of a smooth body cut off along a line that is hardly concave,
-  joins its neighbor; parts separated by a concave crease or a neck stay apart.
+  joins its neighbor; parts separated by a concave crease or a neck stay apart. When `sdf` is
+  given, a pair whose median shape diameters (over the points with a value) differ by more than
+  `maximum_sdf_ratio` is never merged; the medians of merged segments are taken again.
 
   Deterministic: ties are broken by the smaller labels.
 
@@ -453,13 +460,20 @@ struct Weak_cut_merging_options
   \param features the stage-1 features over it
   \param labels one label per point
   \param options the parameters
+  \param sdf optional: one shape diameter per point (`no_sdf_value`, or any value that is not
+         finite and positive, where there is none), as `shape_diameter_function()` computes it
+  \throws Invalid_input_error if `sdf` is given and its size is not the number of points
 */
 inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph& graph,
                                                        const Concave_convex_features& features,
                                                        std::vector<std::size_t> labels,
-                                                       const Weak_cut_merging_options& options = Weak_cut_merging_options())
+                                                       const Weak_cut_merging_options& options = Weak_cut_merging_options(),
+                                                       const std::vector<double>* sdf = nullptr)
 {
   const std::size_t n = graph.number_of_points();
+  if(sdf != nullptr && sdf->size() != n)
+    throw Invalid_input_error("merge_across_weak_cuts: " + std::to_string(sdf->size()) + " shape diameters for " +
+                              std::to_string(n) + " points");
   std::size_t K = 0;
   for(std::size_t l : labels)
     K = (std::max)(K, l + 1);
@@ -517,6 +531,34 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
     std::vector<std::size_t> parent(K);
     std::iota(parent.begin(), parent.end(), std::size_t(0));
     std::vector<char> alive(K, 1);
+    // Thickness guard: the valid SDF values of each segment and their median.
+    const bool use_sdf = sdf != nullptr && std::isfinite(options.maximum_sdf_ratio);
+    std::vector<std::vector<double> > sdf_values(use_sdf ? K : 0);
+    std::vector<double> sdf_median(K, 0.);
+    const auto update_median = [&](std::size_t a) {
+      std::vector<double> v = sdf_values[a];
+      if(v.empty())
+      {
+        sdf_median[a] = 0.;
+        return;
+      }
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      sdf_median[a] = v[v.size() / 2];
+    };
+    if(use_sdf)
+    {
+      for(std::size_t i = 0; i < n; ++i)
+        if((*sdf)[i] > 0. && std::isfinite((*sdf)[i]))
+          sdf_values[labels[i]].push_back((*sdf)[i]);
+      for(std::size_t a = 0; a < K; ++a)
+        update_median(a);
+    }
+    const auto thickness_compatible = [&](std::size_t a, std::size_t b) {
+      if(!use_sdf || !(sdf_median[a] > 0.) || !(sdf_median[b] > 0.))
+        return true;
+      const double r = sdf_median[a] > sdf_median[b] ? sdf_median[a] / sdf_median[b] : sdf_median[b] / sdf_median[a];
+      return r <= options.maximum_sdf_ratio;
+    };
     for(;;)
     {
       double best = -1.;
@@ -524,7 +566,7 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
       for(std::size_t a = 0; a < K; ++a)
         if(alive[a])
           for(const auto& e : cut[a])
-            if(e.first > a)
+            if(e.first > a && thickness_compatible(a, e.first))
             {
               const double s = score(a, e.first);
               if(s > best)
@@ -551,6 +593,12 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
       cut[b].clear();
       alive[b] = 0;
       parent[b] = a;
+      if(use_sdf)
+      {
+        sdf_values[a].insert(sdf_values[a].end(), sdf_values[b].begin(), sdf_values[b].end());
+        std::vector<double>().swap(sdf_values[b]);
+        update_median(a);
+      }
       for(std::size_t c = 0; c < K; ++c)
       {
         if(!alive[c] || c == a)
@@ -618,6 +666,10 @@ Weak_cut_merging_options weak_cut_merging_options(const NamedParameters& np)
   if(!(o.minimum_normalized_cut >= 0.) || std::isnan(o.minimum_normalized_cut))
     throw Invalid_input_error("merge_minimum_normalized_cut must be non-negative, got " +
                               std::to_string(o.minimum_normalized_cut));
+  o.maximum_sdf_ratio = CGAL_LCCH_GET_PARAMETER(np, merge_maximum_sdf_ratio, o.maximum_sdf_ratio);
+  if(!(o.maximum_sdf_ratio >= 1.))
+    throw Invalid_input_error("merge_maximum_sdf_ratio must be at least 1 (infinity: off), got " +
+                              std::to_string(o.maximum_sdf_ratio));
   return o;
 }
 

@@ -241,8 +241,9 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
          preceded by the concave splitting's `split_segments`, `split_maximum_normalized_cut`,
          `split_neck_maximum_normalized_cut`, `split_neck_maximum_ratio`,
          `split_minimum_part_share` and `split_minimum_convex_share` (`split_at_concave_cuts()`)
-         and followed by the merging's `merge_segments` and `merge_minimum_normalized_cut`
-         (`merge_across_weak_cuts()`).
+         and followed by the merging's `merge_segments`, `merge_minimum_normalized_cut` and
+         `merge_maximum_sdf_ratio` (`merge_across_weak_cuts()`, given the shape diameters of
+         stage 4).
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map}
       \cgalParamDescription{a property map associating points to the elements of `points`}
@@ -419,10 +420,10 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
     }
 
     // Stage 4.
+    std::vector<double> sdf;
     if(last_stage >= 4)
     {
       timer.reset();
-      std::vector<double> sdf;
       // The remerging needs region histograms, not every point's SDF: by default rays are shot
       // from every 4th point (on 16 Princeton models at 20,000 points, 1-RI 0.3416 -> 0.3418
       // and stage 4 from 7.7 s to 1.2 s per model); sdf_sample_stride overrides it.
@@ -478,7 +479,8 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
       }
       segment = boundary_graph_cut(pts, graph, features, regions, internal::graph_cut_options(np));
       // Merging across weak cuts: the converse of the splitting, once the borders lie on the creases.
-      segment = merge_across_weak_cuts(graph, features, std::move(segment), internal::weak_cut_merging_options(np));
+      segment = merge_across_weak_cuts(graph, features, std::move(segment), internal::weak_cut_merging_options(np),
+                                       sdf.empty() ? nullptr : &sdf);
       report.seconds[5] = timer.time();
     }
     else
