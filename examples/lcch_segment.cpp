@@ -49,7 +49,7 @@ void usage(std::ostream& out)
          "                          4 SDF merging, 5 graph cut; default 5) and write its regions\n"
          "  --mesh-samples N        points sampled on a mesh input (default 20000)\n"
          "  --estimate-normals      estimate normals even if the input has some\n"
-         "  --sdf-threshold T       SDF merging threshold in [0,1] (default 0.08)\n"
+         "  --sdf-threshold T       SDF merging threshold in [0,1] (default 0.14)\n"
          "  --simplify N            with more distinct points than N, segment a grid simplification\n"
          "                          of about N points and give every point its cell's label\n"
          "                          (default 20000; 0: never)\n"

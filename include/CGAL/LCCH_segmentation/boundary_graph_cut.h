@@ -42,8 +42,10 @@ struct Graph_cut_options
   /// Points within this many graph rings of a border between part regions (and every point
   /// of a boundary region) are relabelled; the others keep their region.
   std::size_t band_rings = 3;
-  /// Weight of the smoothness term against the data term.
-  double smoothness = 1.;
+  /// Weight of the smoothness term against the data term. Default 3: on the 95 Princeton
+  /// models (20,000 points) 1-RI was 0.1109 at 1, 0.1088 at 1.5, 0.1082 at 2, 0.1070 at 3 and
+  /// at 5, the borders following the concave creases more closely (Mech 0.085 to 0.059).
+  double smoothness = 3.;
   /// Concavity scale: an edge with relation value c costs
   /// smoothness * exp(-(max(0, -c) / concavity_scale)^2) when cut, so cuts along concave
   /// creases are cheap and cuts across convex or planar surface dear (the minima rule).

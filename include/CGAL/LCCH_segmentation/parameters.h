@@ -243,7 +243,7 @@ CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_number_of_bins)
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_histogram_normalization)
 /// Share of the SDF values ignored at each end when the histogram range is taken (default 0.01).
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_range_quantile)
-/// Adjacent regions merge while the earth mover's distance of their histograms is below this (default 0.08).
+/// Adjacent regions merge while the earth mover's distance of their histograms is below this (default 0.14).
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_merging_threshold)
 /// Concave share of a common border from which two regions never merge by SDF (default 0.5; above 1: off).
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_maximum_concave_border_share)

@@ -71,7 +71,7 @@ struct Sdf_merging_options
   /// and squeeze every region into a few bins. 0 is the plain min-max of eq. (14).
   double range_quantile = 0.01;
 
-  /// Adjacent regions merge while their distance is below this, in [0, 1]. Default 0.08, for
+  /// Adjacent regions merge while their distance is below this, in [0, 1]. Default 0.14, for
   /// the global normalization. The distance of histograms that do not overlap is the
   /// difference of their mean thickness in units of the range, and the range spans the
   /// shape's thinnest to its thickest part: two parts of distinct thickness are a large part
@@ -86,8 +86,11 @@ struct Sdf_merging_options
   /// models (20,000 points, with the convex-border rule and the neck below) mean 1 - RI was
   /// 0.2005 at 0.15, 0.1983 at 0.08 and 0.2052 at 0.04; without the neck 0.2626 at 0.15,
   /// 0.2144 at 0.08: once the convex creases join the faces of one part, merging by
-  /// thickness only needs to join pieces of equal thickness.
-  double threshold = 0.08;
+  /// thickness only needs to join pieces of equal thickness. With the whole pipeline of
+  /// today (concave splitting, merging across weak cuts, graph-cut smoothness 3), 0.10, 0.12,
+  /// 0.14 and 0.16 gave 0.1070, 0.1053, 0.1039 and 0.1086 against 0.1070 at 0.08 (five-fold
+  /// check: 0.14 chosen in every fold); 0.14 still keeps the snowman's spheres apart (0.18).
+  double threshold = 0.14;
 
   /// Pairs whose common border has at least this share of concave relations (values at or
   /// below minus the planar threshold) do not merge, whatever their SDF: a concave border is a
