@@ -416,8 +416,11 @@ TEST_CASE("The splitting's named parameters reach it; bad values name the parame
   run(LP::split_segments(false), without);
   CHECK(LS::rand_index(with, cloud.labels) >= 0.97);
   CHECK(LS::rand_index(without, cloud.labels) >= 0.97);
-  // Thresholds of 0 take no cut with a positive normalized cut: as if splitting were off.
-  run(LP::combine(LP::split_maximum_normalized_cut(0.), LP::split_neck_maximum_normalized_cut(0.)), zero);
+  // Thresholds of 0 (of the three rules) take no cut with a positive normalized cut: as if
+  // splitting were off.
+  run(LP::combine(LP::split_maximum_normalized_cut(0.), LP::split_neck_maximum_normalized_cut(0.),
+                  LP::split_protrusion_maximum_normalized_cut(0.)),
+      zero);
   CHECK(zero == without);
 
   const auto message_of = [&](const auto& np) { return error_message(run, np); };
@@ -432,16 +435,59 @@ TEST_CASE("The splitting's named parameters reach it; bad values name the parame
   CHECK_THAT(message_of(LP::split_neck_maximum_ratio(-0.5)), Catch::Contains("split_neck_maximum_ratio"));
   CHECK_THAT(message_of(LP::split_neck_maximum_ratio(std::numeric_limits<double>::infinity())),
              Catch::Contains("split_neck_maximum_ratio"));
+  CHECK_THAT(message_of(LP::split_protrusion_maximum_normalized_cut(-0.1)),
+             Catch::Contains("split_protrusion_maximum_normalized_cut"));
+  CHECK_THAT(message_of(LP::split_protrusion_maximum_normalized_cut(std::numeric_limits<double>::quiet_NaN())),
+             Catch::Contains("split_protrusion_maximum_normalized_cut"));
+  CHECK_THAT(message_of(LP::split_protrusion_maximum_normalized_cut(std::numeric_limits<double>::infinity())),
+             Catch::Contains("split_protrusion_maximum_normalized_cut"));
+}
+
+TEST_CASE("The protrusion rule cuts limbs off at their roots, measured against the limb: not a tube's "
+          "or a sphere's halves", "[pipeline][split]")
+{
+  // Only the protrusion rule may cut.
+  LS::Concave_split_options limbs_only;
+  limbs_only.maximum_normalized_cut = 0.;
+  limbs_only.neck_maximum_normalized_cut = 0.;
+  const Stages_01 table = stages_01(LS::Sample_shape::table, 6000);
+  const std::vector<std::size_t> one(table.points.size(), 0);
+  // The table's legs (about 8 % of the points each) are cut off: against the whole table their
+  // cuts score about 0.25, against a leg sqrt(0.08) of that.
+  const std::vector<std::size_t> split =
+    LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, limbs_only);
+  CHECK(std::set<std::size_t>(split.begin(), split.end()).size() == 5);
+  CHECK(LS::rand_index(split, table.truth) >= 0.95);
+  // Off (0), and at 0.01, well below a leg's score, nothing is cut.
+  LS::Concave_split_options strict = limbs_only;
+  strict.protrusion_maximum_normalized_cut = 0.;
+  CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
+  strict.protrusion_maximum_normalized_cut = 0.01;
+  CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
+  // Halving a bent tube of uniform thickness, a torus or a sphere cuts off no limb: kept whole at
+  // the default 0.35; with a bound of 3 they are cut.
+  for(LS::Sample_shape shape : {LS::Sample_shape::c_shape, LS::Sample_shape::torus, LS::Sample_shape::sphere})
+  {
+    INFO(LS::to_string(shape));
+    const Stages_01 s = stages_01(shape, 6000);
+    const std::vector<std::size_t> whole(s.points.size(), 0);
+    LS::Concave_split_options options = limbs_only;
+    CHECK(options.protrusion_maximum_normalized_cut == 0.35);
+    CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) == whole);
+    options.protrusion_maximum_normalized_cut = 3.;
+    CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) != whole);
+  }
 }
 
 TEST_CASE("The neck rule takes longer cuts only at clear necks: the table's legs, not a tube's middle",
           "[pipeline][split]")
 {
-  // Only the neck rule may cut: the plain threshold is 0. The table's legs are cut off at
+  // Only the neck rule may cut: the plain and limb thresholds are 0. The table's legs are cut off at
   // normalized cuts of about 0.25, the legs' own best cuts lie at 2.9 and more.
   LS::Concave_split_options neck_only;
   neck_only.maximum_normalized_cut = 0.;
   neck_only.neck_maximum_normalized_cut = 2.;
+  neck_only.protrusion_maximum_normalized_cut = 0.;
   // The legs meet the top at concave rims: each cut there weighs well under 0.7 of the cuts
   // further into the leg and into the top.
   const Stages_01 table = stages_01(LS::Sample_shape::table, 6000);

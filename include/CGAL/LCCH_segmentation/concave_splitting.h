@@ -35,6 +35,7 @@ CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_minimum_part_share)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_minimum_convex_share)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_neck_maximum_normalized_cut)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_neck_maximum_ratio)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_protrusion_maximum_normalized_cut)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_segments)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_minimum_normalized_cut)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_maximum_sdf_ratio)
@@ -72,6 +73,15 @@ struct Concave_split_options
   /// is 0.76 to 0.89 from 6,000 points on (0.61 to 0.74 at 2,000: the sweep's level sets are more
   /// ragged away from the best cut); at the legs of its table 0.16 to 0.20. Default 0.7.
   double neck_maximum_ratio = 0.7;
+  /// A cut is also taken if `sqrt(m)` times its normalized cut is at most this, `m` the number
+  /// of points of its smaller part: the cut measured against the part it cuts off instead of
+  /// the whole shape. For a limb of length `L` and girth `P` cut off at its root it is about
+  /// `sqrt(P / L)` whatever the size of the rest, so a chair's legs, short against the chair
+  /// (`sqrt(n)` times their normalized cut 1.25 to 1.32 on Princeton model 101), are cut off
+  /// (0.27 to 0.30), while halving a body (a fuselage, 0.52 to 0.66) or a bent tube of uniform
+  /// thickness (about 0.64) is not. 0: off. Default 0.35: on the 95 Princeton models 1-RI 0.1039
+  /// (off) to 0.1022; 0.25: 0.1043, 0.3: 0.1026, 0.4: 0.1031.
+  double protrusion_maximum_normalized_cut = 0.35;
   /// A cut is taken only if it runs round a neck: the points along it (those with a neighbor
   /// across it) have on average at least this share of convex and weak-convex relations. It
   /// keeps the floor of a cavity (a cup's bottom, bounded by a concave ring inside a concave
@@ -196,7 +206,9 @@ inline double neck_ratio(const std::vector<double>& cut_at, std::size_t prefix)
   the cut of least normalized cut whose parts both hold at least `minimum_part_share` of the
   points. The cut is taken when `sqrt(n)` times its normalized cut is at most
   `maximum_normalized_cut`, or at most `neck_maximum_normalized_cut` where the cut is a clear
-  neck along the sweep (`neck_maximum_ratio`), and the points along it have at least
+  neck along the sweep (`neck_maximum_ratio`), or when `sqrt(m)` times it is at most
+  `protrusion_maximum_normalized_cut`, `m` the points of the smaller part (a limb cut off at its
+  root), and the points along it have at least
   `minimum_convex_share` convex relations; both parts are then looked at again, until no cut is taken. The cells only make
   the eigenproblem smaller: a union of cells has the normalized cut of its points.
 
@@ -386,9 +398,11 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
     if(best_prefix == 0)
       continue;
     const double score = best * std::sqrt(double(n));
+    const double limb_score = best * std::sqrt(double((std::min)(best_prefix, m - best_prefix)));
     if(!(score <= options.maximum_normalized_cut) &&
        !(score <= options.neck_maximum_normalized_cut &&
-         internal::neck_ratio(cut_at, best_prefix) <= options.neck_maximum_ratio))
+         internal::neck_ratio(cut_at, best_prefix) <= options.neck_maximum_ratio) &&
+       !(limb_score <= options.protrusion_maximum_normalized_cut))
       continue;
     std::fill(side.begin(), side.end(), 0);
     for(std::size_t p = 0; p < best_prefix; ++p)
@@ -647,6 +661,11 @@ Concave_split_options concave_split_options(const NamedParameters& np)
   if(!(o.neck_maximum_ratio >= 0.) || !std::isfinite(o.neck_maximum_ratio))
     throw Invalid_input_error("split_neck_maximum_ratio must be finite and non-negative, got " +
                               std::to_string(o.neck_maximum_ratio));
+  o.protrusion_maximum_normalized_cut =
+    CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_normalized_cut, o.protrusion_maximum_normalized_cut);
+  if(!(o.protrusion_maximum_normalized_cut >= 0.) || !std::isfinite(o.protrusion_maximum_normalized_cut))
+    throw Invalid_input_error("split_protrusion_maximum_normalized_cut must be finite and non-negative (0: off), got " +
+                              std::to_string(o.protrusion_maximum_normalized_cut));
   o.minimum_part_share = CGAL_LCCH_GET_PARAMETER(np, split_minimum_part_share, o.minimum_part_share);
   if(!(o.minimum_part_share > 0.) || !(o.minimum_part_share < 0.5))
     throw Invalid_input_error("split_minimum_part_share must lie in (0, 0.5), got " + std::to_string(o.minimum_part_share));
