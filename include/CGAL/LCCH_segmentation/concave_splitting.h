@@ -79,8 +79,9 @@ struct Concave_split_options
   /// `sqrt(P / L)` whatever the size of the rest, so a chair's legs, short against the chair
   /// (`sqrt(n)` times their normalized cut 1.25 to 1.32 on Princeton model 101), are cut off
   /// (0.27 to 0.30), while halving a body (a fuselage, 0.52 to 0.66) or a bent tube of uniform
-  /// thickness (about 0.64) is not. 0: off. Default 0.35: on the 95 Princeton models 1-RI 0.1039
-  /// (off) to 0.1022; 0.25: 0.1043, 0.3: 0.1026, 0.4: 0.1031.
+  /// thickness (the C shape: `sqrt(1/2)` times its 0.7 to 1.0 against the whole) is not.
+  /// 0: off. Default 0.35: on the 95 Princeton models 1-RI 0.1039 (off) to 0.1022; 0.25: 0.1043,
+  /// 0.3: 0.1026, 0.4: 0.1031.
   double protrusion_maximum_normalized_cut = 0.35;
   /// A cut is taken only if it runs round a neck: the points along it (those with a neighbor
   /// across it) have on average at least this share of convex and weak-convex relations. It
