@@ -649,24 +649,24 @@ Concave_split_options concave_split_options(const NamedParameters& np)
 {
   Concave_split_options o;
   o.enabled = CGAL_LCCH_GET_PARAMETER(np, split_segments, o.enabled);
-  o.maximum_normalized_cut = CGAL_LCCH_GET_PARAMETER(np, split_maximum_normalized_cut, o.maximum_normalized_cut);
-  if(!(o.maximum_normalized_cut >= 0.) || !std::isfinite(o.maximum_normalized_cut))
-    throw Invalid_input_error("split_maximum_normalized_cut must be finite and non-negative, got " +
-                              std::to_string(o.maximum_normalized_cut));
+  // The bounds of the three rules and the neck ratio: finite and non-negative, or an error
+  // naming the parameter.
+  const auto bound = [](double value, const char* name, const char* note) {
+    if(!(value >= 0.) || !std::isfinite(value))
+      throw Invalid_input_error(std::string(name) + " must be finite and non-negative" + note + ", got " +
+                                std::to_string(value));
+    return value;
+  };
+  o.maximum_normalized_cut = bound(CGAL_LCCH_GET_PARAMETER(np, split_maximum_normalized_cut, o.maximum_normalized_cut),
+                                   "split_maximum_normalized_cut", "");
   o.neck_maximum_normalized_cut =
-    CGAL_LCCH_GET_PARAMETER(np, split_neck_maximum_normalized_cut, o.neck_maximum_normalized_cut);
-  if(!(o.neck_maximum_normalized_cut >= 0.) || !std::isfinite(o.neck_maximum_normalized_cut))
-    throw Invalid_input_error("split_neck_maximum_normalized_cut must be finite and non-negative, got " +
-                              std::to_string(o.neck_maximum_normalized_cut));
-  o.neck_maximum_ratio = CGAL_LCCH_GET_PARAMETER(np, split_neck_maximum_ratio, o.neck_maximum_ratio);
-  if(!(o.neck_maximum_ratio >= 0.) || !std::isfinite(o.neck_maximum_ratio))
-    throw Invalid_input_error("split_neck_maximum_ratio must be finite and non-negative, got " +
-                              std::to_string(o.neck_maximum_ratio));
+    bound(CGAL_LCCH_GET_PARAMETER(np, split_neck_maximum_normalized_cut, o.neck_maximum_normalized_cut),
+          "split_neck_maximum_normalized_cut", "");
+  o.neck_maximum_ratio =
+    bound(CGAL_LCCH_GET_PARAMETER(np, split_neck_maximum_ratio, o.neck_maximum_ratio), "split_neck_maximum_ratio", "");
   o.protrusion_maximum_normalized_cut =
-    CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_normalized_cut, o.protrusion_maximum_normalized_cut);
-  if(!(o.protrusion_maximum_normalized_cut >= 0.) || !std::isfinite(o.protrusion_maximum_normalized_cut))
-    throw Invalid_input_error("split_protrusion_maximum_normalized_cut must be finite and non-negative (0: off), got " +
-                              std::to_string(o.protrusion_maximum_normalized_cut));
+    bound(CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_normalized_cut, o.protrusion_maximum_normalized_cut),
+          "split_protrusion_maximum_normalized_cut", " (0: off)");
   o.minimum_part_share = CGAL_LCCH_GET_PARAMETER(np, split_minimum_part_share, o.minimum_part_share);
   if(!(o.minimum_part_share > 0.) || !(o.minimum_part_share < 0.5))
     throw Invalid_input_error("split_minimum_part_share must lie in (0, 0.5), got " + std::to_string(o.minimum_part_share));
