@@ -441,6 +441,10 @@ TEST_CASE("The splitting's named parameters reach it; bad values name the parame
              Catch::Contains("split_protrusion_maximum_normalized_cut"));
   CHECK_THAT(message_of(LP::split_protrusion_maximum_normalized_cut(std::numeric_limits<double>::infinity())),
              Catch::Contains("split_protrusion_maximum_normalized_cut"));
+  CHECK_THAT(message_of(LP::split_protrusion_maximum_part_share(-0.1)),
+             Catch::Contains("split_protrusion_maximum_part_share"));
+  CHECK_THAT(message_of(LP::split_protrusion_maximum_part_share(std::numeric_limits<double>::quiet_NaN())),
+             Catch::Contains("split_protrusion_maximum_part_share"));
 }
 
 TEST_CASE("The protrusion rule cuts limbs off at their roots, measured against the limb: not a tube's "
@@ -452,8 +456,9 @@ TEST_CASE("The protrusion rule cuts limbs off at their roots, measured against t
   limbs_only.neck_maximum_normalized_cut = 0.;
   const Stages_01 table = stages_01(LS::Sample_shape::table, 6000);
   const std::vector<std::size_t> one(table.points.size(), 0);
-  // The table's legs (about 8 % of the points each) are cut off: against the whole table their
-  // cuts score about 0.25, against a leg sqrt(0.08) of that.
+  // The table's legs (about 8 % of the points each, under the part share of 0.15) are cut off:
+  // against the whole table their cuts score about 0.25, against a leg sqrt(0.08) of that.
+  CHECK(limbs_only.protrusion_maximum_part_share == 0.15);
   const std::vector<std::size_t> split =
     LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, limbs_only);
   CHECK(std::set<std::size_t>(split.begin(), split.end()).size() == 5);
@@ -464,8 +469,13 @@ TEST_CASE("The protrusion rule cuts limbs off at their roots, measured against t
   CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
   strict.protrusion_maximum_normalized_cut = 0.01;
   CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
+  // A part share below a leg's share (8 %) refuses the legs.
+  strict = limbs_only;
+  strict.protrusion_maximum_part_share = 0.04;
+  CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
   // Halving a bent tube of uniform thickness, a torus or a sphere cuts off no limb: kept whole at
-  // the default 0.35; with a bound of 3 they are cut.
+  // the default 0.35. With a bound of 3 they are kept whole too, their best cuts halving them
+  // (more than the part share of 0.15 on the smaller side); without the part share they are cut.
   for(LS::Sample_shape shape : {LS::Sample_shape::c_shape, LS::Sample_shape::torus, LS::Sample_shape::sphere})
   {
     INFO(LS::to_string(shape));
@@ -475,6 +485,8 @@ TEST_CASE("The protrusion rule cuts limbs off at their roots, measured against t
     CHECK(options.protrusion_maximum_normalized_cut == 0.35);
     CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) == whole);
     options.protrusion_maximum_normalized_cut = 3.;
+    CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) == whole);
+    options.protrusion_maximum_part_share = 0.5;
     CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) != whole);
   }
 }

@@ -57,7 +57,8 @@ struct Lcch_method : Point_method {
       "sdf_merging_threshold", "sdf_maximum_concave_border_share", "sdf_minimum_convex_border_share", "sdf_minimum_neck", "sdf_number_of_rays", "sdf_sample_stride",
       "graph_cut_band_rings", "graph_cut_smoothness", "graph_cut_concavity_scale", "graph_cut_data_cap", "minimum_segment_size",
       "split_segments", "split_maximum_normalized_cut", "split_minimum_part_share", "split_minimum_convex_share",
-      "split_neck_maximum_normalized_cut", "split_neck_maximum_ratio", "split_protrusion_maximum_normalized_cut", "merge_segments", "merge_minimum_normalized_cut", "merge_maximum_sdf_ratio", "simplification_size", "last_stage"};
+      "split_neck_maximum_normalized_cut", "split_neck_maximum_ratio", "split_protrusion_maximum_normalized_cut",
+      "split_protrusion_maximum_part_share", "merge_segments", "merge_minimum_normalized_cut", "merge_maximum_sdf_ratio", "simplification_size", "last_stage"};
     for (const auto& kv : params) {
       bool known = false;
       for (const auto& key : known_keys) known = known || key == kv.first;
@@ -134,6 +135,8 @@ struct Lcch_method : Point_method {
       LP::split_neck_maximum_ratio(number("split_neck_maximum_ratio", split.neck_maximum_ratio)),
       LP::split_protrusion_maximum_normalized_cut(
         number("split_protrusion_maximum_normalized_cut", split.protrusion_maximum_normalized_cut)),
+      LP::split_protrusion_maximum_part_share(
+        number("split_protrusion_maximum_part_share", split.protrusion_maximum_part_share)),
       LP::merge_segments(number("merge_segments", weak_merge.enabled ? 1. : 0.) != 0.),
       LP::merge_minimum_normalized_cut(number("merge_minimum_normalized_cut", weak_merge.minimum_normalized_cut)),
       LP::merge_maximum_sdf_ratio(number("merge_maximum_sdf_ratio", weak_merge.maximum_sdf_ratio)),

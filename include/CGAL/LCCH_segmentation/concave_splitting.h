@@ -36,6 +36,7 @@ CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_minimum_convex_share)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_neck_maximum_normalized_cut)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_neck_maximum_ratio)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_protrusion_maximum_normalized_cut)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_protrusion_maximum_part_share)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_segments)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_minimum_normalized_cut)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_maximum_sdf_ratio)
@@ -83,6 +84,14 @@ struct Concave_split_options
   /// 0: off. Default 0.35: on the 95 Princeton models 1-RI 0.1039 (off) to 0.1022; 0.25: 0.1043,
   /// 0.3: 0.1026, 0.4: 0.1031.
   double protrusion_maximum_normalized_cut = 0.35;
+  /// The protrusion rule applies only to a cut whose smaller part holds at most this share of
+  /// the segment's points: a limb is clearly smaller than what it is cut from, while a cut near
+  /// the middle of a long tube (a curled tentacle of Princeton octopus 125, cut in half by the
+  /// rule alone) halves the tube instead of cutting a limb off. 0.5 or more: no restriction.
+  /// Default 0.15: on the 95 Princeton models 1-RI 0.1022 (no restriction) to 0.1015, Cut
+  /// Discrepancy 0.165 to 0.154; 0.05: 0.1039 (the chairs' legs are refused again), 0.1: 0.1015,
+  /// 0.2: 0.1016, 0.3: 0.1019.
+  double protrusion_maximum_part_share = 0.15;
   /// A cut is taken only if it runs round a neck: the points along it (those with a neighbor
   /// across it) have on average at least this share of convex and weak-convex relations. It
   /// keeps the floor of a cavity (a cup's bottom, bounded by a concave ring inside a concave
@@ -208,8 +217,8 @@ inline double neck_ratio(const std::vector<double>& cut_at, std::size_t prefix)
   points. The cut is taken when `sqrt(n)` times its normalized cut is at most
   `maximum_normalized_cut`, or at most `neck_maximum_normalized_cut` where the cut is a clear
   neck along the sweep (`neck_maximum_ratio`), or when `sqrt(m)` times it is at most
-  `protrusion_maximum_normalized_cut`, `m` the points of the smaller part (a limb cut off at its
-  root), and the points along it have at least
+  `protrusion_maximum_normalized_cut`, `m` the points of the smaller part, itself at most
+  `protrusion_maximum_part_share` of the segment (a limb cut off at its root), and the points along it have at least
   `minimum_convex_share` convex relations; both parts are then looked at again, until no cut is taken. The cells only make
   the eigenproblem smaller: a union of cells has the normalized cut of its points.
 
@@ -403,7 +412,8 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
     if(!(score <= options.maximum_normalized_cut) &&
        !(score <= options.neck_maximum_normalized_cut &&
          internal::neck_ratio(cut_at, best_prefix) <= options.neck_maximum_ratio) &&
-       !(limb_score <= options.protrusion_maximum_normalized_cut))
+       !(limb_score <= options.protrusion_maximum_normalized_cut &&
+         double((std::min)(best_prefix, m - best_prefix)) <= options.protrusion_maximum_part_share * double(m)))
       continue;
     std::fill(side.begin(), side.end(), 0);
     for(std::size_t p = 0; p < best_prefix; ++p)
@@ -649,8 +659,8 @@ Concave_split_options concave_split_options(const NamedParameters& np)
 {
   Concave_split_options o;
   o.enabled = CGAL_LCCH_GET_PARAMETER(np, split_segments, o.enabled);
-  // The bounds of the three rules and the neck ratio: finite and non-negative, or an error
-  // naming the parameter.
+  // The bounds of the three rules, the neck ratio and the protrusion's part share: finite and
+  // non-negative, or an error naming the parameter.
   const auto bound = [](double value, const char* name, const char* note) {
     if(!(value >= 0.) || !std::isfinite(value))
       throw Invalid_input_error(std::string(name) + " must be finite and non-negative" + note + ", got " +
@@ -667,6 +677,9 @@ Concave_split_options concave_split_options(const NamedParameters& np)
   o.protrusion_maximum_normalized_cut =
     bound(CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_normalized_cut, o.protrusion_maximum_normalized_cut),
           "split_protrusion_maximum_normalized_cut", " (0: off)");
+  o.protrusion_maximum_part_share =
+    bound(CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_part_share, o.protrusion_maximum_part_share),
+          "split_protrusion_maximum_part_share", " (0.5 or more: no restriction)");
   o.minimum_part_share = CGAL_LCCH_GET_PARAMETER(np, split_minimum_part_share, o.minimum_part_share);
   if(!(o.minimum_part_share > 0.) || !(o.minimum_part_share < 0.5))
     throw Invalid_input_error("split_minimum_part_share must lie in (0, 0.5), got " + std::to_string(o.minimum_part_share));
