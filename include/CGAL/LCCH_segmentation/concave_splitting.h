@@ -81,8 +81,10 @@ struct Concave_split_options
   /// (`sqrt(n)` times their normalized cut 1.25 to 1.32 on Princeton model 101), are cut off
   /// (0.27 to 0.30), while halving a body (a fuselage, 0.52 to 0.66) or a bent tube of uniform
   /// thickness (the C shape: `sqrt(1/2)` times its 0.7 to 1.0 against the whole) is not.
-  /// 0: off. Default 0.35: on the 95 Princeton models 1-RI 0.1039 (off) to 0.1022; 0.25: 0.1043,
-  /// 0.3: 0.1026, 0.4: 0.1031.
+  /// 0: off. Default 0.35: on the 95 Princeton models, without `protrusion_maximum_part_share`,
+  /// 1-RI 0.1039 (off) to 0.1022; 0.25: 0.1043, 0.3: 0.1026, 0.4: 0.1031. With the part share of
+  /// 0.15 the bound matters less: 0.3: 0.1019, and 0.35, 0.4, 0.45, 0.5, 0.6 and 1.0 all 0.1015
+  /// (at most three models differ).
   double protrusion_maximum_normalized_cut = 0.35;
   /// The protrusion rule applies only to a cut whose smaller part holds at most this share of
   /// the segment's points: a limb is clearly smaller than what it is cut from, while a cut near
