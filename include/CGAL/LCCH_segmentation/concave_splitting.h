@@ -92,7 +92,10 @@ struct Concave_split_options
   /// rule alone) halves the tube instead of cutting a limb off. 0.5 or more: no restriction.
   /// Default 0.15: on the 95 Princeton models 1-RI 0.1022 (no restriction) to 0.1015, Cut
   /// Discrepancy 0.165 to 0.154; 0.05: 0.1039 (the chairs' legs are refused again), 0.1: 0.1015,
-  /// 0.2: 0.1016, 0.3: 0.1019.
+  /// 0.2: 0.1016, 0.3: 0.1019. On two other samplings of the models (seeds 2 and 3) 1-RI moved by
+  /// -0.0003 and +0.0018, within the sampling's noise (hand 183 at seed 3 keeps two fingers in one
+  /// segment: cutting one off halves the segment), while Cut Discrepancy and Hamming distance went
+  /// down at every seed.
   double protrusion_maximum_part_share = 0.15;
   /// A cut is taken only if it runs round a neck: the points along it (those with a neighbor
   /// across it) have on average at least this share of convex and weak-convex relations. It
