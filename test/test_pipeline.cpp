@@ -445,6 +445,10 @@ TEST_CASE("The splitting's named parameters reach it; bad values name the parame
              Catch::Contains("split_protrusion_maximum_part_share"));
   CHECK_THAT(message_of(LP::split_protrusion_maximum_part_share(std::numeric_limits<double>::quiet_NaN())),
              Catch::Contains("split_protrusion_maximum_part_share"));
+  CHECK_THAT(message_of(LP::split_protrusion_maximum_root_weight(-0.5)),
+             Catch::Contains("split_protrusion_maximum_root_weight"));
+  CHECK_THAT(message_of(LP::split_protrusion_maximum_root_weight(std::numeric_limits<double>::infinity())),
+             Catch::Contains("split_protrusion_maximum_root_weight"));
 }
 
 TEST_CASE("The protrusion rule cuts limbs off at their roots, measured against the limb: not a tube's "
@@ -469,13 +473,20 @@ TEST_CASE("The protrusion rule cuts limbs off at their roots, measured against t
   CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
   strict.protrusion_maximum_normalized_cut = 0.01;
   CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
-  // A part share below a leg's share (8 %) refuses the legs.
+  // Below a leg's share (8 %), the part share refuses the legs; they are still cut off along
+  // their concave rims by the root weight, unless it is off too.
   strict = limbs_only;
   strict.protrusion_maximum_part_share = 0.04;
+  const std::vector<std::size_t> by_roots =
+    LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict);
+  CHECK(std::set<std::size_t>(by_roots.begin(), by_roots.end()).size() == 5);
+  CHECK(LS::rand_index(by_roots, table.truth) >= 0.95);
+  strict.protrusion_maximum_root_weight = 0.;
   CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
   // Halving a bent tube of uniform thickness, a torus or a sphere cuts off no limb: kept whole at
-  // the default 0.35. With a bound of 3 they are kept whole too, their best cuts halving them
-  // (more than the part share of 0.15 on the smaller side); without the part share they are cut.
+  // the default 0.35. With a bound of 3 they are kept whole too: their best cuts halve them (more
+  // than the part share of 0.15 on the smaller side) across smooth surface (mean edge weight
+  // near 1, above the root weight of 0.5); without the part share they are cut.
   for(LS::Sample_shape shape : {LS::Sample_shape::c_shape, LS::Sample_shape::torus, LS::Sample_shape::sphere})
   {
     INFO(LS::to_string(shape));
@@ -485,10 +496,26 @@ TEST_CASE("The protrusion rule cuts limbs off at their roots, measured against t
     CHECK(options.protrusion_maximum_normalized_cut == 0.35);
     CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) == whole);
     options.protrusion_maximum_normalized_cut = 3.;
+    CHECK(options.protrusion_maximum_root_weight == 0.5);
     CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) == whole);
     options.protrusion_maximum_part_share = 0.5;
     CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) != whole);
   }
+  // The snowman's spheres meet along concave creases, and its first cut (the bottom sphere, about
+  // 60 % of the points, against the other two) halves it more than the part share allows: taken
+  // by the root weight alone. The rule alone then finds the three spheres; with the root weight
+  // off the bottom sphere stays with the others.
+  const Stages_01 snowman = stages_01(LS::Sample_shape::snowman, 6000);
+  const std::vector<std::size_t> body(snowman.points.size(), 0);
+  const std::vector<std::size_t> spheres =
+    LS::split_at_concave_cuts(snowman.points, snowman.graph, snowman.features, body, {}, limbs_only);
+  CHECK(std::set<std::size_t>(spheres.begin(), spheres.end()).size() == 3);
+  CHECK(LS::rand_index(spheres, snowman.truth) >= 0.95);
+  LS::Concave_split_options no_root = limbs_only;
+  no_root.protrusion_maximum_root_weight = 0.;
+  const std::vector<std::size_t> without_root =
+    LS::split_at_concave_cuts(snowman.points, snowman.graph, snowman.features, body, {}, no_root);
+  CHECK(LS::rand_index(without_root, snowman.truth) < 0.9);
 }
 
 TEST_CASE("The neck rule takes longer cuts only at clear necks: the table's legs, not a tube's middle",

@@ -37,6 +37,7 @@ CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_neck_maximum_normalized_cut)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_neck_maximum_ratio)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_protrusion_maximum_normalized_cut)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_protrusion_maximum_part_share)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_protrusion_maximum_root_weight)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_segments)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_minimum_normalized_cut)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_maximum_sdf_ratio)
@@ -97,6 +98,15 @@ struct Concave_split_options
   /// segment: cutting one off halves the segment), while Cut Discrepancy and Hamming distance went
   /// down at every seed.
   double protrusion_maximum_part_share = 0.15;
+  /// A cut whose smaller part holds more than `protrusion_maximum_part_share` of the segment is
+  /// still taken by the protrusion rule when it runs along a concave root: the mean weight of the
+  /// kNN edges it crosses (1 on convex and planar relations, near 0 on concave ones) is at most
+  /// this. Two fingers left in one segment are split along the concave crease between them
+  /// (Princeton hand 183 at sampling seed 3: 0.40), while a cut across a smooth tube (the curled
+  /// tentacles of octopus 125: 0.84 to 0.95) is not taken; the legs of chair 101 score 0.55 to
+  /// 0.68. 0: off. Default 0.5: on the 95 Princeton models at sampling seeds 1, 2 and 3, 1-RI
+  /// 0.1015, 0.1070 and 0.1151 (off) to 0.1014, 0.1070 and 0.1128.
+  double protrusion_maximum_root_weight = 0.5;
   /// A cut is taken only if it runs round a neck: the points along it (those with a neighbor
   /// across it) have on average at least this share of convex and weak-convex relations. It
   /// keeps the floor of a cavity (a cup's bottom, bounded by a concave ring inside a concave
@@ -223,7 +233,8 @@ inline double neck_ratio(const std::vector<double>& cut_at, std::size_t prefix)
   `maximum_normalized_cut`, or at most `neck_maximum_normalized_cut` where the cut is a clear
   neck along the sweep (`neck_maximum_ratio`), or when `sqrt(m)` times it is at most
   `protrusion_maximum_normalized_cut`, `m` the points of the smaller part, itself at most
-  `protrusion_maximum_part_share` of the segment (a limb cut off at its root), and the points along it have at least
+  `protrusion_maximum_part_share` of the segment or cut off along a concave root
+  (`protrusion_maximum_root_weight`: a limb cut off at its root), and the points along it have at least
   `minimum_convex_share` convex relations; both parts are then looked at again, until no cut is taken. The cells only make
   the eigenproblem smaller: a union of cells has the normalized cut of its points.
 
@@ -394,12 +405,16 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
     double best = std::numeric_limits<double>::infinity();
     std::size_t best_prefix = 0;
     std::vector<double> cut_at(m, 0.); // cut_at[p]: W of the first p points against the rest
+    std::ptrdiff_t edges = 0, best_edges = 0; // the number of edge entries the cut crosses
     for(std::size_t p = 0; p + 1 < m; ++p)
     {
       const std::size_t v = order[p];
       side[v] = 1;
       mass_a += degree[v];
-      for_each_edge(v, [&](std::size_t b, double w) { cut += side[b] ? -w : w; });
+      for_each_edge(v, [&](std::size_t b, double w) {
+        cut += side[b] ? -w : w;
+        edges += side[b] ? -1 : 1;
+      });
       cut_at[p + 1] = cut;
       if(p + 1 < minimum_part || m - p - 1 < minimum_part)
         continue;
@@ -408,6 +423,7 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
       {
         best = ncut;
         best_prefix = p + 1;
+        best_edges = edges;
       }
     }
     if(best_prefix == 0)
@@ -418,7 +434,8 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
        !(score <= options.neck_maximum_normalized_cut &&
          internal::neck_ratio(cut_at, best_prefix) <= options.neck_maximum_ratio) &&
        !(limb_score <= options.protrusion_maximum_normalized_cut &&
-         double((std::min)(best_prefix, m - best_prefix)) <= options.protrusion_maximum_part_share * double(m)))
+         (double((std::min)(best_prefix, m - best_prefix)) <= options.protrusion_maximum_part_share * double(m) ||
+          cut_at[best_prefix] <= options.protrusion_maximum_root_weight * double(best_edges))))
       continue;
     std::fill(side.begin(), side.end(), 0);
     for(std::size_t p = 0; p < best_prefix; ++p)
@@ -664,8 +681,8 @@ Concave_split_options concave_split_options(const NamedParameters& np)
 {
   Concave_split_options o;
   o.enabled = CGAL_LCCH_GET_PARAMETER(np, split_segments, o.enabled);
-  // The bounds of the three rules, the neck ratio and the protrusion's part share: finite and
-  // non-negative, or an error naming the parameter.
+  // The bounds of the three rules, the neck ratio and the protrusion's part share and root
+  // weight: finite and non-negative, or an error naming the parameter.
   const auto bound = [](double value, const char* name, const char* note) {
     if(!(value >= 0.) || !std::isfinite(value))
       throw Invalid_input_error(std::string(name) + " must be finite and non-negative" + note + ", got " +
@@ -685,6 +702,9 @@ Concave_split_options concave_split_options(const NamedParameters& np)
   o.protrusion_maximum_part_share =
     bound(CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_part_share, o.protrusion_maximum_part_share),
           "split_protrusion_maximum_part_share", " (0.5 or more: no restriction)");
+  o.protrusion_maximum_root_weight =
+    bound(CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_root_weight, o.protrusion_maximum_root_weight),
+          "split_protrusion_maximum_root_weight", " (0: off)");
   o.minimum_part_share = CGAL_LCCH_GET_PARAMETER(np, split_minimum_part_share, o.minimum_part_share);
   if(!(o.minimum_part_share > 0.) || !(o.minimum_part_share < 0.5))
     throw Invalid_input_error("split_minimum_part_share must lie in (0, 0.5), got " + std::to_string(o.minimum_part_share));
