@@ -501,10 +501,10 @@ TEST_CASE("The protrusion rule cuts limbs off at their roots, measured against t
     options.protrusion_maximum_part_share = 0.5;
     CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) != whole);
   }
-  // The snowman's spheres meet along concave creases, and its first cut (the bottom sphere, about
-  // 60 % of the points, against the other two) halves it more than the part share allows: taken
-  // by the root weight alone. The rule alone then finds the three spheres; with the root weight
-  // off the bottom sphere stays with the others.
+  // The snowman's spheres meet along concave creases, and its parts are larger than the part share
+  // of 0.15 allows (the middle and bottom spheres, about a quarter and three fifths of the
+  // points): with the rule alone the root weight finds the three spheres; with it off they are
+  // not found.
   const Stages_01 snowman = stages_01(LS::Sample_shape::snowman, 6000);
   const std::vector<std::size_t> body(snowman.points.size(), 0);
   const std::vector<std::size_t> spheres =
