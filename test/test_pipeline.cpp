@@ -405,6 +405,25 @@ TEST_CASE("Concave splitting cuts one segment over the table into its top and le
   }
 }
 
+TEST_CASE("The convex share keeps a cavity's floor with its walls", "[pipeline][split]")
+{
+  // The cup's floor meets its wall along a concave ring inside and a convex ring outside; the
+  // points along a cut between floor and wall have few convex relations, so the cut is refused
+  // (the cup stays its body and handle), while the handle's cut, round a tube, is taken.
+  const Stages_01 cup = stages_01(LS::Sample_shape::cup, 6000);
+  const std::vector<std::size_t> one(cup.points.size(), 0);
+  LS::Concave_split_options options;
+  CHECK(options.minimum_convex_share == 0.1);
+  const std::vector<std::size_t> split = LS::split_at_concave_cuts(cup.points, cup.graph, cup.features, one, {}, options);
+  CHECK(std::set<std::size_t>(split.begin(), split.end()).size() == 2);
+  CHECK(LS::rand_index(split, cup.truth) >= 0.95);
+  // Without the guard the floor is cut off too.
+  options.minimum_convex_share = 0.;
+  const std::vector<std::size_t> floorless =
+    LS::split_at_concave_cuts(cup.points, cup.graph, cup.features, one, {}, options);
+  CHECK(std::set<std::size_t>(floorless.begin(), floorless.end()).size() > 2);
+}
+
 TEST_CASE("The splitting's named parameters reach it; bad values name the parameter", "[pipeline][split]")
 {
   // The table's top and legs are found with and without splitting (the legs meet the top along

@@ -110,8 +110,13 @@ struct Concave_split_options
   /// A cut is taken only if it runs round a neck: the points along it (those with a neighbor
   /// across it) have on average at least this share of convex and weak-convex relations. It
   /// keeps the floor of a cavity (a cup's bottom, bounded by a concave ring inside a concave
-  /// wall) in one piece with the walls. Default 0.15.
-  double minimum_convex_share = 0.15;
+  /// wall) in one piece with the walls: the generator's cup at 6,000 points, 0.065; Princeton
+  /// cup 24, 0.000. Default 0.1: on the 95 Princeton models at sampling seeds 1, 2 and 3 the
+  /// refused cuts scored 0 to 0.063 and 0.114 to 0.147, the taken ones 0.150 and more; among
+  /// the second group are the wing roots of airplanes 61 and 65 and of bird 244, where the
+  /// cut runs along a concave fillet with convex relations only at its leading and trailing
+  /// edges. 1-RI 0.1014, 0.1070 and 0.1128 (0.15) to 0.1007, 0.1067 and 0.1110.
+  double minimum_convex_share = 0.1;
   /// Both parts of a cut hold at least this share of all the points. Default 0.02.
   double minimum_part_share = 0.02;
   /// Scale of the concavity in the edge weight, as in stage 5. Default 0.05.
