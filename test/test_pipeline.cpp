@@ -662,9 +662,46 @@ TEST_CASE("Merging across weak cuts joins patches cut off along smooth lines, an
   CHECK(LS::rand_index(LS::merge_across_weak_cuts(table.graph, table.features, labels, off), labels) == 1.);
   LS::Weak_cut_merging_options never;
   never.minimum_normalized_cut = std::numeric_limits<double>::infinity();
+  never.minimum_part_normalized_cut = std::numeric_limits<double>::infinity();
   CHECK(LS::merge_across_weak_cuts(table.graph, table.features, labels, never) ==
         LS::merge_across_weak_cuts(table.graph, table.features, labels, off));
+  // The wedge (about 5 % of the top) is joined by either score alone.
+  LS::Weak_cut_merging_options whole_only = never, part_only = never;
+  whole_only.minimum_normalized_cut = LS::Weak_cut_merging_options().minimum_normalized_cut;
+  part_only.minimum_part_normalized_cut = LS::Weak_cut_merging_options().minimum_part_normalized_cut;
+  CHECK(LS::rand_index(LS::merge_across_weak_cuts(table.graph, table.features, labels, whole_only), truth) == 1.);
+  CHECK(LS::rand_index(LS::merge_across_weak_cuts(table.graph, table.features, labels, part_only), truth) == 1.);
   CHECK(std::set<std::size_t>(labels.begin(), labels.end()).size() == 6);
+}
+
+TEST_CASE("The part score joins large patches of a smooth surface, not parts behind concave creases",
+          "[pipeline][merge]")
+{
+  // The sphere's halves score about 3.6 against the whole sphere, under the bound of 5, but their
+  // border is long against each half: the part score (about 2.5) joins them; without it they stay.
+  const Stages_01 sphere = stages_01(LS::Sample_shape::sphere, 6000);
+  std::vector<std::size_t> halves(sphere.points.size());
+  for(std::size_t i = 0; i < halves.size(); ++i)
+    halves[i] = sphere.points[i].z() > 0. ? 1 : 0;
+  LS::Weak_cut_merging_options options;
+  CHECK(options.minimum_part_normalized_cut == 1.);
+  CHECK(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options) ==
+        std::vector<std::size_t>(halves.size(), 0));
+  options.minimum_part_normalized_cut = std::numeric_limits<double>::infinity();
+  const std::vector<std::size_t> apart = LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options);
+  CHECK(std::set<std::size_t>(apart.begin(), apart.end()).size() == 2);
+  CHECK(LS::rand_index(apart, halves) == 1.);
+  // Parts behind concave creases stay apart with the part score alone, even at half the default:
+  // the table's legs and the snowman's balls (true parts score 0.11 to 0.36).
+  options.minimum_normalized_cut = std::numeric_limits<double>::infinity();
+  options.minimum_part_normalized_cut = 0.5;
+  for(LS::Sample_shape shape : {LS::Sample_shape::table, LS::Sample_shape::snowman})
+  {
+    INFO(LS::to_string(shape));
+    const Stages_01 s = stages_01(shape, 6000);
+    const std::vector<std::size_t> truth(s.truth.begin(), s.truth.end());
+    CHECK(LS::rand_index(LS::merge_across_weak_cuts(s.graph, s.features, truth, options), truth) == 1.);
+  }
 }
 
 TEST_CASE("The merging's named parameters reach it; bad values name the parameter", "[pipeline][merge]")
@@ -676,10 +713,17 @@ TEST_CASE("The merging's named parameters reach it; bad values name the paramete
   run(LP::merge_segments(false), without);
   CHECK(LS::rand_index(with, cloud.labels) >= 0.97);
   CHECK(LS::rand_index(without, cloud.labels) >= 0.97);
-  // An infinite threshold merges nothing: as if merging were off. A threshold of 0 merges every
-  // pair of adjacent segments: one segment (the table is connected).
-  run(LP::merge_minimum_normalized_cut(std::numeric_limits<double>::infinity()), never);
+  // Infinite thresholds merge nothing: as if merging were off.
+  run(LP::combine(LP::merge_minimum_normalized_cut(std::numeric_limits<double>::infinity()),
+                  LP::merge_minimum_part_normalized_cut(std::numeric_limits<double>::infinity())),
+      never);
   CHECK(never == without);
+  // A part score bound of 0 alone, with the thickness guard off, merges everything too.
+  std::vector<int> by_part;
+  CHECK(run(LP::combine(LP::merge_minimum_normalized_cut(std::numeric_limits<double>::infinity()),
+                        LP::merge_minimum_part_normalized_cut(0.),
+                        LP::merge_maximum_sdf_ratio(std::numeric_limits<double>::infinity())),
+            by_part) == 1);
   // A threshold of 0 with the thickness guard off merges every pair of adjacent segments: one
   // segment (the table is connected).
   CHECK(run(LP::combine(LP::merge_minimum_normalized_cut(0.), LP::merge_maximum_sdf_ratio(std::numeric_limits<double>::infinity())),
@@ -694,6 +738,9 @@ TEST_CASE("The merging's named parameters reach it; bad values name the paramete
   CHECK_THAT(message_of(LP::merge_minimum_normalized_cut(-1.)), Catch::Contains("merge_minimum_normalized_cut"));
   CHECK_THAT(message_of(LP::merge_minimum_normalized_cut(std::numeric_limits<double>::quiet_NaN())),
              Catch::Contains("merge_minimum_normalized_cut"));
+  CHECK_THAT(message_of(LP::merge_minimum_part_normalized_cut(-1.)), Catch::Contains("merge_minimum_part_normalized_cut"));
+  CHECK_THAT(message_of(LP::merge_minimum_part_normalized_cut(std::numeric_limits<double>::quiet_NaN())),
+             Catch::Contains("merge_minimum_part_normalized_cut"));
   CHECK_THAT(message_of(LP::merge_maximum_sdf_ratio(0.5)), Catch::Contains("merge_maximum_sdf_ratio"));
   CHECK_THAT(message_of(LP::merge_maximum_sdf_ratio(std::numeric_limits<double>::quiet_NaN())),
              Catch::Contains("merge_maximum_sdf_ratio"));

@@ -59,7 +59,8 @@ struct Lcch_method : Point_method {
       "split_segments", "split_maximum_normalized_cut", "split_minimum_part_share", "split_minimum_convex_share",
       "split_neck_maximum_normalized_cut", "split_neck_maximum_ratio", "split_protrusion_maximum_normalized_cut",
       "split_protrusion_maximum_part_share",
-      "split_protrusion_maximum_root_weight", "merge_segments", "merge_minimum_normalized_cut", "merge_maximum_sdf_ratio", "simplification_size", "last_stage"};
+      "split_protrusion_maximum_root_weight", "merge_segments", "merge_minimum_normalized_cut",
+      "merge_minimum_part_normalized_cut", "merge_maximum_sdf_ratio", "simplification_size", "last_stage"};
     for (const auto& kv : params) {
       bool known = false;
       for (const auto& key : known_keys) known = known || key == kv.first;
@@ -142,6 +143,8 @@ struct Lcch_method : Point_method {
         number("split_protrusion_maximum_root_weight", split.protrusion_maximum_root_weight)),
       LP::merge_segments(number("merge_segments", weak_merge.enabled ? 1. : 0.) != 0.),
       LP::merge_minimum_normalized_cut(number("merge_minimum_normalized_cut", weak_merge.minimum_normalized_cut)),
+      LP::merge_minimum_part_normalized_cut(
+        number("merge_minimum_part_normalized_cut", weak_merge.minimum_part_normalized_cut)),
       LP::merge_maximum_sdf_ratio(number("merge_maximum_sdf_ratio", weak_merge.maximum_sdf_ratio)),
       LP::simplification_size(int(number("simplification_size", double(LS::default_simplification_size)))),
       LP::last_stage(int(number("last_stage", 5))), LP::segmentation_report(&report));

@@ -40,6 +40,7 @@ CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_protrusion_maximum_part_share)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_protrusion_maximum_root_weight)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_segments)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_minimum_normalized_cut)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_minimum_part_normalized_cut)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_maximum_sdf_ratio)
 
 namespace CGAL {
@@ -482,6 +483,19 @@ struct Weak_cut_merging_options
   /// least this, `n` the number of points: their border is too long, or too little concave, to
   /// be a cut the splitting would take. Default 5.
   double minimum_normalized_cut = 5.;
+  /// They also merge when `sqrt(m)` times that normalized cut is at least this, `m` the number of
+  /// points of the smaller one: the border measured against the segment it would cut off, as the
+  /// splitting's protrusion rule measures limbs (`Concave_split_options`). A part cut off along a
+  /// concave crease scores low whatever its size (the legs of the generator's table 0.11 to 0.14,
+  /// its snowman's balls 0.14 and 0.36), a patch of a smooth surface whose border is about as long
+  /// as the patch is wide scores high (a cap of 5 % of its sphere 1.7, a wedge of its torus 2.3; a
+  /// disc on a plane about `4 sqrt(k) / (3 pi)`, 1.7 for `k` = 16 neighbors, whatever its size),
+  /// so a large patch left by the region growing on a smooth surface joins its neighbor even
+  /// when it is too large for `minimum_normalized_cut`. Infinity: off. Default 1: on the 95
+  /// Princeton models at sampling seeds 1, 2 and 3, 1-RI 0.1007, 0.1067 and 0.1110 (off) to
+  /// 0.1005, 0.1058 and 0.1084; 0.7: 0.1017, 0.1040, 0.1081; 0.85: 0.1015, 0.1039, 0.1077; 1.3:
+  /// 0.1005, 0.1067, 0.1100.
+  double minimum_part_normalized_cut = 1.;
   /// Scale of the concavity in the edge weight, as in stage 5. Default 0.05.
   double concavity_scale = 0.05;
   /// Weight floor, as in `Concave_split_options`.
@@ -498,10 +512,13 @@ struct Weak_cut_merging_options
   Merges adjacent segments whose border is not a cheap cut: the converse of
   `split_at_concave_cuts()`. For two adjacent segments `A` and `B`, with `W` the summed weight of
   the kNN edges between them and `vol(A)`, `vol(B)` those of the edges of each within `A` and
-  `B`, the score is `sqrt(n) (W / vol(A) + W / vol(B))`. The pair of highest score merges while
-  a score is at least `minimum_normalized_cut`, the scores of the merged segment are updated, and
-  so on: a small patch, or a patch of a smooth body cut off along a line that is hardly concave,
-  joins its neighbor; parts separated by a concave crease or a neck stay apart. When `sdf` is
+  `B`, the score is `sqrt(n) (W / vol(A) + W / vol(B))`, and the part score `sqrt(m) (W / vol(A) +
+  W / vol(B))`, `m` the number of points of the smaller of `A` and `B`. A pair qualifies when its
+  score is at least `minimum_normalized_cut` or its part score at least
+  `minimum_part_normalized_cut`; the pair that exceeds its threshold by the largest factor merges,
+  the scores of the merged segment are updated, and so on, until no pair qualifies: a small
+  patch, or a patch of a smooth body cut off along a line that is hardly concave, joins its
+  neighbor; parts separated by a concave crease or a neck stay apart. When `sdf` is
   given, a pair whose median shape diameters (over the points with a value) differ by more than
   `maximum_sdf_ratio` is never merged; the medians of merged segments are taken again.
 
@@ -575,10 +592,24 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
       return w;
     };
     const double root_n = std::sqrt(double(n));
-    const auto score = [&](std::size_t a, std::size_t b) {
+    const auto normalized_cut = [&](std::size_t a, std::size_t b) {
       const double w = weight_between(a, b);
       const double va = inside[a] + w, vb = inside[b] + w;
-      return va > 0. && vb > 0. ? root_n * (w / va + w / vb) : 0.;
+      return va > 0. && vb > 0. ? w / va + w / vb : 0.;
+    };
+    // The points of each segment, for the part score.
+    std::vector<double> size(K, 0.);
+    for(std::size_t l : labels)
+      size[l] += 1.;
+    // How far a pair exceeds its thresholds: merged while at least 1 (a threshold of 0 is always
+    // exceeded, an infinite one never).
+    const auto exceeds = [](double value, double threshold) {
+      return threshold > 0. ? value / threshold : std::numeric_limits<double>::infinity();
+    };
+    const auto priority = [&](std::size_t a, std::size_t b) {
+      const double c = normalized_cut(a, b);
+      return (std::max)(exceeds(root_n * c, options.minimum_normalized_cut),
+                        exceeds(std::sqrt((std::min)(size[a], size[b])) * c, options.minimum_part_normalized_cut));
     };
     std::vector<std::size_t> parent(K);
     std::iota(parent.begin(), parent.end(), std::size_t(0));
@@ -620,7 +651,7 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
           for(const auto& e : cut[a])
             if(e.first > a && thickness_compatible(a, e.first))
             {
-              const double s = score(a, e.first);
+              const double s = priority(a, e.first);
               if(s > best)
               {
                 best = s;
@@ -628,11 +659,12 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
                 best_b = e.first;
               }
             }
-      if(!(best >= options.minimum_normalized_cut))
+      if(!(best >= 1.))
         break;
       // b into a.
       const std::size_t a = best_a, b = best_b;
       inside[a] += inside[b] + weight_between(a, b) * 2.;
+      size[a] += size[b];
       std::vector<std::pair<std::size_t, double> > row;
       for(const auto& e : cut[a])
         if(e.first != b)
@@ -729,6 +761,11 @@ Weak_cut_merging_options weak_cut_merging_options(const NamedParameters& np)
   if(!(o.minimum_normalized_cut >= 0.) || std::isnan(o.minimum_normalized_cut))
     throw Invalid_input_error("merge_minimum_normalized_cut must be non-negative, got " +
                               std::to_string(o.minimum_normalized_cut));
+  o.minimum_part_normalized_cut =
+    CGAL_LCCH_GET_PARAMETER(np, merge_minimum_part_normalized_cut, o.minimum_part_normalized_cut);
+  if(!(o.minimum_part_normalized_cut >= 0.))
+    throw Invalid_input_error("merge_minimum_part_normalized_cut must be non-negative (infinity: off), got " +
+                              std::to_string(o.minimum_part_normalized_cut));
   o.maximum_sdf_ratio = CGAL_LCCH_GET_PARAMETER(np, merge_maximum_sdf_ratio, o.maximum_sdf_ratio);
   if(!(o.maximum_sdf_ratio >= 1.))
     throw Invalid_input_error("merge_maximum_sdf_ratio must be at least 1 (infinity: off), got " +

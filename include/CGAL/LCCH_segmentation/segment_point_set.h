@@ -243,9 +243,9 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
          `split_protrusion_maximum_normalized_cut`, `split_protrusion_maximum_part_share`,
          `split_protrusion_maximum_root_weight`,
          `split_minimum_part_share` and `split_minimum_convex_share` (`split_at_concave_cuts()`)
-         and followed by the merging's `merge_segments`, `merge_minimum_normalized_cut` and
-         `merge_maximum_sdf_ratio` (`merge_across_weak_cuts()`, given the shape diameters of
-         stage 4).
+         and followed by the merging's `merge_segments`, `merge_minimum_normalized_cut`,
+         `merge_minimum_part_normalized_cut` and `merge_maximum_sdf_ratio` (`merge_across_weak_cuts()`,
+         given the shape diameters of stage 4).
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map}
       \cgalParamDescription{a property map associating points to the elements of `points`}
