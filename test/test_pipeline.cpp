@@ -589,7 +589,8 @@ TEST_CASE("Merging across weak cuts joins patches cut off along smooth lines, an
   }
   // A small patch cut off along a smooth line joins its neighbor: the sphere's cap above 0.9 of
   // its height and a wedge of 0.3 rad of the torus (each about 5 % of the points). Two large
-  // halves would not: their border is short against their size (a sphere's halves score about 3.6).
+  // halves would not by the score against the whole shape (a sphere's halves score about 3.6);
+  // the part score joins them (next test case).
   const auto wedge = [](const LS::internal::Point& p) {
     const double angle = std::atan2(p.y(), p.x());
     return angle >= 0. && angle < 0.3;
