@@ -712,6 +712,16 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
+// A bound read from a named parameter: non-negative, and finite unless `finite` is false (where
+// infinity turns a rule off), or an error naming the parameter; `note` ends the message's rule.
+inline double non_negative_bound(double value, const char* name, const char* note, bool finite = true)
+{
+  if(!(value >= 0.) || (finite && !std::isfinite(value)))
+    throw Invalid_input_error(std::string(name) + (finite ? " must be finite and non-negative" : " must be non-negative") +
+                              note + ", got " + std::to_string(value));
+  return value;
+}
+
 // The named parameters of the splitting over the defaults.
 template <typename NamedParameters>
 Concave_split_options concave_split_options(const NamedParameters& np)
@@ -719,29 +729,25 @@ Concave_split_options concave_split_options(const NamedParameters& np)
   Concave_split_options o;
   o.enabled = CGAL_LCCH_GET_PARAMETER(np, split_segments, o.enabled);
   // The bounds of the three rules, the neck ratio and the protrusion's part share and root
-  // weight: finite and non-negative, or an error naming the parameter.
-  const auto bound = [](double value, const char* name, const char* note) {
-    if(!(value >= 0.) || !std::isfinite(value))
-      throw Invalid_input_error(std::string(name) + " must be finite and non-negative" + note + ", got " +
-                                std::to_string(value));
-    return value;
-  };
-  o.maximum_normalized_cut = bound(CGAL_LCCH_GET_PARAMETER(np, split_maximum_normalized_cut, o.maximum_normalized_cut),
-                                   "split_maximum_normalized_cut", "");
+  // weight: finite and non-negative.
+  o.maximum_normalized_cut =
+    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, split_maximum_normalized_cut, o.maximum_normalized_cut),
+                       "split_maximum_normalized_cut", "");
   o.neck_maximum_normalized_cut =
-    bound(CGAL_LCCH_GET_PARAMETER(np, split_neck_maximum_normalized_cut, o.neck_maximum_normalized_cut),
-          "split_neck_maximum_normalized_cut", "");
+    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, split_neck_maximum_normalized_cut, o.neck_maximum_normalized_cut),
+                       "split_neck_maximum_normalized_cut", "");
   o.neck_maximum_ratio =
-    bound(CGAL_LCCH_GET_PARAMETER(np, split_neck_maximum_ratio, o.neck_maximum_ratio), "split_neck_maximum_ratio", "");
+    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, split_neck_maximum_ratio, o.neck_maximum_ratio),
+                       "split_neck_maximum_ratio", "");
   o.protrusion_maximum_normalized_cut =
-    bound(CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_normalized_cut, o.protrusion_maximum_normalized_cut),
-          "split_protrusion_maximum_normalized_cut", " (0: off)");
+    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_normalized_cut, o.protrusion_maximum_normalized_cut),
+                       "split_protrusion_maximum_normalized_cut", " (0: off)");
   o.protrusion_maximum_part_share =
-    bound(CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_part_share, o.protrusion_maximum_part_share),
-          "split_protrusion_maximum_part_share", " (0.5 or more: no restriction)");
+    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_part_share, o.protrusion_maximum_part_share),
+                       "split_protrusion_maximum_part_share", " (0.5 or more: no restriction)");
   o.protrusion_maximum_root_weight =
-    bound(CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_root_weight, o.protrusion_maximum_root_weight),
-          "split_protrusion_maximum_root_weight", " (0: off)");
+    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_root_weight, o.protrusion_maximum_root_weight),
+                       "split_protrusion_maximum_root_weight", " (0: off)");
   o.minimum_part_share = CGAL_LCCH_GET_PARAMETER(np, split_minimum_part_share, o.minimum_part_share);
   if(!(o.minimum_part_share > 0.) || !(o.minimum_part_share < 0.5))
     throw Invalid_input_error("split_minimum_part_share must lie in (0, 0.5), got " + std::to_string(o.minimum_part_share));
@@ -757,15 +763,13 @@ Weak_cut_merging_options weak_cut_merging_options(const NamedParameters& np)
 {
   Weak_cut_merging_options o;
   o.enabled = CGAL_LCCH_GET_PARAMETER(np, merge_segments, o.enabled);
-  o.minimum_normalized_cut = CGAL_LCCH_GET_PARAMETER(np, merge_minimum_normalized_cut, o.minimum_normalized_cut);
-  if(!(o.minimum_normalized_cut >= 0.) || std::isnan(o.minimum_normalized_cut))
-    throw Invalid_input_error("merge_minimum_normalized_cut must be non-negative, got " +
-                              std::to_string(o.minimum_normalized_cut));
+  // The two thresholds: non-negative, infinity allowed (never merges).
+  o.minimum_normalized_cut =
+    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, merge_minimum_normalized_cut, o.minimum_normalized_cut),
+                       "merge_minimum_normalized_cut", "", false);
   o.minimum_part_normalized_cut =
-    CGAL_LCCH_GET_PARAMETER(np, merge_minimum_part_normalized_cut, o.minimum_part_normalized_cut);
-  if(!(o.minimum_part_normalized_cut >= 0.))
-    throw Invalid_input_error("merge_minimum_part_normalized_cut must be non-negative (infinity: off), got " +
-                              std::to_string(o.minimum_part_normalized_cut));
+    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, merge_minimum_part_normalized_cut, o.minimum_part_normalized_cut),
+                       "merge_minimum_part_normalized_cut", " (infinity: off)", false);
   o.maximum_sdf_ratio = CGAL_LCCH_GET_PARAMETER(np, merge_maximum_sdf_ratio, o.maximum_sdf_ratio);
   if(!(o.maximum_sdf_ratio >= 1.))
     throw Invalid_input_error("merge_maximum_sdf_ratio must be at least 1 (infinity: off), got " +
