@@ -50,9 +50,11 @@ void usage(std::ostream& out)
          "  --mesh-samples N        points sampled on a mesh input (default 20000)\n"
          "  --estimate-normals      estimate normals even if the input has some\n"
          "  --sdf-threshold T       SDF merging threshold in [0,1] (default 0.14)\n"
-         "  --simplify N            with more distinct points than N, segment a grid simplification\n"
-         "                          of about N points and give every point its cell's label\n"
-         "                          (default 20000; 0: never)\n"
+         "  --simplify N            with more distinct points than N, segment N of them and give\n"
+         "                          every point the label of its kept point (default 20000; 0: never)\n"
+         "  --simplify-method M     random (default: a fixed pseudo-random subset, each point\n"
+         "                          labelled like its nearest kept point) or grid (CGAL's grid\n"
+         "                          simplification to at most N cells, labels per cell)\n"
          "  --sequential            run on one thread\n"
          "  --seed S                seed of the mesh sampling (default 1)\n"
          "  -q, --quiet             no progress bar\n"
@@ -160,6 +162,7 @@ int main(int argc, char** argv)
   unsigned int seed = 1;
   double sdf_threshold = -1.;
   int simplification_size = int(LS::default_simplification_size);
+  LS::Simplification_method simplification_method = LS::Simplification_method::random;
   bool force_normals = false, sequential = false, quiet = false;
   try
   {
@@ -188,6 +191,16 @@ int main(int argc, char** argv)
         sdf_threshold = parse_number(arg, value());
       else if(arg == "--simplify")
         simplification_size = int(parse_number(arg, value()));
+      else if(arg == "--simplify-method")
+      {
+        const std::string m = value();
+        if(m == "random")
+          simplification_method = LS::Simplification_method::random;
+        else if(m == "grid")
+          simplification_method = LS::Simplification_method::grid;
+        else
+          throw std::invalid_argument("--simplify-method expects random or grid, got '" + m + "'");
+      }
       else if(arg == "--seed")
         seed = (unsigned int)(parse_integer(arg, value(), 0., 4294967295.));
       else if(arg == "--estimate-normals")
@@ -253,7 +266,8 @@ int main(int argc, char** argv)
     const auto np = LP::combine(LP::callback(progress), LP::number_of_neighbors(k), LP::last_stage(last_stage),
                                 LP::segmentation_report(&report),
                                 LP::sdf_merging_threshold(sdf_threshold >= 0. ? sdf_threshold : LS::Sdf_merging_options().threshold),
-                                LP::simplification_size(simplification_size));
+                                LP::simplification_size(simplification_size),
+                                LP::simplification_method(simplification_method));
     CGAL::Real_timer timer;
     timer.start();
     const std::size_t K = sequential ? LS::segment_point_set<CGAL::Sequential_tag>(points, label, np)
@@ -266,9 +280,16 @@ int main(int argc, char** argv)
       std::cout << "exact duplicates: " << report.input_points - report.distinct_points
                 << " points share the label of their first occurrence\n";
     if(report.working_points < report.distinct_points)
-      std::cout << "grid simplification: " << report.distinct_points << " -> " << report.working_points
-                << " points (cell " << report.simplification_cell_size << ", " << report.simplification_seconds
-                << " s); every point takes the label of its cell's point\n";
+    {
+      if(simplification_method == LS::Simplification_method::grid)
+        std::cout << "grid simplification: " << report.distinct_points << " -> " << report.working_points
+                  << " points (cell " << report.simplification_cell_size << ", " << report.simplification_seconds
+                  << " s); every point takes the label of its cell's point\n";
+      else
+        std::cout << "random simplification: " << report.distinct_points << " -> " << report.working_points
+                  << " points (" << report.simplification_seconds
+                  << " s); every point takes the label of its nearest kept point\n";
+    }
     for(int s = 0; s <= last_stage; ++s)
     {
       std::cout << "  stage " << s << " " << LS::Segmentation_report::stage_names[std::size_t(s)] << ": "

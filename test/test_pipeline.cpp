@@ -753,18 +753,21 @@ TEST_CASE("Above simplification_size points, the stages run on a grid simplifica
   const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::snowman, 30000, 5);
   std::vector<std::size_t> indices(cloud.points.size());
   std::iota(indices.begin(), indices.end(), std::size_t(0));
-  const auto run = [&](int size, LS::Segmentation_report& report, bool sequential = false) {
+  const auto run = [&](int size, LS::Segmentation_report& report, bool sequential = false,
+                       LS::Simplification_method method = LS::Simplification_method::grid) {
     std::vector<int> labels(cloud.points.size(), -1);
     if(sequential)
       LS::segment_point_set<CGAL::Sequential_tag>(indices, CGAL::make_property_map(labels),
                           LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(
                                         const_cast<std::vector<Point>&>(cloud.points))),
-                                      LP::segmentation_report(&report), LP::simplification_size(size)));
+                                      LP::segmentation_report(&report), LP::simplification_size(size),
+                                      LP::simplification_method(method)));
     else
     LS::segment_point_set(indices, CGAL::make_property_map(labels),
                           LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(
                                         const_cast<std::vector<Point>&>(cloud.points))),
-                                      LP::segmentation_report(&report), LP::simplification_size(size)));
+                                      LP::segmentation_report(&report), LP::simplification_size(size),
+                                      LP::simplification_method(method)));
     return labels;
   };
   LS::Segmentation_report report;
@@ -800,6 +803,97 @@ TEST_CASE("Above simplification_size points, the stages run on a grid simplifica
   CHECK(large.working_points == 30000);
   // Too small a size is an error naming the parameter.
   CHECK_THROWS_WITH(run(10, report), Catch::Contains("simplification_size"));
+}
+
+TEST_CASE("By default, above simplification_size points the stages run on a random subset of exactly that size and every point gets its nearest kept point's label",
+          "[pipeline][simplification]")
+{
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::snowman, 30000, 5);
+  std::vector<std::size_t> indices(cloud.points.size());
+  std::iota(indices.begin(), indices.end(), std::size_t(0));
+  std::vector<Point> points = cloud.points;
+  const auto run = [&](int size, LS::Segmentation_report& report, bool sequential = false) {
+    std::vector<int> labels(points.size(), -1);
+    const auto np = LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(points)),
+                                LP::segmentation_report(&report), LP::simplification_size(size));
+    if(sequential)
+      LS::segment_point_set<CGAL::Sequential_tag>(indices, CGAL::make_property_map(labels), np);
+    else
+      LS::segment_point_set(indices, CGAL::make_property_map(labels), np);
+    return labels;
+  };
+  LS::Segmentation_report report;
+  const std::vector<int> labels = run(8000, report);
+  CHECK(report.distinct_points == 30000);
+  CHECK(report.working_points == 8000);
+  CHECK(report.simplification_cell_size == 0.);
+  CHECK(std::count(labels.begin(), labels.end(), -1) == 0);
+  CHECK(LS::rand_index(labels, cloud.labels) >= 0.97);
+  // The labelling is piecewise constant: nearly every point has the label of most of its neighbors.
+  const auto graph = LS::build_neighborhood_graph(points);
+  std::size_t agree = 0;
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    std::size_t same = 0, total = 0;
+    for(auto j : graph.neighbors(i))
+    {
+      ++total;
+      same += labels[j] == labels[i];
+    }
+    agree += 2 * same >= total;
+  }
+  CHECK(double(agree) / double(points.size()) >= 0.99);
+  // The subset itself: exactly the size, distinct, spread over the parts by their share of the
+  // points (a subset biased to the index order or to a region would not be), and every point's
+  // representative is its nearest kept point (checked by brute force on every 50th point).
+  std::vector<LS::internal::Point> input;
+  for(const Point& p : points)
+    input.emplace_back(p.x(), p.y(), p.z());
+  std::vector<LS::internal::Point> working = input;
+  std::vector<std::size_t> kept;
+  const std::vector<std::size_t> nearest = LS::internal::random_simplify<CGAL::Sequential_tag>(working, 8000, kept);
+  REQUIRE(kept.size() == 8000);
+  REQUIRE(working.size() == 8000);
+  CHECK(std::adjacent_find(kept.begin(), kept.end(), std::greater_equal<std::size_t>()) == kept.end());
+  std::map<int, double> share, kept_share;
+  for(int l : cloud.labels)
+    share[l] += 1. / double(points.size());
+  for(std::size_t a : kept)
+    kept_share[cloud.labels[a]] += 1. / 8000.;
+  for(const auto& part : share)
+  {
+    INFO("part " << part.first);
+    CHECK(std::abs(kept_share[part.first] - part.second) <= 0.1 * part.second + 0.005);
+  }
+  for(std::size_t i = 0; i < points.size(); i += 50)
+  {
+    double best = std::numeric_limits<double>::infinity();
+    for(const auto& w : working)
+      best = (std::min)(best, CGAL::squared_distance(input[i], w));
+    REQUIRE(nearest[i] < working.size());
+    CHECK(CGAL::squared_distance(input[i], working[nearest[i]]) == best);
+  }
+  CHECK(nearest[kept[17]] == 17);
+  // Deterministic, on one thread as on several.
+  LS::Segmentation_report again, sequential;
+  CHECK(run(8000, again) == labels);
+  CHECK(run(8000, sequential, true) == labels);
+  // The grid is still available and gives at most, not exactly, the size.
+  LS::Segmentation_report grid;
+  std::vector<int> grid_labels(points.size(), -1);
+  LS::segment_point_set(indices, CGAL::make_property_map(grid_labels),
+                        LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(points)),
+                                    LP::segmentation_report(&grid), LP::simplification_size(8000),
+                                    LP::simplification_method(LS::Simplification_method::grid)));
+  CHECK(grid.simplification_cell_size > 0.);
+  CHECK(grid.working_points <= 8000);
+  // An invalid method value is an error naming the parameter.
+  std::vector<int> bad(points.size(), -1);
+  CHECK_THROWS_WITH(LS::segment_point_set(indices, CGAL::make_property_map(bad),
+                                          LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(points)),
+                                                      LP::simplification_size(8000),
+                                                      LP::simplification_method(LS::Simplification_method(7)))),
+                    Catch::Contains("simplification_method"));
 }
 
 TEST_CASE("stage 5: the restricted alpha expansion finds CGAL's labels", "[stage5]")

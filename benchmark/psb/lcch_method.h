@@ -60,7 +60,8 @@ struct Lcch_method : Point_method {
       "split_neck_maximum_normalized_cut", "split_neck_maximum_ratio", "split_protrusion_maximum_normalized_cut",
       "split_protrusion_maximum_part_share",
       "split_protrusion_maximum_root_weight", "merge_segments", "merge_minimum_normalized_cut",
-      "merge_minimum_part_normalized_cut", "merge_maximum_sdf_ratio", "simplification_size", "last_stage"};
+      "merge_minimum_part_normalized_cut", "merge_maximum_sdf_ratio", "simplification_size", "simplification_method",
+      "last_stage"};
     for (const auto& kv : params) {
       bool known = false;
       for (const auto& key : known_keys) known = known || key == kv.first;
@@ -90,6 +91,14 @@ struct Lcch_method : Point_method {
       else if (m == "reference_density") normalization = LS::Relation_normalization::reference_density;
       else if (m != "none")
         throw std::invalid_argument("lcch: relation_normalization is none, mean_spacing or reference_density");
+    }
+
+    LS::Simplification_method simplification = LS::Simplification_method::random;
+    if (params.count("simplification_method")) {
+      const std::string& m = params.at("simplification_method");
+      if (m == "grid") simplification = LS::Simplification_method::grid;
+      else if (m != "random")
+        throw std::invalid_argument("lcch: simplification_method is random or grid, got '" + m + "'");
     }
 
     std::vector<Pwn> pwn(points.size());
@@ -147,6 +156,7 @@ struct Lcch_method : Point_method {
         number("merge_minimum_part_normalized_cut", weak_merge.minimum_part_normalized_cut)),
       LP::merge_maximum_sdf_ratio(number("merge_maximum_sdf_ratio", weak_merge.maximum_sdf_ratio)),
       LP::simplification_size(int(number("simplification_size", double(LS::default_simplification_size)))),
+      LP::simplification_method(simplification),
       LP::last_stage(int(number("last_stage", 5))), LP::segmentation_report(&report));
     // An index range with maps into the copy: the labels land in `labels` by index.
     if (normals)

@@ -21,11 +21,11 @@
 #include <CGAL/Real_timer.h>
 #include <CGAL/bounding_box.h>
 #include <CGAL/grid_simplify_point_set.h>
+#include <CGAL/random_simplify_point_set.h>
 
 #include <algorithm>
 #include <array>
 #include <cstddef>
-#include <array>
 #include <cmath>
 #include <functional>
 #include <numeric>
@@ -37,6 +37,7 @@
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(last_stage)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(segmentation_report)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(simplification_size)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(simplification_method)
 
 namespace CGAL {
 namespace LCCH_segmentation {
@@ -48,8 +49,27 @@ constexpr std::size_t pipeline_sdf_sample_stride = 4;
 constexpr std::size_t pipeline_sdf_number_of_rays = 10;
 
 /// The default `simplification_size` of `segment_point_set()`: clouds with more distinct points
-/// are simplified on a grid to about this many before the stages run.
+/// are simplified to this many (`Simplification_method`) before the stages run.
 constexpr std::size_t default_simplification_size = 20000;
+
+/*!
+  \ingroup PkgLCCHSegmentationPipeline
+  How `segment_point_set()` reduces a cloud of more than `simplification_size` distinct points.
+*/
+enum class Simplification_method
+{
+  /// Exactly `simplification_size` of the points, a fixed pseudo-random subset
+  /// (`CGAL::random_simplify_point_set()`): a random subsample keeps the sampling's statistics,
+  /// so an area-uniform cloud stays area-uniform, like the clouds the defaults were tuned on.
+  /// Every other point takes the label of its nearest kept point.
+  random,
+  /// `CGAL::grid_simplify_point_set()` with the smallest cell size of the form diagonal times
+  /// \f$2^{-j/8}\f$ that leaves at most `simplification_size` occupied cells: it evens out the
+  /// density, but the number of cells a surface occupies per unit area depends on its
+  /// orientation to the grid (up to \f$\sqrt 3\f$ times more for a diagonal plane). Every point
+  /// takes the label of the point kept in its cell.
+  grid
+};
 
 /*!
   \ingroup PkgLCCHSegmentationPipeline
@@ -65,9 +85,9 @@ struct Segmentation_report
   std::array<std::size_t, 6> regions{};     ///< number of regions (segments) after each stage (0 for 0-1)
   std::size_t input_points = 0;             ///< points of the input
   std::size_t distinct_points = 0;          ///< points left after merging exact duplicates
-  std::size_t working_points = 0;           ///< points the stages ran on (after grid simplification)
-  double simplification_cell_size = 0.;     ///< cell size of the grid simplification, 0 if none
-  double simplification_seconds = 0.;       ///< wall time of the grid simplification
+  std::size_t working_points = 0;           ///< points the stages ran on (after simplification)
+  double simplification_cell_size = 0.;     ///< cell size of the grid simplification, 0 if none or random
+  double simplification_seconds = 0.;       ///< wall time of the simplification
   bool normals_estimated = false;           ///< whether normals were estimated
   std::size_t number_of_segments = 0;       ///< segments of the output
 };
@@ -189,6 +209,50 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
   return representative;
 }
 
+// Random simplification of distinct points to exactly `size` of them (`size < points.size()`)
+// with CGAL::random_simplify_point_set(), whose shuffle draws from a default-seeded
+// boost::rand48: the same subset on every run, platform and thread count. Replaces `points` by
+// the kept ones (in input order) and returns, for every former point, the index of its nearest
+// kept point (kd-tree); `kept` receives the former index of every kept point.
+template <typename ConcurrencyTag>
+std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t size, std::vector<std::size_t>& kept)
+{
+  const std::size_t n = points.size();
+  CGAL_precondition(size > 0 && size < n);
+  std::vector<std::size_t> indices(n);
+  std::iota(indices.begin(), indices.end(), std::size_t(0));
+  // CGAL keeps floor(n * (100 - percentage) / 100) points: aiming at size + 1/2 makes that
+  // exactly `size` whatever the rounding.
+  const double percentage = 100. - 100. * (double(size) + 0.5) / double(n);
+  const auto first_removed = CGAL::random_simplify_point_set(indices, percentage);
+  kept.assign(indices.begin(), first_removed);
+  std::sort(kept.begin(), kept.end());
+  CGAL_postcondition(kept.size() == size);
+  std::vector<Point> simplified(kept.size());
+  for(std::size_t a = 0; a < kept.size(); ++a)
+    simplified[a] = points[kept[a]];
+  size = kept.size();
+
+  typedef CGAL::Search_traits_3<Kernel> Traits_base;
+  typedef CGAL::Search_traits_adapter<std::size_t, Indexed_map<Point>, Traits_base> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+  typedef typename Search::Tree Tree;
+  const Indexed_map<Point> point_map(simplified);
+  std::vector<std::size_t> ids(size);
+  std::iota(ids.begin(), ids.end(), std::size_t(0));
+  Tree tree(ids.begin(), ids.end(), typename Tree::Splitter(), Traits(point_map));
+  tree.build();
+  std::vector<std::size_t> representative(n), all(n);
+  std::iota(all.begin(), all.end(), std::size_t(0));
+  CGAL::for_each<ConcurrencyTag>(all, [&](std::size_t i) {
+    Search search(tree, points[i], 1, 0., true, typename Search::Distance(point_map));
+    representative[i] = search.begin()->first;
+    return true;
+  });
+  points.swap(simplified);
+  return representative;
+}
+
 } // namespace internal
 /// \endcond
 
@@ -204,7 +268,8 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
 
   Every input point gets a label `0..K-1`, written to `label_map` in the order of the range;
   exact duplicates get the label of their first occurrence, and above `simplification_size`
-  distinct points every point gets the label of its grid cell. The result is the same whatever the
+  distinct points every point gets the label of its kept point (its nearest one, or its grid cell's,
+  see `Simplification_method`). The result is the same whatever the
   `ConcurrencyTag`.
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
@@ -288,14 +353,23 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
     \cgalParamNEnd
     \cgalParamNBegin{simplification_size}
       \cgalParamDescription{when the input has more distinct points than this, the stages run on a
-                            grid simplification of about this many points
-                            (`CGAL::grid_simplify_point_set()`, with the smallest cell size of
-                            the form diagonal times \f$2^{-j/8}\f$ that leaves at most this many
-                            occupied cells), and every input point takes the label of the point
-                            kept in its cell; 0 never simplifies}
+                            simplification to this many points (`simplification_method`), and
+                            every input point takes the label of its kept point; 0 never
+                            simplifies}
       \cgalParamType{`int`, 0 or at least 2(k+1)}
       \cgalParamDefault{`default_simplification_size` (20000), the density the defaults were
                         tuned at on the Princeton benchmark}
+    \cgalParamNEnd
+    \cgalParamNBegin{simplification_method}
+      \cgalParamDescription{how the simplification picks its points: a fixed pseudo-random subset of
+                            exactly `simplification_size` points, each other point labelled like
+                            its nearest kept point, or `CGAL::grid_simplify_point_set()` with at
+                            most that many occupied cells, each point labelled like its cell
+                            (see `Simplification_method`)}
+      \cgalParamType{`Simplification_method`}
+      \cgalParamDefault{`Simplification_method::random`: on Princeton clouds of 40,000 points
+                        it scores 1-RI 0.109 and 0.107 (seeds 1 and 2) against the grid's 0.112
+                        and 0.116, and 0.110 against 0.110 at 80,000 points}
     \cgalParamNEnd
   \cgalNamedParamsEnd
 
@@ -337,6 +411,11 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
   if(simplification_size < 0 || (simplification_size > 0 && std::size_t(simplification_size) < 2 * (k + 1)))
     throw Invalid_input_error("simplification_size must be 0 (never) or at least 2(k+1) = " +
                               std::to_string(2 * (k + 1)) + ", got " + std::to_string(simplification_size));
+  const Simplification_method simplification_method =
+    CGAL_LCCH_GET_PARAMETER(np, simplification_method, Simplification_method::random);
+  if(simplification_method != Simplification_method::random && simplification_method != Simplification_method::grid)
+    throw Invalid_input_error("simplification_method must be Simplification_method::random or grid, got " +
+                              std::to_string(int(simplification_method)));
 
   std::vector<std::size_t> kept;
   std::vector<std::size_t> representative = internal::representatives(all_points, kept);
@@ -349,14 +428,17 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
     throw Invalid_input_error("the input has " + std::to_string(pts.size()) +
                               " distinct points; at least " + std::to_string(k + 1) +
                               " are needed for neighborhoods of k = " + std::to_string(k) + " neighbors");
-  // Grid simplification: a point's representative is the kept point of its cell.
+  // Simplification: a point's representative is its nearest kept point (random) or the kept
+  // point of its cell (grid).
   if(simplification_size > 0 && pts.size() > std::size_t(simplification_size))
   {
     CGAL::Real_timer timer;
     timer.start();
     std::vector<std::size_t> kept_cells;
     const std::vector<std::size_t> cell =
-      internal::grid_simplify(pts, std::size_t(simplification_size), report.simplification_cell_size, kept_cells);
+      simplification_method == Simplification_method::grid
+        ? internal::grid_simplify(pts, std::size_t(simplification_size), report.simplification_cell_size, kept_cells)
+        : internal::random_simplify<ConcurrencyTag>(pts, std::size_t(simplification_size), kept_cells);
     for(std::size_t& r : representative)
       r = cell[r];
     // kept[] maps a working point to an input point (for its normal).
