@@ -887,6 +887,30 @@ TEST_CASE("By default, above simplification_size points the stages run on a rand
                                     LP::simplification_method(LS::Simplification_method::grid)));
   CHECK(grid.simplification_cell_size > 0.);
   CHECK(grid.working_points <= 8000);
+  // With exact duplicates and given normals (a Point_set_3): the duplicates collapse before the
+  // subset is drawn, every copy gets its original's label, and the kept points carry their own
+  // normals (a flipped normal map would put the shape's convex creases on the wrong side).
+  CGAL::Point_set_3<Point> ps;
+  ps.add_normal_map();
+  for(std::size_t i = 0; i < cloud.points.size(); ++i)
+    ps.insert(cloud.points[i], cloud.normals[i]);
+  for(std::size_t i = 0; i < 3000; ++i)
+    ps.insert(cloud.points[i * 7], cloud.normals[i * 7]);
+  auto ps_label = ps.add_property_map<int>("label", -1).first;
+  LS::Segmentation_report with_normals;
+  LS::segment_point_set(ps, ps_label, LP::combine(LP::segmentation_report(&with_normals), LP::simplification_size(8000)));
+  CHECK(with_normals.input_points == 33000);
+  CHECK(with_normals.distinct_points == 30000);
+  CHECK(with_normals.working_points == 8000);
+  CHECK_FALSE(with_normals.normals_estimated);
+  std::vector<int> ps_labels;
+  for(auto idx : ps)
+    ps_labels.push_back(ps_label[idx]);
+  CHECK(std::count(ps_labels.begin(), ps_labels.end(), -1) == 0);
+  for(std::size_t i = 0; i < 3000; ++i)
+    CHECK(ps_labels[30000 + i] == ps_labels[i * 7]);
+  ps_labels.resize(30000);
+  CHECK(LS::rand_index(ps_labels, cloud.labels) >= 0.97);
   // An invalid method value is an error naming the parameter.
   std::vector<int> bad(points.size(), -1);
   CHECK_THROWS_WITH(LS::segment_point_set(indices, CGAL::make_property_map(bad),
