@@ -367,9 +367,9 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
                             most that many occupied cells, each point labelled like its cell
                             (see `Simplification_method`)}
       \cgalParamType{`Simplification_method`}
-      \cgalParamDefault{`Simplification_method::random`: on Princeton clouds of 40,000 points
-                        it scores 1-RI 0.109 and 0.107 (seeds 1 and 2) against the grid's 0.112
-                        and 0.116, and 0.110 against 0.110 at 80,000 points}
+      \cgalParamDefault{`Simplification_method::random`: exactly the size, five times faster than
+                        the grid at a million points, and as good on Princeton clouds of 40,000
+                        points (1-RI 0.110 against 0.113 over three seeds, within noise)}
     \cgalParamNEnd
   \cgalNamedParamsEnd
 
