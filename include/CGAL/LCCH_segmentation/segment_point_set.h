@@ -231,14 +231,13 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
   std::vector<Point> simplified(kept.size());
   for(std::size_t a = 0; a < kept.size(); ++a)
     simplified[a] = points[kept[a]];
-  size = kept.size();
 
   typedef CGAL::Search_traits_3<Kernel> Traits_base;
   typedef CGAL::Search_traits_adapter<std::size_t, Indexed_map<Point>, Traits_base> Traits;
   typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
   typedef typename Search::Tree Tree;
   const Indexed_map<Point> point_map(simplified);
-  std::vector<std::size_t> ids(size);
+  std::vector<std::size_t> ids(simplified.size());
   std::iota(ids.begin(), ids.end(), std::size_t(0));
   Tree tree(ids.begin(), ids.end(), typename Tree::Splitter(), Traits(point_map));
   tree.build();
