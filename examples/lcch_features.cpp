@@ -3,7 +3,7 @@
 // features can be looked at in MeshLab or CloudCompare.
 //
 //   lcch_features INPUT [-o OUTPUT.ply] [-k K] [--planar T] [--convex T] [--concave T]
-//                 [--normalization none|mean_spacing] [--estimate-normals]
+//                 [--normalization none|mean_spacing|reference_density] [--estimate-normals]
 
 #include <CGAL/LCCH_segmentation/concave_convex_features.h>
 #include <CGAL/LCCH_segmentation/estimate_normals.h>
@@ -44,7 +44,8 @@ void usage(std::ostream& out)
          "  --planar T            planar threshold (default 0.05)\n"
          "  --convex T            convex threshold (default 0.15)\n"
          "  --concave T           concave threshold (default -0.15)\n"
-         "  --normalization M     none (default) or mean_spacing\n"
+         "  --normalization M     none (default), mean_spacing or reference_density (the\n"
+         "                        values of a 5000-point sampling of the same surface)\n"
          "  --estimate-normals    estimate normals even if the input has some\n"
          "  -h, --help            this help\n";
 }
@@ -93,15 +94,7 @@ int main(int argc, char** argv)
       else if(arg == "--concave")
         concave = parse_number(arg, value());
       else if(arg == "--normalization")
-      {
-        const std::string m = value();
-        if(m == "none")
-          normalization = LS::Relation_normalization::none;
-        else if(m == "mean_spacing")
-          normalization = LS::Relation_normalization::mean_spacing;
-        else
-          throw std::invalid_argument("--normalization expects none or mean_spacing, got '" + m + "'");
-      }
+        normalization = LS::relation_normalization_from_string(value()); // the error lists the names
       else if(arg == "--estimate-normals")
         force_normals = true;
       else if(!arg.empty() && arg[0] == '-')

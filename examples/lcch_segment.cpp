@@ -192,15 +192,7 @@ int main(int argc, char** argv)
       else if(arg == "--simplify")
         simplification_size = int(parse_number(arg, value()));
       else if(arg == "--simplify-method")
-      {
-        const std::string m = value();
-        if(m == "random")
-          simplification_method = LS::Simplification_method::random;
-        else if(m == "grid")
-          simplification_method = LS::Simplification_method::grid;
-        else
-          throw std::invalid_argument("--simplify-method expects random or grid, got '" + m + "'");
-      }
+        simplification_method = LS::simplification_method_from_string(value()); // the error lists the names
       else if(arg == "--seed")
         seed = (unsigned int)(parse_integer(arg, value(), 0., 4294967295.));
       else if(arg == "--estimate-normals")

@@ -747,6 +747,19 @@ TEST_CASE("The merging's named parameters reach it; bad values name the paramete
              Catch::Contains("merge_maximum_sdf_ratio"));
 }
 
+TEST_CASE("Simplification_method: names round-trip and a bad name is reported with the valid names",
+          "[simplification][names]")
+{
+  CHECK(LS::to_string(LS::Simplification_method::random) == "random");
+  CHECK(LS::to_string(LS::Simplification_method::grid) == "grid");
+  CHECK(LS::simplification_method_from_string("random") == LS::Simplification_method::random);
+  CHECK(LS::simplification_method_from_string("grid") == LS::Simplification_method::grid);
+  CHECK_THROWS_WITH(LS::simplification_method_from_string("voxel"),
+                    Catch::Contains("\"voxel\"") && Catch::Contains("random") && Catch::Contains("grid"));
+  CHECK_THROWS_AS(LS::simplification_method_from_string(" grid"), std::invalid_argument);
+  CHECK_THROWS_WITH(LS::to_string(LS::Simplification_method(7)), Catch::Contains("Simplification_method"));
+}
+
 TEST_CASE("Above simplification_size points, the stages run on a grid simplification and every point gets its cell's label",
           "[pipeline][simplification]")
 {

@@ -347,6 +347,38 @@ TEST_CASE("command line", "[psb_runner][options]") {
 #endif
 }
 
+TEST_CASE("lcch parameters: enum options by name, a bad name is reported with the key and the valid names",
+          "[psb_runner][options]") {
+  psb::Method_instance m = psb::make_method("lcch");
+  REQUIRE(m.point);
+  psb::Stage_times times;
+  const psb::Point_list no_points;
+  const auto message = [&](const psb::Method_parameters& params) {
+    try {
+      m.point->segment(no_points, nullptr, params, times);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  const std::string bad_normalization = message({{"relation_normalization", "by_density"}});
+  CHECK_THAT(bad_normalization, Catch::Contains("relation_normalization") && Catch::Contains("by_density") &&
+                                  Catch::Contains("none") && Catch::Contains("mean_spacing") &&
+                                  Catch::Contains("reference_density"));
+  const std::string bad_method = message({{"simplification_method", "Grid"}});
+  CHECK_THAT(bad_method, Catch::Contains("simplification_method") && Catch::Contains("\"Grid\"") &&
+                           Catch::Contains("random") && Catch::Contains("grid"));
+  // Valid names pass the option parsing: what fails then is the empty cloud, not the option.
+  for (const char* name : {"none", "mean_spacing", "reference_density"}) {
+    const std::string e = message({{"relation_normalization", name}});
+    CHECK_THAT(e, !Catch::Contains("parameter") && Catch::Contains("empty"));
+  }
+  for (const char* name : {"random", "grid"}) {
+    const std::string e = message({{"simplification_method", name}});
+    CHECK_THAT(e, !Catch::Contains("parameter") && Catch::Contains("empty"));
+  }
+}
+
 TEST_CASE("results CSV: round trip", "[psb_runner][results]") {
   std::vector<psb::Result_row> rows = {make_row(1, "Human", 0.1), make_row(1, "one_segment", 0.6),
                                        make_row(21, "Human", 0.12), make_row(21, "one_segment", 0.3)};

@@ -837,3 +837,31 @@ TEST_CASE("Reference-density normalization makes relation values independent of 
   CHECK(mean_relation(3000, LS::Relation_normalization::reference_density) ==
         Approx(mean_relation(3000, LS::Relation_normalization::mean_spacing)).epsilon(1e-9));
 }
+
+TEST_CASE("Relation_normalization: names round-trip and a bad name is reported with the valid names",
+          "[relations][names]")
+{
+  const std::vector<std::pair<LS::Relation_normalization, std::string>> expected = {
+      {LS::Relation_normalization::none, "none"},
+      {LS::Relation_normalization::mean_spacing, "mean_spacing"},
+      {LS::Relation_normalization::reference_density, "reference_density"}};
+  for(const auto& entry : expected)
+  {
+    CHECK(LS::to_string(entry.first) == entry.second);
+    CHECK(LS::relation_normalization_from_string(entry.second) == entry.first);
+  }
+  try
+  {
+    LS::relation_normalization_from_string("Mean_spacing");
+    FAIL("no exception for a name in the wrong case");
+  }
+  catch(const std::invalid_argument& e)
+  {
+    const std::string message = e.what();
+    CHECK(message.find("\"Mean_spacing\"") != std::string::npos);
+    for(const auto& entry : expected)
+      CHECK(message.find(entry.second) != std::string::npos);
+  }
+  CHECK_THROWS_AS(LS::relation_normalization_from_string(""), std::invalid_argument);
+  CHECK_THROWS_WITH(LS::to_string(LS::Relation_normalization(9)), Catch::Contains("Relation_normalization"));
+}

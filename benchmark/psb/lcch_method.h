@@ -84,22 +84,20 @@ struct Lcch_method : Point_method {
         throw std::invalid_argument("lcch: parameter " + key + " expects a number, got '" + it->second + "'");
       return v;
     };
-    LS::Relation_normalization normalization = LS::Relation_normalization::none;
-    if (params.count("relation_normalization")) {
-      const std::string& m = params.at("relation_normalization");
-      if (m == "mean_spacing") normalization = LS::Relation_normalization::mean_spacing;
-      else if (m == "reference_density") normalization = LS::Relation_normalization::reference_density;
-      else if (m != "none")
-        throw std::invalid_argument("lcch: relation_normalization is none, mean_spacing or reference_density");
-    }
-
-    LS::Simplification_method simplification = LS::Simplification_method::random;
-    if (params.count("simplification_method")) {
-      const std::string& m = params.at("simplification_method");
-      if (m == "grid") simplification = LS::Simplification_method::grid;
-      else if (m != "random")
-        throw std::invalid_argument("lcch: simplification_method is random or grid, got '" + m + "'");
-    }
+    // The enum options by name, through the package's own parsers (their errors list the names).
+    const auto option = [&](const std::string& key, auto from_string, auto fallback) {
+      auto it = params.find(key);
+      if (it == params.end()) return fallback;
+      try {
+        return from_string(it->second);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("lcch: parameter " + key + ": " + e.what());
+      }
+    };
+    const LS::Relation_normalization normalization =
+      option("relation_normalization", LS::relation_normalization_from_string, LS::Relation_normalization::none);
+    const LS::Simplification_method simplification =
+      option("simplification_method", LS::simplification_method_from_string, LS::Simplification_method::random);
 
     std::vector<Pwn> pwn(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {

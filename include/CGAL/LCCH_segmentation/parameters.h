@@ -7,10 +7,13 @@
 #ifndef CGAL_LCCH_SEGMENTATION_PARAMETERS_H
 #define CGAL_LCCH_SEGMENTATION_PARAMETERS_H
 
+#include <CGAL/LCCH_segmentation/internal/enum_names.h>
 #include <CGAL/Named_function_parameters.h>
 
+#include <array>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace CGAL {
 namespace LCCH_segmentation {
@@ -53,6 +56,44 @@ enum class Relation_normalization
   /// on how densely the shape is sampled; they are those of a sampling of \f$n_{ref}\f$ points.
   reference_density
 };
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+inline const std::array<std::pair<Relation_normalization, const char*>, 3>& relation_normalization_names()
+{
+  static const std::array<std::pair<Relation_normalization, const char*>, 3> names = {
+      {{Relation_normalization::none, "none"},
+       {Relation_normalization::mean_spacing, "mean_spacing"},
+       {Relation_normalization::reference_density, "reference_density"}}};
+  return names;
+}
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationStage1
+  The name of `normalization`: the enumerator's name, e.g. `"mean_spacing"`.
+
+  \throws std::invalid_argument if `normalization` is not one of the enumerators
+*/
+inline std::string to_string(Relation_normalization normalization)
+{
+  return internal::enum_to_name(internal::relation_normalization_names(), normalization,
+                                "Relation_normalization");
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationStage1
+  The normalization named `name`, the inverse of `to_string()`; for command lines and
+  configuration files.
+
+  \throws std::invalid_argument if `name` names no normalization; the message quotes `name` and
+          lists the valid names
+*/
+inline Relation_normalization relation_normalization_from_string(const std::string& name)
+{
+  return internal::enum_from_name(internal::relation_normalization_names(), name, "relation normalization");
+}
 
 namespace internal_np {
 

@@ -7,6 +7,7 @@
 #ifndef CGAL_LCCH_SEGMENTATION_SAMPLE_SHAPES_H
 #define CGAL_LCCH_SEGMENTATION_SAMPLE_SHAPES_H
 
+#include <CGAL/LCCH_segmentation/internal/enum_names.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
@@ -610,10 +611,7 @@ Labeled_point_cloud<Kernel> generate_sample_shape(Sample_shape shape, std::size_
 */
 inline std::string to_string(Sample_shape shape)
 {
-  for(const auto& entry : internal::sample_shapes::shape_names())
-    if(entry.first == shape)
-      return entry.second;
-  throw std::invalid_argument("to_string(): unknown Sample_shape value " + std::to_string(static_cast<int>(shape)));
+  return internal::enum_to_name(internal::sample_shapes::shape_names(), shape, "Sample_shape");
 }
 
 /*!
@@ -625,14 +623,7 @@ inline std::string to_string(Sample_shape shape)
 */
 inline Sample_shape sample_shape_from_string(const std::string& name)
 {
-  std::string valid;
-  for(const auto& entry : internal::sample_shapes::shape_names())
-  {
-    if(name == entry.second)
-      return entry.first;
-    valid += (valid.empty() ? "" : ", ") + std::string(entry.second);
-  }
-  throw std::invalid_argument("unknown sample shape \"" + name + "\"; valid names: " + valid);
+  return internal::enum_from_name(internal::sample_shapes::shape_names(), name, "sample shape");
 }
 
 /*!

@@ -32,6 +32,7 @@
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(last_stage)
@@ -70,6 +71,41 @@ enum class Simplification_method
   /// takes the label of the point kept in its cell.
   grid
 };
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+inline const std::array<std::pair<Simplification_method, const char*>, 2>& simplification_method_names()
+{
+  static const std::array<std::pair<Simplification_method, const char*>, 2> names = {
+      {{Simplification_method::random, "random"}, {Simplification_method::grid, "grid"}}};
+  return names;
+}
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationPipeline
+  The name of `method`: the enumerator's name, `"random"` or `"grid"`.
+
+  \throws std::invalid_argument if `method` is not one of the enumerators
+*/
+inline std::string to_string(Simplification_method method)
+{
+  return internal::enum_to_name(internal::simplification_method_names(), method, "Simplification_method");
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationPipeline
+  The method named `name`, the inverse of `to_string()`; for command lines and configuration
+  files.
+
+  \throws std::invalid_argument if `name` names no method; the message quotes `name` and lists
+          the valid names
+*/
+inline Simplification_method simplification_method_from_string(const std::string& name)
+{
+  return internal::enum_from_name(internal::simplification_method_names(), name, "simplification method");
+}
 
 /*!
   \ingroup PkgLCCHSegmentationPipeline
