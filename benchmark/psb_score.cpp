@@ -11,10 +11,14 @@
 //                      LCE, 1-RI, number of segments, number of comparisons
 //   OUT/summary.md     one table per metric, categories as rows plus "All" (mean over models)
 // SEL: all (default), or a comma-separated list of ids, ranges (1-5) and category names (Cup).
+// With --oracle-merge, each folder also gets a column "<name>+oracle_merge": its segmentation after
+// merging adjacent segments while a union lowers 1 - RI against the humans (psb/oracle_merge.h),
+// a diagnostic of how much of the error is extra cuts and how much is the boundaries.
 #include "psb/dataset.h"
 #include "psb/evaluate.h"
 #include "psb/mesh.h"
 #include "psb/metrics.h"
+#include "psb/oracle_merge.h"
 #include "psb/report.h"
 
 #include <chrono>
@@ -41,6 +45,9 @@ void usage(std::ostream& os) {
         "  --method NAME     name of the preceding --seg-folder (default: the folder's name)\n"
         "  --models SEL      all (default) | ids, ranges and categories, comma separated: 1-5,Cup,301\n"
         "  --out DIR         output folder (created): per_model.csv, summary.md\n"
+        "  --oracle-merge    also score each folder after the oracle merge: adjacent segments\n"
+        "                    merged while that lowers 1-RI against the humans (a diagnostic:\n"
+        "                    the error left is the boundaries', not the extra cuts')\n"
         "  --threads N       worker threads over models (default: all cores)\n"
         "  -h, --help        this text\n";
 }
@@ -53,7 +60,7 @@ struct Folder {
 
 int main(int argc, char** argv) {
   std::string data_dir, out_dir, selection = "all";
-  bool human = false;
+  bool human = false, oracle = false;
   std::vector<Folder> folders;
   unsigned threads = 0;
   try {
@@ -74,6 +81,8 @@ int main(int argc, char** argv) {
         selection = value();
       } else if (a == "--human") {
         human = true;
+      } else if (a == "--oracle-merge") {
+        oracle = true;
       } else if (a == "--seg-folder") {
         const std::string d = value();
         folders.push_back({d, std::filesystem::path(d).lexically_normal().filename().string()});
@@ -92,6 +101,7 @@ int main(int argc, char** argv) {
     if (data_dir.empty()) throw std::invalid_argument("--data is required");
     if (out_dir.empty()) throw std::invalid_argument("--out is required");
     if (!human && folders.empty()) throw std::invalid_argument("give --human and/or --seg-folder DIR");
+    if (oracle && folders.empty()) throw std::invalid_argument("--oracle-merge needs a --seg-folder");
   } catch (const std::exception& e) {
     std::cerr << "psb_score: " << e.what() << "\n";
     usage(std::cerr);
@@ -123,9 +133,17 @@ int main(int argc, char** argv) {
             if (!std::filesystem::exists(path)) {
               r.warnings.push_back(f.name + ": no " + path);
               r.folders.emplace_back();
+              if (oracle) r.folders.emplace_back();
               continue;
             }
-            r.folders.emplace_back(psb::score_against_humans(d, psb::read_seg(path, d.context.num_faces)));
+            const std::vector<int> labels = psb::read_seg(path, d.context.num_faces);
+            r.folders.emplace_back(psb::score_against_humans(d, labels));
+            if (oracle) {
+              if (d.humans.empty())
+                r.folders.emplace_back();
+              else
+                r.folders.emplace_back(psb::score_against_humans(d, psb::oracle_merge(d.context, labels, d.humans).labels));
+            }
           }
           return r;
         },
@@ -133,7 +151,10 @@ int main(int argc, char** argv) {
 
     std::vector<psb::MethodResults> methods;
     if (human) methods.push_back({"Human", {}});
-    for (const auto& f : folders) methods.push_back({f.name, {}});
+    for (const auto& f : folders) {
+      methods.push_back({f.name, {}});
+      if (oracle) methods.push_back({f.name + "+oracle_merge", {}});
+    }
     std::size_t warnings = 0;
     for (const auto& r : per_model) {
       std::size_t k = 0;

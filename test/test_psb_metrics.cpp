@@ -8,6 +8,7 @@
 #include "psb/evaluate.h"
 #include "psb/mesh.h"
 #include "psb/metrics.h"
+#include "psb/oracle_merge.h"
 #include "psb/report.h"
 
 #include <chrono>
@@ -348,6 +349,72 @@ TEST_CASE("psb: the sparse contingency path (K1*K2 >> F) agrees with the formula
   const double count = ((n + 1.0) * (n + 1.0) - 2.0) + (n + 1.0);
   REQUIRE(s.cd.has_value());
   CHECK(*s.cd == Approx(sum / count / ctx.average_radius));
+}
+
+TEST_CASE("psb: oracle merge of a refinement gives the human segmentation back", "[psb][oracle]") {
+  const Cube c = cube();
+  const psb::MeshContext ctx(c.mesh);
+  const std::vector<int> sides = by_side(c, {0, 1, 2, 3, 4, 5});
+  const std::vector<psb::Segmentation> human = {psb::prepare(ctx, sides)};
+  std::vector<int> per_face(12);
+  for (int f = 0; f < 12; ++f) per_face[std::size_t(f)] = 11 - f;  // ids in any order
+  const psb::Oracle_merge_result r = psb::oracle_merge(ctx, per_face, human);
+  CHECK(r.segments_before == 12);
+  CHECK(r.segments_after == 6);
+  CHECK(r.error_before == Approx(6.0 / 66.0));  // the 6 face pairs of a side, of 66
+  CHECK(r.error_after == 0.0);
+  // The same partition as the human one (ids may differ).
+  for (int f = 0; f < 12; ++f)
+    for (int g = 0; g < 12; ++g)
+      CHECK((r.labels[std::size_t(f)] == r.labels[std::size_t(g)]) == (c.side[std::size_t(f)] == c.side[std::size_t(g)]));
+  // Already the human one: nothing to merge.
+  const psb::Oracle_merge_result same = psb::oracle_merge(ctx, sides, human);
+  CHECK(same.segments_after == 6);
+  CHECK(same.error_after == 0.0);
+  CHECK_THROWS_AS(psb::oracle_merge(ctx, sides, {}), std::invalid_argument);
+  CHECK_THROWS_AS(psb::oracle_merge(ctx, std::vector<int>(11, 0), human), std::invalid_argument);
+}
+
+TEST_CASE("psb: oracle merge joins adjacent segments only, coarsens, and never raises 1-RI", "[psb][oracle]") {
+  const Cube c = cube();
+  const psb::MeshContext ctx(c.mesh);
+  // A human segment made of two opposite sides (top and bottom, which share no edge) and the ring
+  // of the four others: merging the six sides can join the ring, but never top with bottom.
+  const std::vector<psb::Segmentation> caps = {psb::prepare(ctx, by_side(c, {1, 1, 1, 1, 0, 0}))};
+  const psb::Oracle_merge_result r = psb::oracle_merge(ctx, by_side(c, {0, 1, 2, 3, 4, 5}), caps);
+  CHECK(r.segments_after == 3);
+  CHECK(r.labels[8] != r.labels[10]);  // faces 8, 9 bottom, 10, 11 top
+  CHECK(r.labels[0] == r.labels[2]);
+  CHECK(r.labels[0] == r.labels[6]);
+  CHECK(r.error_after < r.error_before);
+  CHECK(r.error_after > 0.0);
+
+  // Random segmentations against several random humans: the result is a coarsening of the input,
+  // its error is the mean of rand_index_error() over the humans, and it is not above the input's.
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> pick(0, 4);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<int> labels(12);
+    for (int& l : labels) l = pick(rng);
+    std::vector<psb::Segmentation> humans;
+    for (int h = 0; h < 3; ++h) {
+      std::vector<int> hl(12);
+      for (int& l : hl) l = pick(rng) % 3;
+      humans.push_back(psb::prepare(ctx, hl));
+    }
+    const psb::Oracle_merge_result m = psb::oracle_merge(ctx, labels, humans);
+    CHECK(m.error_after <= m.error_before + 1e-12);
+    CHECK(m.segments_after <= m.segments_before);
+    for (int f = 0; f < 12; ++f)
+      for (int g = 0; g < 12; ++g)
+        if (labels[std::size_t(f)] == labels[std::size_t(g)]) CHECK(m.labels[std::size_t(f)] == m.labels[std::size_t(g)]);
+    double mean = 0;
+    const psb::Segmentation merged = psb::prepare(ctx, m.labels);
+    for (const auto& h : humans) mean += psb::rand_index_error(ctx, merged, h) / 3.0;
+    CHECK(m.error_after == Approx(mean));
+    // Deterministic.
+    CHECK(psb::oracle_merge(ctx, labels, humans).labels == m.labels);
+  }
 }
 
 TEST_CASE("psb: OFF and SEG input/output", "[psb]") {
