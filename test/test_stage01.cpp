@@ -850,18 +850,11 @@ TEST_CASE("Relation_normalization: names round-trip and a bad name is reported w
     CHECK(LS::to_string(entry.first) == entry.second);
     CHECK(LS::relation_normalization_from_string(entry.second) == entry.first);
   }
-  try
-  {
-    LS::relation_normalization_from_string("Mean_spacing");
-    FAIL("no exception for a name in the wrong case");
-  }
-  catch(const std::invalid_argument& e)
-  {
-    const std::string message = e.what();
-    CHECK(message.find("\"Mean_spacing\"") != std::string::npos);
-    for(const auto& entry : expected)
-      CHECK(message.find(entry.second) != std::string::npos);
-  }
+  // A name in the wrong case: the message quotes it and lists every valid name.
+  CHECK_THROWS_AS(LS::relation_normalization_from_string("Mean_spacing"), std::invalid_argument);
+  CHECK_THROWS_WITH(LS::relation_normalization_from_string("Mean_spacing"),
+                    Catch::Contains("\"Mean_spacing\"") && Catch::Contains(expected[0].second) &&
+                      Catch::Contains(expected[1].second) && Catch::Contains(expected[2].second));
   CHECK_THROWS_AS(LS::relation_normalization_from_string(""), std::invalid_argument);
   CHECK_THROWS_WITH(LS::to_string(LS::Relation_normalization(9)), Catch::Contains("Relation_normalization"));
 }

@@ -11,13 +11,10 @@
 
 #include "psb/metrics.h"
 
-#include <algorithm>
 #include <cstddef>
-#include <limits>
 #include <numeric>
 #include <set>
 #include <stdexcept>
-#include <utility>
 #include <vector>
 
 namespace psb {
