@@ -745,6 +745,93 @@ TEST_CASE("The merging's named parameters reach it; bad values name the paramete
   CHECK_THAT(message_of(LP::merge_maximum_sdf_ratio(0.5)), Catch::Contains("merge_maximum_sdf_ratio"));
   CHECK_THAT(message_of(LP::merge_maximum_sdf_ratio(std::numeric_limits<double>::quiet_NaN())),
              Catch::Contains("merge_maximum_sdf_ratio"));
+  // The relaxed pass: with no segment count too small for it and a bound of 0 (the guard off),
+  // every pair merges although the first pass merges nothing; bad values name the parameter.
+  std::vector<int> relaxed_all;
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK(run(LP::combine(LP::merge_minimum_normalized_cut(inf), LP::merge_minimum_part_normalized_cut(inf),
+                        LP::merge_maximum_sdf_ratio(inf), LP::merge_relaxed_minimum_segments(0),
+                        LP::merge_relaxed_minimum_normalized_cut(0.)),
+            relaxed_all) == 1);
+  CHECK_THAT(message_of(LP::merge_relaxed_minimum_segments(-1)), Catch::Contains("merge_relaxed_minimum_segments"));
+  CHECK_THAT(message_of(LP::merge_relaxed_minimum_normalized_cut(-1.)),
+             Catch::Contains("merge_relaxed_minimum_normalized_cut"));
+  CHECK_THAT(message_of(LP::merge_relaxed_minimum_normalized_cut(std::numeric_limits<double>::quiet_NaN())),
+             Catch::Contains("merge_relaxed_minimum_normalized_cut"));
+}
+
+TEST_CASE("When many segments remain, the merging goes on with the relaxed bound until fewer remain",
+          "[pipeline][merge]")
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  const Stages_01 sphere = stages_01(LS::Sample_shape::sphere, 6000);
+  const std::size_t n = sphere.points.size();
+  const auto count = [](const std::vector<std::size_t>& labels) {
+    return std::set<std::size_t>(labels.begin(), labels.end()).size();
+  };
+  // The sphere's halves score about 3.6 against the whole sphere: under the first bound of 5, over
+  // a relaxed bound of 3, under one of 4 (the part score off, so that only that score decides).
+  std::vector<std::size_t> halves(n);
+  for(std::size_t i = 0; i < n; ++i)
+    halves[i] = sphere.points[i].z() > 0. ? 1 : 0;
+  LS::Weak_cut_merging_options options;
+  CHECK(options.relaxed_minimum_segments == 10);
+  CHECK(options.relaxed_minimum_normalized_cut == 3.);
+  options.minimum_part_normalized_cut = inf;
+  CHECK(count(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options)) == 2); // 2 < 10 segments
+  options.relaxed_minimum_segments = 2;
+  CHECK(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options) == std::vector<std::size_t>(n, 0));
+  options.relaxed_minimum_segments = 3;
+  CHECK(count(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options)) == 2);
+  options.relaxed_minimum_segments = 2;
+  options.relaxed_minimum_normalized_cut = 4.;
+  CHECK(count(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options)) == 2);
+  // A relaxed bound not below the first one is no second pass.
+  options.relaxed_minimum_normalized_cut = 5.;
+  options.minimum_normalized_cut = 3.;
+  CHECK(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options) == std::vector<std::size_t>(n, 0));
+  options.minimum_normalized_cut = 5.;
+  CHECK(count(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options)) == 2);
+
+  // Eight lunes, the first pass off and a relaxed bound of 0 (every pair qualifies): the pass
+  // merges while at least `relaxed_minimum_segments` remain, so it stops at one fewer; at 0 it
+  // merges everything. The labels of absent ids do not count (the lunes take the even ids).
+  std::vector<std::size_t> lunes(n);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const double angle = std::atan2(sphere.points[i].y(), sphere.points[i].x()) + 3.14159265358979;
+    lunes[i] = 2 * (std::min)(std::size_t(7), std::size_t(angle / (2. * 3.14159265358979 / 8.)));
+  }
+  REQUIRE(count(lunes) == 8);
+  LS::Weak_cut_merging_options lune_options;
+  lune_options.minimum_normalized_cut = inf;
+  lune_options.minimum_part_normalized_cut = inf;
+  lune_options.relaxed_minimum_normalized_cut = 0.;
+  for(std::size_t t : {std::size_t(9), std::size_t(8), std::size_t(5), std::size_t(2), std::size_t(1), std::size_t(0)})
+  {
+    INFO("relaxed_minimum_segments " << t);
+    lune_options.relaxed_minimum_segments = t;
+    const std::vector<std::size_t> merged = LS::merge_across_weak_cuts(sphere.graph, sphere.features, lunes, lune_options);
+    CHECK(count(merged) == (t > 8 ? std::size_t(8) : t <= 1 ? std::size_t(1) : t - 1));
+    // Merging only joins lunes: every lune stays in one segment.
+    std::map<std::size_t, std::set<std::size_t> > segments_of_lune;
+    for(std::size_t i = 0; i < n; ++i)
+      segments_of_lune[lunes[i]].insert(merged[i]);
+    for(const auto& kv : segments_of_lune)
+      CHECK(kv.second.size() == 1);
+  }
+  // The thickness guard holds in the relaxed pass: halves whose shape diameters differ by a
+  // factor 4 stay apart, at a factor 2 they merge.
+  LS::Weak_cut_merging_options guarded = lune_options;
+  guarded.relaxed_minimum_segments = 0;
+  const auto with_ratio = [&](double ratio) {
+    std::vector<double> sdf(n);
+    for(std::size_t i = 0; i < n; ++i)
+      sdf[i] = halves[i] ? 0.1 * ratio : 0.1;
+    return count(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, guarded, &sdf));
+  };
+  CHECK(with_ratio(4.) == 2);
+  CHECK(with_ratio(2.) == 1);
 }
 
 TEST_CASE("Simplification_method: names round-trip and a bad name is reported with the valid names",

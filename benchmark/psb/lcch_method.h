@@ -60,7 +60,8 @@ struct Lcch_method : Point_method {
       "split_neck_maximum_normalized_cut", "split_neck_maximum_ratio", "split_protrusion_maximum_normalized_cut",
       "split_protrusion_maximum_part_share",
       "split_protrusion_maximum_root_weight", "merge_segments", "merge_minimum_normalized_cut",
-      "merge_minimum_part_normalized_cut", "merge_maximum_sdf_ratio", "simplification_size", "simplification_method",
+      "merge_minimum_part_normalized_cut", "merge_maximum_sdf_ratio", "merge_relaxed_minimum_segments",
+      "merge_relaxed_minimum_normalized_cut", "simplification_size", "simplification_method",
       "last_stage"};
     for (const auto& kv : params) {
       bool known = false;
@@ -153,6 +154,10 @@ struct Lcch_method : Point_method {
       LP::merge_minimum_part_normalized_cut(
         number("merge_minimum_part_normalized_cut", weak_merge.minimum_part_normalized_cut)),
       LP::merge_maximum_sdf_ratio(number("merge_maximum_sdf_ratio", weak_merge.maximum_sdf_ratio)),
+      LP::merge_relaxed_minimum_segments(
+        int(number("merge_relaxed_minimum_segments", double(weak_merge.relaxed_minimum_segments)))),
+      LP::merge_relaxed_minimum_normalized_cut(
+        number("merge_relaxed_minimum_normalized_cut", weak_merge.relaxed_minimum_normalized_cut)),
       LP::simplification_size(int(number("simplification_size", double(LS::default_simplification_size)))),
       LP::simplification_method(simplification),
       LP::last_stage(int(number("last_stage", 5))), LP::segmentation_report(&report));

@@ -42,6 +42,8 @@ CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_segments)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_minimum_normalized_cut)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_minimum_part_normalized_cut)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_maximum_sdf_ratio)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_relaxed_minimum_segments)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_relaxed_minimum_normalized_cut)
 
 namespace CGAL {
 namespace LCCH_segmentation {
@@ -504,6 +506,16 @@ struct Weak_cut_merging_options
   /// than this factor never merge: parts of clearly different thickness stay apart, such as a
   /// fish's fin and its body, whose border is smooth. Infinity: off. Default 3.
   double maximum_sdf_ratio = 3.;
+  /// A shape seldom has many parts: when the merging stops with at least
+  /// `relaxed_minimum_segments` segments, it goes on with `relaxed_minimum_normalized_cut` in
+  /// place of `minimum_normalized_cut` (the part score and the thickness guard unchanged), as
+  /// long as that many segments remain. It joins the weakest of many borders, such as the
+  /// pieces of a bust's face or of an octopus's tentacles, and leaves a shape with fewer
+  /// segments as it is. 0: the lower bound applies to every shape. Default 10.
+  std::size_t relaxed_minimum_segments = 10;
+  /// The bound on `sqrt(n)` times the normalized cut of that second pass (see
+  /// `relaxed_minimum_segments`); at least `minimum_normalized_cut`: off. Default 3.
+  double relaxed_minimum_normalized_cut = 3.;
 };
 
 /*!
@@ -606,11 +618,20 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
     const auto exceeds = [](double value, double threshold) {
       return threshold > 0. ? value / threshold : std::numeric_limits<double>::infinity();
     };
+    // The bound on the score against the whole shape: `minimum_normalized_cut`, then, once no
+    // pair qualifies and many segments remain, the relaxed bound.
+    double whole_bound = options.minimum_normalized_cut;
     const auto priority = [&](std::size_t a, std::size_t b) {
       const double c = normalized_cut(a, b);
-      return (std::max)(exceeds(root_n * c, options.minimum_normalized_cut),
+      return (std::max)(exceeds(root_n * c, whole_bound),
                         exceeds(std::sqrt((std::min)(size[a], size[b])) * c, options.minimum_part_normalized_cut));
     };
+    const bool relaxable = options.relaxed_minimum_normalized_cut < options.minimum_normalized_cut;
+    bool relaxed = false;
+    // The segments that hold points (the labels may skip some ids).
+    std::size_t alive_count = 0;
+    for(double m : size)
+      alive_count += m > 0. ? 1 : 0;
     std::vector<std::size_t> parent(K);
     std::iota(parent.begin(), parent.end(), std::size_t(0));
     std::vector<char> alive(K, 1);
@@ -660,9 +681,18 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
               }
             }
       if(!(best >= 1.))
+      {
+        if(relaxed || !relaxable || alive_count < options.relaxed_minimum_segments)
+          break;
+        relaxed = true;
+        whole_bound = options.relaxed_minimum_normalized_cut;
+        continue;
+      }
+      if(relaxed && alive_count < options.relaxed_minimum_segments)
         break;
       // b into a.
       const std::size_t a = best_a, b = best_b;
+      --alive_count;
       inside[a] += inside[b] + weight_between(a, b) * 2.;
       size[a] += size[b];
       std::vector<std::pair<std::size_t, double> > row;
@@ -774,6 +804,14 @@ Weak_cut_merging_options weak_cut_merging_options(const NamedParameters& np)
   if(!(o.maximum_sdf_ratio >= 1.))
     throw Invalid_input_error("merge_maximum_sdf_ratio must be at least 1 (infinity: off), got " +
                               std::to_string(o.maximum_sdf_ratio));
+  const int relaxed_segments = CGAL_LCCH_GET_PARAMETER(np, merge_relaxed_minimum_segments, int(o.relaxed_minimum_segments));
+  if(relaxed_segments < 0)
+    throw Invalid_input_error("merge_relaxed_minimum_segments must be non-negative, got " +
+                              std::to_string(relaxed_segments));
+  o.relaxed_minimum_segments = std::size_t(relaxed_segments);
+  o.relaxed_minimum_normalized_cut =
+    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, merge_relaxed_minimum_normalized_cut, o.relaxed_minimum_normalized_cut),
+                       "merge_relaxed_minimum_normalized_cut", " (infinity: off)", false);
   return o;
 }
 
