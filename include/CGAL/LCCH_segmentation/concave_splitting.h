@@ -510,11 +510,16 @@ struct Weak_cut_merging_options
   /// `relaxed_minimum_segments` segments, it goes on with `relaxed_minimum_normalized_cut` in
   /// place of `minimum_normalized_cut` (the part score and the thickness guard unchanged), as
   /// long as that many segments remain. It joins the weakest of many borders, such as the
-  /// pieces of a bust's face or of an octopus's tentacles, and leaves a shape with fewer
-  /// segments as it is. 0: the lower bound applies to every shape. Default 10.
+  /// patches of a bust's face or the pieces of a vase's body, and leaves a shape with fewer
+  /// segments as it is. 0: the lower bound applies to every shape. Default 10, with the bound
+  /// 3: on the 95 Princeton models at sampling seeds 1, 2 and 3, 1-RI 0.1005, 0.1058 and 0.1084
+  /// (no second pass) to 0.0991, 0.1049 and 0.1078; 8: 0.0991, 0.1044, 0.1078; 12: 0.0992,
+  /// 0.1050, 0.1079; 6: 0.1002, 0.1050, 0.1079.
   std::size_t relaxed_minimum_segments = 10;
   /// The bound on `sqrt(n)` times the normalized cut of that second pass (see
-  /// `relaxed_minimum_segments`); at least `minimum_normalized_cut`: off. Default 3.
+  /// `relaxed_minimum_segments`); at least `minimum_normalized_cut`: off. Default 3 (with 10
+  /// segments; 2: 1-RI 0.0990, 0.1054, 0.1068; 4: 0.1000, 0.1058, 0.1080; 0.01, which merges
+  /// nearly any adjacent pair down to 9 segments: 0.1041, 0.1096, 0.1106).
   double relaxed_minimum_normalized_cut = 3.;
 };
 
@@ -532,7 +537,10 @@ struct Weak_cut_merging_options
   patch, or a patch of a smooth body cut off along a line that is hardly concave, joins its
   neighbor; parts separated by a concave crease or a neck stay apart. When `sdf` is
   given, a pair whose median shape diameters (over the points with a value) differ by more than
-  `maximum_sdf_ratio` is never merged; the medians of merged segments are taken again.
+  `maximum_sdf_ratio` is never merged; the medians of merged segments are taken again. When no
+  pair qualifies and at least `relaxed_minimum_segments` segments remain, the merging goes on
+  with `relaxed_minimum_normalized_cut` in place of `minimum_normalized_cut` until fewer remain
+  or no pair qualifies.
 
   Deterministic: ties are broken by the smaller labels.
 
