@@ -799,8 +799,8 @@ TEST_CASE("When many segments remain, the merging goes on with the relaxed bound
   std::vector<std::size_t> lunes(n);
   for(std::size_t i = 0; i < n; ++i)
   {
-    const double angle = std::atan2(sphere.points[i].y(), sphere.points[i].x()) + 3.14159265358979;
-    lunes[i] = 2 * (std::min)(std::size_t(7), std::size_t(angle / (2. * 3.14159265358979 / 8.)));
+    const double azimuth = std::atan2(sphere.points[i].y(), sphere.points[i].x()) + CGAL_PI;
+    lunes[i] = 2 * (std::min)(std::size_t(7), std::size_t(azimuth / (CGAL_PI / 4.)));
   }
   REQUIRE(count(lunes) == 8);
   LS::Weak_cut_merging_options lune_options;
