@@ -602,15 +602,17 @@ struct Merging_fixture
   }
   std::size_t number_of_regions() const { return *std::max_element(regions.begin(), regions.end()) + 1; }
 
-  // The concave-convex features of the cloud, from its exact normals.
-  LS::Concave_convex_features features() const
+  // The concave-convex features of the cloud, from its exact normals (turned inward: every
+  // convex relation becomes concave and conversely).
+  LS::Concave_convex_features features(bool inward = false) const
   {
     std::vector<LI::Point> points;
     std::vector<LI::Vector> normals;
     for(std::size_t i = 0; i < cloud.size(); ++i)
     {
       points.push_back(LI::to_internal_point(cloud.points[i]));
-      normals.push_back(LI::to_internal_vector(cloud.normals[i]));
+      const LI::Vector n = LI::to_internal_vector(cloud.normals[i]);
+      normals.push_back(inward ? -n : n);
     }
     return LI::compute_features<CGAL::Sequential_tag>(points, normals, graph, LS::Relation_thresholds(),
                                                       LS::Relation_normalization::none);
@@ -813,4 +815,54 @@ TEST_CASE("SDF merging: a narrow neck keeps two parts of equal thickness apart",
   // The neck applies to merges by thickness only: without the features there is none.
   CHECK(check_contiguous(LI::merge_regions_by_sdf(f.regions, f.number_of_regions(), mergeable, f.graph, flat,
                                                   options)) == 1);
+}
+
+TEST_CASE("SDF merging: a convex border through a narrow neck does not join parts of unlike thickness",
+          "[stage4][merging]")
+{
+  // The dumbbell's features from its normals turned inward: the bar (SDF 0.24) now meets each
+  // sphere (SDF 0.7) along a convex crease, as a fin's rim meets a fish's body, through the
+  // bar's cross-section, a narrow neck (the narrow-neck test). The SDF is the true one. With
+  // the concave veto off and any pair allowed to merge by thickness, the halves of each part
+  // merge (their border is long), the bar and the spheres only on their convex borders.
+  const Merging_fixture f(LS::Sample_shape::dumbbell);
+  const LS::Concave_convex_features features = f.features(true);
+  const std::vector<char> mergeable(f.number_of_regions(), 1);
+  LS::Sdf_merging_options options;
+  options.maximum_concave_border_share = 1.5;
+  options.threshold = 1.;
+  const auto merge = [&](const LS::Sdf_merging_options& o) {
+    return LI::merge_regions_by_sdf(f.regions, f.number_of_regions(), mergeable, f.graph, f.sdf, o, &features);
+  };
+  // The defaults: the bar stays apart from the spheres.
+  REQUIRE(options.maximum_convex_thickness_ratio < 0.7 / 0.24);
+  const auto with = merge(options);
+  CHECK(check_contiguous(with) == 3);
+  CHECK(same_partition(with, f.labels));
+  // Without the features the halves of every part still merge by thickness (the bar stays
+  // apart by its SDF), so the features are what joins the parts below.
+  CHECK(check_contiguous(LI::merge_regions_by_sdf(f.regions, f.number_of_regions(), mergeable, f.graph, f.sdf,
+                                                  LS::Sdf_merging_options())) == 3);
+  // A ratio above the parts' own, or infinite (the rule as it was), or no neck at all: the
+  // convex borders join everything.
+  LS::Sdf_merging_options o = options;
+  o.maximum_convex_thickness_ratio = 4.;
+  CHECK(check_contiguous(merge(o)) == 1);
+  o.maximum_convex_thickness_ratio = std::numeric_limits<double>::infinity();
+  CHECK(check_contiguous(merge(o)) == 1);
+  o = options;
+  o.minimum_neck = 0.;
+  CHECK(check_contiguous(merge(o)) == 1);
+  // With the convex rule off, the bar stays apart too: the neck alone holds it.
+  o = options;
+  o.minimum_convex_border_share = 1.5;
+  CHECK(same_partition(merge(o), f.labels));
+  // A bad ratio names the parameter.
+  o = options;
+  o.maximum_convex_thickness_ratio = 0.5;
+  CHECK_THROWS_WITH(merge(o), Catch::Matchers::Contains("sdf_maximum_convex_thickness_ratio"));
+  o.maximum_convex_thickness_ratio = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(merge(o), Catch::Matchers::Contains("sdf_maximum_convex_thickness_ratio"));
+  // The named parameter reaches the options.
+  CHECK(LI::sdf_merging_options_from(LP::sdf_maximum_convex_thickness_ratio(3.)).maximum_convex_thickness_ratio == 3.);
 }

@@ -54,7 +54,7 @@ struct Lcch_method : Point_method {
       "number_of_neighbors", "planar_threshold", "convex_threshold", "concave_threshold",
       "relation_normalization", "reference_number_of_points", "saddle_concave_share", "saddle_planar_share", "planar_share", "maximum_planar_angle", "convex_share", "maximum_growth_concave_share",
       "weak_concave_share", "merging_error_floor", "merging_error_ceiling", "merging_noise_factor",
-      "sdf_merging_threshold", "sdf_maximum_concave_border_share", "sdf_minimum_convex_border_share", "sdf_minimum_neck", "sdf_number_of_rays", "sdf_sample_stride",
+      "sdf_merging_threshold", "sdf_maximum_concave_border_share", "sdf_minimum_convex_border_share", "sdf_minimum_neck", "sdf_maximum_convex_thickness_ratio", "sdf_number_of_rays", "sdf_sample_stride",
       "graph_cut_band_rings", "graph_cut_smoothness", "graph_cut_concavity_scale", "graph_cut_data_cap", "minimum_segment_size",
       "split_segments", "split_maximum_normalized_cut", "split_minimum_part_share", "split_minimum_convex_share",
       "split_neck_maximum_normalized_cut", "split_neck_maximum_ratio", "split_protrusion_maximum_normalized_cut",
@@ -130,6 +130,8 @@ struct Lcch_method : Point_method {
       LP::sdf_maximum_concave_border_share(number("sdf_maximum_concave_border_share", sdf_merging.maximum_concave_border_share)),
       LP::sdf_minimum_convex_border_share(number("sdf_minimum_convex_border_share", sdf_merging.minimum_convex_border_share)),
       LP::sdf_minimum_neck(number("sdf_minimum_neck", sdf_merging.minimum_neck)),
+      LP::sdf_maximum_convex_thickness_ratio(
+        number("sdf_maximum_convex_thickness_ratio", sdf_merging.maximum_convex_thickness_ratio)),
       LP::sdf_number_of_rays(int(number("sdf_number_of_rays", double(LS::pipeline_sdf_number_of_rays)))),
       LP::sdf_sample_stride(int(number("sdf_sample_stride", double(LS::pipeline_sdf_sample_stride)))),
       LP::graph_cut_band_rings(int(number("graph_cut_band_rings", double(graph_cut.band_rings)))),

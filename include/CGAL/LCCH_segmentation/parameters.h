@@ -240,6 +240,7 @@ enum sdf_maximum_concave_border_share_t { sdf_maximum_concave_border_share };
 enum sdf_minimum_relative_range_t { sdf_minimum_relative_range };
 enum sdf_minimum_convex_border_share_t { sdf_minimum_convex_border_share };
 enum sdf_minimum_neck_t { sdf_minimum_neck };
+enum sdf_maximum_convex_thickness_ratio_t { sdf_maximum_convex_thickness_ratio };
 
 } // namespace internal_np
 
@@ -294,6 +295,8 @@ CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_minimum_relative_range)
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_minimum_convex_border_share)
 /// Smallest neck of a pair merged by its SDF, border points over the square root of the smaller region's points (default 3; 0: off).
 CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_minimum_neck)
+/// Ratio of median SDFs above which a pair merged along a convex border needs the neck `sdf_minimum_neck` too (default 1.5; infinity: off).
+CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_maximum_convex_thickness_ratio)
 /// @}
 
 #undef CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER

@@ -108,8 +108,27 @@ struct Sdf_merging_options
   /// features are given to merge_regions_by_sdf().
   double minimum_convex_border_share = 0.3;
 
-  /// Pairs merged on their SDF alone (not along a convex border) must meet along a border at
-  /// least this long relative to the smaller region: the neck of a pair is the number of
+  /// The convex-border rule waives the thickness test, not the neck: a pair whose median SDFs
+  /// differ by more than this factor merges along a convex border only if it also meets
+  /// through a neck of at least `minimum_neck`. The rim of a thin part, a fish's fin or tail, a
+  /// finger, is a convex crease, and where it runs into a thicker part it meets a patch of
+  /// that part along a short stretch: attached there, not a face of one part with it (the tail
+  /// of fish 223 of the Princeton benchmark took a large patch of the body that way). The faces of
+  /// one part meet along borders as long as the faces: a side face of a slab of thickness `t`
+  /// and length `L` meets the big face through a neck of about `2 sqrt(L / t)` (6 to 7 on the
+  /// generator's table top), a tube's cap meets its wall through about `4 sqrt(pi)`, 7. At
+  /// least 1; infinity: the convex rule needs no neck (as before). Default 1.5: on the 95
+  /// Princeton models at sampling seeds 1, 2 and 3, 1-RI 0.0991, 0.1049 and 0.1078 (infinity)
+  /// to 0.0995, 0.1012 and 0.1045 (mean 0.1039 to 0.1017; over the seeds Fish 0.205 to 0.182,
+  /// Fourleg 0.210 to 0.197, Bird 0.077 to 0.071, Hand 0.147 to 0.149); 1.25: 0.0988, 0.1036, 0.1040; 2: 0.0987, 0.1039, 0.1050. With neck 1 instead
+  /// of 3 for these pairs, 1.5: 0.0990, 0.1027, 0.1044; with neck 1 and any ratio: 0.1013,
+  /// 0.1054, 0.1062 (a narrow convex border between pieces of equal thickness, on a hand's
+  /// knuckles or a bust's face, is mostly a crease within one part).
+  double maximum_convex_thickness_ratio = 1.5;
+
+  /// Pairs merged on their SDF alone (not along a convex border, or along one between parts of
+  /// unlike thickness: `maximum_convex_thickness_ratio`) must meet along a border at least this
+  /// long relative to the smaller region: the neck of a pair is the number of
   /// border points on the side that has fewer of them, divided by the square root of the
   /// number of points of the smaller region, a ratio of a length to the square root of an
   /// area that does not depend on the density. By the short-cut rule parts are attached
@@ -141,6 +160,9 @@ inline void check_sdf_merging_options(const Sdf_merging_options& o)
     throw Invalid_input_error("sdf_minimum_convex_border_share must be non-negative");
   if(!(o.minimum_neck >= 0.))
     throw Invalid_input_error("sdf_minimum_neck must be non-negative");
+  if(!(o.maximum_convex_thickness_ratio >= 1.))
+    throw Invalid_input_error("sdf_maximum_convex_thickness_ratio must be at least 1 (infinity: off), got " +
+                              std::to_string(o.maximum_convex_thickness_ratio));
   if(o.number_of_bins < 1)
     throw Invalid_input_error("the SDF histograms need at least one bin");
   if(!(o.range_quantile >= 0. && o.range_quantile < 0.5))
@@ -252,9 +274,16 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
 
   const std::size_t bins = options.number_of_bins;
   std::vector<std::vector<double>> cumulative(R);
+  // The median SDF of each region with values, for the thickness ratio of a convex border.
+  std::vector<double> median(R, 0.);
   const auto update_histogram = [&](std::size_t r) {
     if(values[r].empty())
       return;
+    {
+      std::vector<double> copy = values[r];
+      std::nth_element(copy.begin(), copy.begin() + std::ptrdiff_t(copy.size() / 2), copy.end());
+      median[r] = copy[copy.size() / 2];
+    }
     std::pair<double, double> range = global_range;
     if(options.normalization == Sdf_histogram_normalization::per_region)
     {
@@ -333,6 +362,12 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
     const double side = double((std::min)(it->second.side[0].size(), it->second.side[1].size()));
     return side < options.minimum_neck * std::sqrt(double((std::min)(size[a], size[b])));
   };
+  // Whether the median SDFs of a pair (both with values) differ by more than
+  // `maximum_convex_thickness_ratio`.
+  const auto unlike_thickness = [&](std::size_t a, std::size_t b) {
+    const double low = (std::min)(median[a], median[b]), high = (std::max)(median[a], median[b]);
+    return high > options.maximum_convex_thickness_ratio * low;
+  };
 
   const auto candidate = [&](std::size_t r) { return mergeable[r] != 0 && !values[r].empty(); };
   typedef std::tuple<double, std::size_t, std::size_t> Entry; // (distance, smaller id, larger id)
@@ -343,10 +378,12 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
       std::swap(a, b);
     if(concave_border(a, b))
       return;
-    // A convex border merges first (distance -1, below any threshold); other pairs merge on
-    // their SDF, if their border is not a narrow neck.
-    const bool convex = convex_border(a, b);
-    if(!convex && narrow_neck(a, b))
+    // A convex border merges first (distance -1, below any threshold), unless it joins parts of
+    // unlike thickness through a narrow neck; other pairs merge on their SDF, if their border
+    // is not a narrow neck.
+    const bool narrow = narrow_neck(a, b);
+    const bool convex = convex_border(a, b) && !(narrow && unlike_thickness(a, b));
+    if(!convex && narrow)
       return;
     const double d = convex ? -1. : earth_movers_distance(cumulative[a], cumulative[b]);
     queue.insert(Entry(d, a, b));
@@ -454,6 +491,8 @@ Sdf_merging_options sdf_merging_options_from(const NamedParameters& np,
   o.minimum_convex_border_share =
     choose_parameter(get_parameter(np, lnp::sdf_minimum_convex_border_share), o.minimum_convex_border_share);
   o.minimum_neck = choose_parameter(get_parameter(np, lnp::sdf_minimum_neck), o.minimum_neck);
+  o.maximum_convex_thickness_ratio =
+    choose_parameter(get_parameter(np, lnp::sdf_maximum_convex_thickness_ratio), o.maximum_convex_thickness_ratio);
   check_sdf_merging_options(o);
   return o;
 }

@@ -335,7 +335,8 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
          parameters of `compute_shape_diameter_function()` and of `Sdf_merging_options`
          (`sdf_number_of_bins` 20, `sdf_histogram_normalization` global, `sdf_range_quantile`
          0.01, `sdf_merging_threshold` 0.14, `sdf_maximum_concave_border_share` 0.5,
-         `sdf_minimum_convex_border_share` 0.3, `sdf_minimum_neck` 3, `sdf_minimum_relative_range` 1); stage 5 `graph_cut_band_rings`,
+         `sdf_minimum_convex_border_share` 0.3, `sdf_minimum_neck` 3,
+         `sdf_maximum_convex_thickness_ratio` 1.5, `sdf_minimum_relative_range` 1); stage 5 `graph_cut_band_rings`,
          `graph_cut_smoothness`, `graph_cut_concavity_scale`, `graph_cut_data_cap` and
          `minimum_segment_size`, the fields of `Graph_cut_options` (`boundary_graph_cut()`),
          preceded by the concave splitting's `split_segments`, `split_maximum_normalized_cut`,
