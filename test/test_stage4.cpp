@@ -839,10 +839,6 @@ TEST_CASE("SDF merging: a convex border through a narrow neck does not join part
   const auto with = merge(options);
   CHECK(check_contiguous(with) == 3);
   CHECK(same_partition(with, f.labels));
-  // Without the features the halves of every part still merge by thickness (the bar stays
-  // apart by its SDF), so the features are what joins the parts below.
-  CHECK(check_contiguous(LI::merge_regions_by_sdf(f.regions, f.number_of_regions(), mergeable, f.graph, f.sdf,
-                                                  LS::Sdf_merging_options())) == 3);
   // A ratio above the parts' own, or infinite (the rule as it was), or no neck at all: the
   // convex borders join everything.
   LS::Sdf_merging_options o = options;

@@ -100,8 +100,8 @@ struct Sdf_merging_options
   double maximum_concave_border_share = 0.5;
 
   /// Pairs whose common border has at least this share of convex relations (values at or above
-  /// the planar threshold) and at most a tenth of it concave merge whatever their SDF, before
-  /// any other pair: by the minima rule a convex crease lies inside a part, not between two
+  /// the planar threshold) and at most a tenth of it concave merge whatever their SDF (unless
+  /// `maximum_convex_thickness_ratio` says otherwise), before any other pair: by the minima rule a convex crease lies inside a part, not between two
   /// (the top and the side faces of a table's slab, the cap and the wall of a tube, the rim and
   /// the wall of a cup), and their thicknesses differ because the SDF measures across the slab
   /// on one face and along it on the other. A value above 1 turns this off. Used only when the
@@ -120,10 +120,11 @@ struct Sdf_merging_options
   /// least 1; infinity: the convex rule needs no neck (as before). Default 1.5: on the 95
   /// Princeton models at sampling seeds 1, 2 and 3, 1-RI 0.0991, 0.1049 and 0.1078 (infinity)
   /// to 0.0995, 0.1012 and 0.1045 (mean 0.1039 to 0.1017; over the seeds Fish 0.205 to 0.182,
-  /// Fourleg 0.210 to 0.197, Bird 0.077 to 0.071, Hand 0.147 to 0.149); 1.25: 0.0988, 0.1036, 0.1040; 2: 0.0987, 0.1039, 0.1050. With neck 1 instead
-  /// of 3 for these pairs, 1.5: 0.0990, 0.1027, 0.1044; with neck 1 and any ratio: 0.1013,
-  /// 0.1054, 0.1062 (a narrow convex border between pieces of equal thickness, on a hand's
-  /// knuckles or a bust's face, is mostly a crease within one part).
+  /// Fourleg 0.210 to 0.197, Bird 0.077 to 0.071, Hand 0.147 to 0.149); 1.25: 0.0988, 0.1036,
+  /// 0.1040; 2: 0.0987, 0.1039, 0.1050. With neck 1 instead of 3 for these pairs, 1.5: 0.0990,
+  /// 0.1027, 0.1044; with neck 1 and any ratio: 0.1013, 0.1054, 0.1062 (a narrow convex border
+  /// between pieces of equal thickness, on a hand's knuckles or a bust's face, is mostly a
+  /// crease within one part).
   double maximum_convex_thickness_ratio = 1.5;
 
   /// Pairs merged on their SDF alone (not along a convex border, or along one between parts of
