@@ -101,7 +101,8 @@ struct Sdf_merging_options
 
   /// Pairs whose common border has at least this share of convex relations (values at or above
   /// the planar threshold) and at most a tenth of it concave merge whatever their SDF (unless
-  /// `maximum_convex_thickness_ratio` says otherwise), before any other pair: by the minima rule a convex crease lies inside a part, not between two
+  /// `maximum_convex_thickness_ratio` says otherwise), before any other pair: by the minima
+  /// rule a convex crease lies inside a part, not between two
   /// (the top and the side faces of a table's slab, the cap and the wall of a tube, the rim and
   /// the wall of a cup), and their thicknesses differ because the SDF measures across the slab
   /// on one face and along it on the other. A value above 1 turns this off. Used only when the
@@ -113,8 +114,8 @@ struct Sdf_merging_options
   /// through a neck of at least `minimum_neck`. The rim of a thin part, a fish's fin or tail, a
   /// finger, is a convex crease, and where it runs into a thicker part it meets a patch of
   /// that part along a short stretch: attached there, not a face of one part with it (the tail
-  /// of fish 223 of the Princeton benchmark took a large patch of the body that way). The faces of
-  /// one part meet along borders as long as the faces: a side face of a slab of thickness `t`
+  /// of fish 223 of the Princeton benchmark took a large patch of the body that way). The faces
+  /// of one part meet along borders as long as the faces: a side face of a slab of thickness `t`
   /// and length `L` meets the big face through a neck of about `2 sqrt(L / t)` (6 to 7 on the
   /// generator's table top), a tube's cap meets its wall through about `4 sqrt(pi)`, 7. At
   /// least 1; infinity: the convex rule needs no neck (as before). Default 1.5: on the 95
