@@ -635,6 +635,16 @@ TEST_CASE("earth mover's distance of SDF histograms", "[stage4][merging]")
   CHECK(LI::earth_movers_distance(low, half) == Approx(0.25));
 }
 
+TEST_CASE("the thickness of a region is the upper median of its SDF values", "[stage4][merging]")
+{
+  CHECK(LI::upper_median({}) == 0.);
+  CHECK(LI::upper_median({0.3}) == 0.3);
+  CHECK(LI::upper_median({0.5, 0.1, 0.3}) == 0.3);
+  // Of an even count, the larger middle value, not their mean.
+  CHECK(LI::upper_median({0.4, 0.1, 0.2, 0.3}) == 0.3);
+  CHECK(LI::upper_median({0.2, 0.2, 0.9, 0.9}) == 0.9);
+}
+
 TEST_CASE("SDF merging: equal thickness merges, different thickness does not", "[stage4][merging]")
 {
   const LS::Sdf_merging_options options;

@@ -647,16 +647,7 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
     const bool use_sdf = sdf != nullptr && std::isfinite(options.maximum_sdf_ratio);
     std::vector<std::vector<double> > sdf_values(use_sdf ? K : 0);
     std::vector<double> sdf_median(K, 0.);
-    const auto update_median = [&](std::size_t a) {
-      std::vector<double> v = sdf_values[a];
-      if(v.empty())
-      {
-        sdf_median[a] = 0.;
-        return;
-      }
-      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-      sdf_median[a] = v[v.size() / 2];
-    };
+    const auto update_median = [&](std::size_t a) { sdf_median[a] = internal::upper_median(sdf_values[a]); };
     if(use_sdf)
     {
       for(std::size_t i = 0; i < n; ++i)

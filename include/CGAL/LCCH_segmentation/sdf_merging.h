@@ -281,11 +281,7 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
   const auto update_histogram = [&](std::size_t r) {
     if(values[r].empty())
       return;
-    {
-      std::vector<double> copy = values[r];
-      std::nth_element(copy.begin(), copy.begin() + std::ptrdiff_t(copy.size() / 2), copy.end());
-      median[r] = copy[copy.size() / 2];
-    }
+    median[r] = upper_median(values[r]);
     std::pair<double, double> range = global_range;
     if(options.normalization == Sdf_histogram_normalization::per_region)
     {

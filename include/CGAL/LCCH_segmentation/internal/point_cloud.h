@@ -85,6 +85,17 @@ inline std::vector<std::size_t> relabel_by_first_appearance(const std::vector<st
   return out;
 }
 
+// The upper median of a set of values, the value at index size / 2 once sorted (0 for none):
+// the thickness of a region in stage 4 and in the merging across weak cuts.
+inline double upper_median(std::vector<double> values)
+{
+  if(values.empty())
+    return 0.;
+  const std::ptrdiff_t h = std::ptrdiff_t(values.size() / 2);
+  std::nth_element(values.begin(), values.begin() + h, values.end());
+  return values[std::size_t(h)];
+}
+
 // A property map from an index 0..n-1 to an element of an array (points, normals, ...).
 template <typename T>
 struct Indexed_map
