@@ -758,6 +758,82 @@ TEST_CASE("The merging's named parameters reach it; bad values name the paramete
              Catch::Contains("merge_relaxed_minimum_normalized_cut"));
   CHECK_THAT(message_of(LP::merge_relaxed_minimum_normalized_cut(std::numeric_limits<double>::quiet_NaN())),
              Catch::Contains("merge_relaxed_minimum_normalized_cut"));
+  // The like-thickness rule: bad values name the parameter.
+  CHECK_THAT(message_of(LP::merge_like_thickness_ratio(-1.)), Catch::Contains("merge_like_thickness_ratio"));
+  CHECK_THAT(message_of(LP::merge_like_thickness_ratio(inf)), Catch::Contains("merge_like_thickness_ratio"));
+  CHECK_THAT(message_of(LP::merge_like_thickness_ratio(std::numeric_limits<double>::quiet_NaN())),
+             Catch::Contains("merge_like_thickness_ratio"));
+  CHECK_THAT(message_of(LP::merge_like_minimum_part_normalized_cut(-1.)),
+             Catch::Contains("merge_like_minimum_part_normalized_cut"));
+  CHECK_THAT(message_of(LP::merge_like_minimum_border_weight(-0.5)), Catch::Contains("merge_like_minimum_border_weight"));
+  CHECK_THAT(message_of(LP::merge_like_minimum_border_weight(inf)), Catch::Contains("merge_like_minimum_border_weight"));
+}
+
+TEST_CASE("Pieces of like thickness along a border that is not concave merge at the lower part bound",
+          "[pipeline][merge]")
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  const Stages_01 c_shape = stages_01(LS::Sample_shape::c_shape, 6000);
+  const std::size_t n = c_shape.points.size();
+  const auto count = [](const std::vector<std::size_t>& labels) {
+    return std::set<std::size_t>(labels.begin(), labels.end()).size();
+  };
+  // The C shape (a bent tube of one thickness) cut in its middle: two large pieces of one part
+  // meeting across the tube, along a border that is not concave. Their part score lies between
+  // 0.5 and 1 (they merge at a part bound of 0.5, not at 1, with the like-thickness rule and the
+  // score against the whole shape off); the guard's default lets shape diameters up to a ratio
+  // of 3 pass.
+  std::vector<std::size_t> halves(n);
+  for(std::size_t i = 0; i < n; ++i)
+    halves[i] = c_shape.points[i].y() > 0. ? 1 : 0;
+  const auto sdf_of = [&](double ratio) {
+    std::vector<double> sdf(n);
+    for(std::size_t i = 0; i < n; ++i)
+      sdf[i] = halves[i] ? 0.1 * ratio : 0.1;
+    return sdf;
+  };
+  const std::vector<double> equal = sdf_of(1.), unlike = sdf_of(1.5);
+  LS::Weak_cut_merging_options plain;
+  plain.minimum_normalized_cut = inf;
+  plain.relaxed_minimum_normalized_cut = inf;
+  plain.like_thickness_ratio = 0.;
+  plain.minimum_part_normalized_cut = 1.;
+  REQUIRE(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, plain, &equal)) == 2);
+  plain.minimum_part_normalized_cut = 0.5;
+  REQUIRE(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, plain, &equal)) == 1);
+
+  // The defaults of the rule: ratio 1.2, part bound 0.5, mean border weight 0.5.
+  LS::Weak_cut_merging_options options;
+  CHECK(options.like_thickness_ratio == 1.2);
+  CHECK(options.like_minimum_part_normalized_cut == 0.5);
+  CHECK(options.like_minimum_border_weight == 0.5);
+  options.minimum_normalized_cut = inf;
+  options.relaxed_minimum_normalized_cut = inf;
+  // Like thickness: merged, although the part score is below `minimum_part_normalized_cut`.
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options, &equal)) == 1);
+  // Thicknesses a factor 1.5 apart, no shape diameters, the rule off, or a border required to
+  // be more convex than any (weights are at most 1): the halves stay apart.
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options, &unlike)) == 2);
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options)) == 2);
+  {
+    LS::Weak_cut_merging_options off = options;
+    off.like_thickness_ratio = 0.;
+    CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
+    off = options;
+    off.like_minimum_part_normalized_cut = inf;
+    CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
+    off = options;
+    off.like_minimum_border_weight = 1.01;
+    CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
+  }
+  // A ratio of 1.6 admits the unlike halves (1.5 apart); the rule is independent of the guard's bound.
+  {
+    LS::Weak_cut_merging_options wide = options;
+    wide.like_thickness_ratio = 1.6;
+    CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, wide, &unlike)) == 1);
+    wide.maximum_sdf_ratio = inf;
+    CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, wide, &unlike)) == 1);
+  }
 }
 
 TEST_CASE("When many segments remain, the merging goes on with the relaxed bound until fewer remain",

@@ -61,7 +61,8 @@ struct Lcch_method : Point_method {
       "split_protrusion_maximum_part_share",
       "split_protrusion_maximum_root_weight", "merge_segments", "merge_minimum_normalized_cut",
       "merge_minimum_part_normalized_cut", "merge_maximum_sdf_ratio", "merge_relaxed_minimum_segments",
-      "merge_relaxed_minimum_normalized_cut", "simplification_size", "simplification_method",
+      "merge_relaxed_minimum_normalized_cut", "merge_like_thickness_ratio", "merge_like_minimum_part_normalized_cut",
+      "merge_like_minimum_border_weight", "simplification_size", "simplification_method",
       "last_stage"};
     for (const auto& kv : params) {
       bool known = false;
@@ -160,6 +161,11 @@ struct Lcch_method : Point_method {
         int(number("merge_relaxed_minimum_segments", double(weak_merge.relaxed_minimum_segments)))),
       LP::merge_relaxed_minimum_normalized_cut(
         number("merge_relaxed_minimum_normalized_cut", weak_merge.relaxed_minimum_normalized_cut)),
+      LP::merge_like_thickness_ratio(number("merge_like_thickness_ratio", weak_merge.like_thickness_ratio)),
+      LP::merge_like_minimum_part_normalized_cut(
+        number("merge_like_minimum_part_normalized_cut", weak_merge.like_minimum_part_normalized_cut)),
+      LP::merge_like_minimum_border_weight(
+        number("merge_like_minimum_border_weight", weak_merge.like_minimum_border_weight)),
       LP::simplification_size(int(number("simplification_size", double(LS::default_simplification_size)))),
       LP::simplification_method(simplification),
       LP::last_stage(int(number("last_stage", 5))), LP::segmentation_report(&report));

@@ -44,6 +44,9 @@ CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_minimum_part_normalized_cut)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_maximum_sdf_ratio)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_relaxed_minimum_segments)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_relaxed_minimum_normalized_cut)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_like_thickness_ratio)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_like_minimum_part_normalized_cut)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_like_minimum_border_weight)
 
 namespace CGAL {
 namespace LCCH_segmentation {
@@ -521,6 +524,22 @@ struct Weak_cut_merging_options
   /// segments; 2: 1-RI 0.0990, 0.1054, 0.1068; 4: 0.1000, 0.1058, 0.1080; 0.01, which merges
   /// nearly any adjacent pair down to 9 segments: 0.1041, 0.1096, 0.1106).
   double relaxed_minimum_normalized_cut = 3.;
+  /// When shape diameters are given, two segments whose median shape diameters differ by at
+  /// most this factor, and whose border is not concave on average (its mean edge weight at least
+  /// `like_minimum_border_weight`), merge at the part score `like_minimum_part_normalized_cut`
+  /// instead of `minimum_part_normalized_cut`. Two parts usually differ in thickness, or meet
+  /// along a concave crease or a narrow neck; large pieces of one smooth body of one thickness
+  /// (the halves of an octopus's head, of a bust's skull, of a vase's belly) meet along a long
+  /// border that is hardly concave, whose part score is still below 1 because the pieces are
+  /// large against it. 0 (or less than 1): off. Default 1.2.
+  double like_thickness_ratio = 1.2;
+  /// The part-score bound of pairs of like thickness (see `like_thickness_ratio`); infinity:
+  /// off. Default 0.5.
+  double like_minimum_part_normalized_cut = 0.5;
+  /// The smallest mean weight of the edges across the border of a pair of like thickness (1 on
+  /// convex and planar relations, near 0 on concave ones; see `like_thickness_ratio`). 0: any
+  /// border. Default 0.5.
+  double like_minimum_border_weight = 0.5;
 };
 
 /*!
@@ -540,7 +559,10 @@ struct Weak_cut_merging_options
   `maximum_sdf_ratio` is never merged; the medians of merged segments are taken again. When no
   pair qualifies and at least `relaxed_minimum_segments` segments remain, the merging goes on
   with `relaxed_minimum_normalized_cut` in place of `minimum_normalized_cut` until fewer remain
-  or no pair qualifies.
+  or no pair qualifies. When `sdf` is given, a pair whose medians differ by at most
+  `like_thickness_ratio` and whose border has a mean edge weight of at least
+  `like_minimum_border_weight` also qualifies at the part score
+  `like_minimum_part_normalized_cut`.
 
   Deterministic: ties are broken by the smaller labels.
 
@@ -568,9 +590,16 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
     K = (std::max)(K, l + 1);
   if(options.enabled && n > 0 && K > 1)
   {
-    // inside[a]: weight of the entries within a (both directions); cut[a][b]: of the entries from a to b.
+    // inside[a]: weight of the entries within a (both directions); cut[a]: per neighbor b, the
+    // weight and the number of the entries from a to b.
+    struct Border
+    {
+      std::size_t neighbor;
+      double weight;
+      double entries;
+    };
     std::vector<double> inside(K, 0.);
-    std::vector<std::vector<std::pair<std::size_t, double> > > cut(K);
+    std::vector<std::vector<Border> > cut(K);
     for(std::size_t i = 0; i < n; ++i)
       for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
       {
@@ -582,17 +611,19 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
         if(a == b)
           inside[a] += w;
         else
-          cut[a].emplace_back(b, w);
+          cut[a].push_back(Border{b, w, 1.});
       }
-    // Rows sorted by neighbor with summed weights.
-    const auto normalize = [](std::vector<std::pair<std::size_t, double> >& row) {
-      std::sort(row.begin(), row.end(),
-                [](const std::pair<std::size_t, double>& x, const std::pair<std::size_t, double>& y) { return x.first < y.first; });
+    // Rows sorted by neighbor with summed weights and entries.
+    const auto normalize = [](std::vector<Border>& row) {
+      std::sort(row.begin(), row.end(), [](const Border& x, const Border& y) { return x.neighbor < y.neighbor; });
       std::size_t out = 0;
       for(std::size_t t = 0; t < row.size(); ++t)
       {
-        if(out > 0 && row[out - 1].first == row[t].first)
-          row[out - 1].second += row[t].second;
+        if(out > 0 && row[out - 1].neighbor == row[t].neighbor)
+        {
+          row[out - 1].weight += row[t].weight;
+          row[out - 1].entries += row[t].entries;
+        }
         else
           row[out++] = row[t];
       }
@@ -600,17 +631,25 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
     };
     for(auto& row : cut)
       normalize(row);
-    const auto weight_between = [&](std::size_t a, std::size_t b) {
-      // The graph is symmetric, so the two directions agree up to rounding: average them.
-      double w = 0.;
+    // The weight and the number of the entries between a and b. The graph is symmetric, so the
+    // two directions agree up to rounding: average them.
+    const auto border_between = [&](std::size_t a, std::size_t b) {
+      Border between{b, 0., 0.};
       for(const auto& e : cut[a])
-        if(e.first == b)
-          w += 0.5 * e.second;
+        if(e.neighbor == b)
+        {
+          between.weight += 0.5 * e.weight;
+          between.entries += 0.5 * e.entries;
+        }
       for(const auto& e : cut[b])
-        if(e.first == a)
-          w += 0.5 * e.second;
-      return w;
+        if(e.neighbor == a)
+        {
+          between.weight += 0.5 * e.weight;
+          between.entries += 0.5 * e.entries;
+        }
+      return between;
     };
+    const auto weight_between = [&](std::size_t a, std::size_t b) { return border_between(a, b).weight; };
     const double root_n = std::sqrt(double(n));
     const auto normalized_cut = [&](std::size_t a, std::size_t b) {
       const double w = weight_between(a, b);
@@ -643,10 +682,14 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
     std::vector<std::size_t> parent(K);
     std::iota(parent.begin(), parent.end(), std::size_t(0));
     std::vector<char> alive(K, 1);
-    // Thickness guard: the valid SDF values of each segment and their median.
-    const bool use_sdf = sdf != nullptr && std::isfinite(options.maximum_sdf_ratio);
+    // Thickness guard and like-thickness rule: the valid SDF values of each segment and their median.
+    const bool like_rule = options.like_thickness_ratio >= 1. && std::isfinite(options.like_minimum_part_normalized_cut);
+    const bool use_sdf = sdf != nullptr && (std::isfinite(options.maximum_sdf_ratio) || like_rule);
     std::vector<std::vector<double> > sdf_values(use_sdf ? K : 0);
     std::vector<double> sdf_median(K, 0.);
+    const auto thickness_ratio = [&](std::size_t a, std::size_t b) {
+      return sdf_median[a] > sdf_median[b] ? sdf_median[a] / sdf_median[b] : sdf_median[b] / sdf_median[a];
+    };
     const auto update_median = [&](std::size_t a) { sdf_median[a] = internal::upper_median(sdf_values[a]); };
     if(use_sdf)
     {
@@ -659,8 +702,18 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
     const auto thickness_compatible = [&](std::size_t a, std::size_t b) {
       if(!use_sdf || !(sdf_median[a] > 0.) || !(sdf_median[b] > 0.))
         return true;
-      const double r = sdf_median[a] > sdf_median[b] ? sdf_median[a] / sdf_median[b] : sdf_median[b] / sdf_median[a];
-      return r <= options.maximum_sdf_ratio;
+      return thickness_ratio(a, b) <= options.maximum_sdf_ratio;
+    };
+    // Pieces of like thickness along a border that is not concave on average qualify at the
+    // lower part bound.
+    const auto like_priority = [&](std::size_t a, std::size_t b) {
+      if(!use_sdf || !like_rule || !(sdf_median[a] > 0.) || !(sdf_median[b] > 0.) ||
+         thickness_ratio(a, b) > options.like_thickness_ratio)
+        return 0.;
+      const Border between = border_between(a, b);
+      if(!(between.entries > 0.) || between.weight < options.like_minimum_border_weight * between.entries)
+        return 0.;
+      return exceeds(std::sqrt((std::min)(size[a], size[b])) * normalized_cut(a, b), options.like_minimum_part_normalized_cut);
     };
     for(;;)
     {
@@ -669,14 +722,14 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
       for(std::size_t a = 0; a < K; ++a)
         if(alive[a])
           for(const auto& e : cut[a])
-            if(e.first > a && thickness_compatible(a, e.first))
+            if(e.neighbor > a && thickness_compatible(a, e.neighbor))
             {
-              const double s = priority(a, e.first);
+              const double s = (std::max)(priority(a, e.neighbor), like_priority(a, e.neighbor));
               if(s > best)
               {
                 best = s;
                 best_a = a;
-                best_b = e.first;
+                best_b = e.neighbor;
               }
             }
       if(!(best >= 1.))
@@ -694,12 +747,12 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
       --alive_count;
       inside[a] += inside[b] + weight_between(a, b) * 2.;
       size[a] += size[b];
-      std::vector<std::pair<std::size_t, double> > row;
+      std::vector<Border> row;
       for(const auto& e : cut[a])
-        if(e.first != b)
+        if(e.neighbor != b)
           row.push_back(e);
       for(const auto& e : cut[b])
-        if(e.first != a)
+        if(e.neighbor != a)
           row.push_back(e);
       normalize(row);
       cut[a] = std::move(row);
@@ -718,9 +771,9 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
           continue;
         bool touched = false;
         for(auto& e : cut[c])
-          if(e.first == b)
+          if(e.neighbor == b)
           {
-            e.first = a;
+            e.neighbor = a;
             touched = true;
           }
         if(touched)
@@ -811,6 +864,16 @@ Weak_cut_merging_options weak_cut_merging_options(const NamedParameters& np)
   o.relaxed_minimum_normalized_cut =
     non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, merge_relaxed_minimum_normalized_cut, o.relaxed_minimum_normalized_cut),
                        "merge_relaxed_minimum_normalized_cut", " (infinity: off)", false);
+  o.like_thickness_ratio = CGAL_LCCH_GET_PARAMETER(np, merge_like_thickness_ratio, o.like_thickness_ratio);
+  if(!(o.like_thickness_ratio >= 0.) || !std::isfinite(o.like_thickness_ratio))
+    throw Invalid_input_error("merge_like_thickness_ratio must be finite and non-negative (below 1: off), got " +
+                              std::to_string(o.like_thickness_ratio));
+  o.like_minimum_part_normalized_cut =
+    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, merge_like_minimum_part_normalized_cut, o.like_minimum_part_normalized_cut),
+                       "merge_like_minimum_part_normalized_cut", " (infinity: off)", false);
+  o.like_minimum_border_weight =
+    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, merge_like_minimum_border_weight, o.like_minimum_border_weight),
+                       "merge_like_minimum_border_weight", "");
   return o;
 }
 

@@ -345,8 +345,9 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
          `split_protrusion_maximum_root_weight`,
          `split_minimum_part_share` and `split_minimum_convex_share` (`split_at_concave_cuts()`)
          and followed by the merging's `merge_segments`, `merge_minimum_normalized_cut`,
-         `merge_minimum_part_normalized_cut`, `merge_maximum_sdf_ratio`, `merge_relaxed_minimum_segments`
-         and `merge_relaxed_minimum_normalized_cut` (`merge_across_weak_cuts()`,
+         `merge_minimum_part_normalized_cut`, `merge_maximum_sdf_ratio`, `merge_relaxed_minimum_segments`,
+         `merge_relaxed_minimum_normalized_cut`, `merge_like_thickness_ratio`,
+         `merge_like_minimum_part_normalized_cut` and `merge_like_minimum_border_weight` (`merge_across_weak_cuts()`,
          given the shape diameters of stage 4).
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map}
