@@ -531,14 +531,17 @@ struct Weak_cut_merging_options
   /// along a concave crease or a narrow neck; large pieces of one smooth body of one thickness
   /// (the halves of an octopus's head, of a bust's skull, of a vase's belly) meet along a long
   /// border that is hardly concave, whose part score is still below 1 because the pieces are
-  /// large against it. 0 (or less than 1): off. Default 1.2.
+  /// large against it. 0 (or less than 1): off. Default 1.2: on the 95 Princeton models at
+  /// sampling seeds 1, 2 and 3, 1-RI 0.0995, 0.1012 and 0.1045 (off) to 0.0988, 0.0986 and
+  /// 0.1039; 1.3: 0.0995, 0.0988, 0.1030 (the same mean, more models changed).
   double like_thickness_ratio = 1.2;
   /// The part-score bound of pairs of like thickness (see `like_thickness_ratio`); infinity:
-  /// off. Default 0.5.
+  /// off. Default 0.5 (0.4: 1-RI 0.0985, 0.0993, 0.1034, the same mean; 0.6: 0.0996, 0.1010,
+  /// 0.1041, hardly a change from off).
   double like_minimum_part_normalized_cut = 0.5;
   /// The smallest mean weight of the edges across the border of a pair of like thickness (1 on
   /// convex and planar relations, near 0 on concave ones; see `like_thickness_ratio`). 0: any
-  /// border. Default 0.5.
+  /// border. Default 0.5 (0: 1-RI 0.0993, 0.0998, 0.1035).
   double like_minimum_border_weight = 0.5;
 };
 
