@@ -62,6 +62,14 @@ add_test(NAME readme_snippet
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/readme/run_readme_snippet.cmake)
 set_tests_properties(readme_snippet PROPERTIES TIMEOUT 600)
 
+# Every header compiles alone: it includes what it uses.
+add_test(NAME headers_self_contained
+         COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+                 "-DEIGEN_DIRS=$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/headers
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/headers/check_headers.cmake)
+set_tests_properties(headers_self_contained PROPERTIES TIMEOUT 900 COST 1000)
+
 # The software renderer of the examples.
 find_package(PNG REQUIRED)
 lcch_add_test(test_render test_render.cpp)

@@ -15,6 +15,7 @@
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
 #include <CGAL/LCCH_segmentation/parameters.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
@@ -529,9 +530,9 @@ struct Weak_cut_merging_options
   /// `like_minimum_border_weight`), merge at the part score `like_minimum_part_normalized_cut`
   /// instead of `minimum_part_normalized_cut`. Two parts usually differ in thickness, or meet
   /// along a concave crease or a narrow neck; large pieces of one smooth body of one thickness
-  /// (the halves of an octopus's head, of a bust's skull, of a vase's belly) meet along a long
-  /// border that is hardly concave, whose part score is still below 1 because the pieces are
-  /// large against it. 0 (or less than 1): off. Default 1.2: on the 95 Princeton models at
+  /// (the halves of an octopus's head, a side of a bust's head, the pieces of a vase's body)
+  /// meet along a long border that is hardly concave, whose part score is still below 1
+  /// because the pieces are large against it. 0 (or less than 1): off. Default 1.2: on the 95 Princeton models at
   /// sampling seeds 1, 2 and 3, 1-RI 0.0995, 0.1012 and 0.1045 (off) to 0.0988, 0.0986 and
   /// 0.1039; 1.3: 0.0995, 0.0988, 0.1030 (the same mean, more models changed).
   double like_thickness_ratio = 1.2;

@@ -1,0 +1,31 @@
+# Compiles every header of the package alone (-fsyntax-only, C++17): each one includes what it
+# uses, so that a user may include any of them first. Run by the test headers_self_contained with
+# -DCXX=<compiler> -DINCLUDE_DIR=<the package's include/> -DEIGEN_DIRS=<Eigen's include dirs>
+# -DWORK_DIR=<scratch folder>.
+file(GLOB headers RELATIVE ${INCLUDE_DIR}
+     ${INCLUDE_DIR}/CGAL/LCCH_segmentation/*.h ${INCLUDE_DIR}/CGAL/LCCH_segmentation/internal/*.h)
+list(SORT headers)
+list(LENGTH headers count)
+if(count EQUAL 0)
+  message(FATAL_ERROR "headers_self_contained: no header found under ${INCLUDE_DIR}")
+endif()
+set(flags -std=c++17 -fsyntax-only -I${INCLUDE_DIR})
+foreach(dir IN LISTS EIGEN_DIRS)
+  list(APPEND flags -I${dir})
+endforeach()
+file(MAKE_DIRECTORY ${WORK_DIR})
+set(failed "")
+foreach(header IN LISTS headers)
+  string(MAKE_C_IDENTIFIER ${header} id)
+  set(source ${WORK_DIR}/${id}.cpp)
+  file(WRITE ${source} "#include <${header}>\n")
+  execute_process(COMMAND ${CXX} ${flags} ${source} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    list(APPEND failed ${header})
+    message("${header} does not compile alone:\n${err}")
+  endif()
+endforeach()
+if(failed)
+  message(FATAL_ERROR "headers_self_contained: headers that do not compile alone: ${failed}")
+endif()
+message(STATUS "headers_self_contained: all ${count} headers compile alone")
