@@ -365,6 +365,21 @@ Stages_01 stages_01(LS::Sample_shape shape, std::size_t n)
   return s;
 }
 
+// The number of distinct segments of a labelling.
+std::size_t segment_count(const std::vector<std::size_t>& labels)
+{
+  return std::set<std::size_t>(labels.begin(), labels.end()).size();
+}
+
+// Shape diameters of two thicknesses: 0.1 on the points of part 0, `ratio` times that on the others.
+std::vector<double> two_thickness_sdf(const std::vector<std::size_t>& halves, double ratio)
+{
+  std::vector<double> sdf(halves.size());
+  for(std::size_t i = 0; i < halves.size(); ++i)
+    sdf[i] = halves[i] ? 0.1 * ratio : 0.1;
+  return sdf;
+}
+
 } // namespace
 
 TEST_CASE("Concave splitting cuts one segment over the table into its top and legs, and leaves a sphere, "
@@ -775,9 +790,7 @@ TEST_CASE("Pieces of like thickness along a border that is not concave merge at 
   const double inf = std::numeric_limits<double>::infinity();
   const Stages_01 c_shape = stages_01(LS::Sample_shape::c_shape, 6000);
   const std::size_t n = c_shape.points.size();
-  const auto count = [](const std::vector<std::size_t>& labels) {
-    return std::set<std::size_t>(labels.begin(), labels.end()).size();
-  };
+  const auto count = segment_count;
   // The C shape (a bent tube of one thickness) cut in its middle: two large pieces of one part
   // meeting across the tube, along a border that is not concave. Their part score lies between
   // 0.5 and 1 (they merge at a part bound of 0.5, not at 1, with the like-thickness rule and the
@@ -786,13 +799,7 @@ TEST_CASE("Pieces of like thickness along a border that is not concave merge at 
   std::vector<std::size_t> halves(n);
   for(std::size_t i = 0; i < n; ++i)
     halves[i] = c_shape.points[i].y() > 0. ? 1 : 0;
-  const auto sdf_of = [&](double ratio) {
-    std::vector<double> sdf(n);
-    for(std::size_t i = 0; i < n; ++i)
-      sdf[i] = halves[i] ? 0.1 * ratio : 0.1;
-    return sdf;
-  };
-  const std::vector<double> equal = sdf_of(1.), unlike = sdf_of(1.5);
+  const std::vector<double> equal = two_thickness_sdf(halves, 1.), unlike = two_thickness_sdf(halves, 1.5);
   LS::Weak_cut_merging_options plain;
   plain.minimum_normalized_cut = inf;
   plain.relaxed_minimum_normalized_cut = inf;
@@ -842,9 +849,7 @@ TEST_CASE("When many segments remain, the merging goes on with the relaxed bound
   const double inf = std::numeric_limits<double>::infinity();
   const Stages_01 sphere = stages_01(LS::Sample_shape::sphere, 6000);
   const std::size_t n = sphere.points.size();
-  const auto count = [](const std::vector<std::size_t>& labels) {
-    return std::set<std::size_t>(labels.begin(), labels.end()).size();
-  };
+  const auto count = segment_count;
   // The sphere's halves score about 3.6 against the whole sphere: under the first bound of 5, over
   // a relaxed bound of 3, under one of 4 (the part score off, so that only that score decides).
   std::vector<std::size_t> halves(n);
@@ -901,9 +906,7 @@ TEST_CASE("When many segments remain, the merging goes on with the relaxed bound
   LS::Weak_cut_merging_options guarded = lune_options;
   guarded.relaxed_minimum_segments = 0;
   const auto with_ratio = [&](double ratio) {
-    std::vector<double> sdf(n);
-    for(std::size_t i = 0; i < n; ++i)
-      sdf[i] = halves[i] ? 0.1 * ratio : 0.1;
+    const std::vector<double> sdf = two_thickness_sdf(halves, ratio);
     return count(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, guarded, &sdf));
   };
   CHECK(with_ratio(4.) == 2);
