@@ -336,6 +336,10 @@ TEST_CASE("The stage-5 named parameters reach the graph cut; bad values name the
   CHECK_THAT(message_of(LP::graph_cut_data_cap(std::numeric_limits<double>::quiet_NaN())),
              Catch::Contains("graph_cut_data_cap"));
   CHECK_THAT(message_of(LP::minimum_segment_size(-5)), Catch::Contains("minimum_segment_size"));
+  CHECK_THAT(message_of(LP::graph_cut_sdf_weight(-1.)), Catch::Contains("graph_cut_sdf_weight"));
+  CHECK_THAT(message_of(LP::graph_cut_sdf_ratio(1.)), Catch::Contains("graph_cut_sdf_ratio"));
+  CHECK_THAT(message_of(LP::graph_cut_sdf_ratio(std::numeric_limits<double>::infinity())),
+             Catch::Contains("graph_cut_sdf_ratio"));
 }
 
 namespace {
@@ -1097,6 +1101,90 @@ TEST_CASE("By default, above simplification_size points the stages run on a rand
                                                       LP::simplification_size(8000),
                                                       LP::simplification_method(LS::Simplification_method(7)))),
                     Catch::Contains("simplification_method"));
+}
+
+TEST_CASE("The graph cut's thickness term moves a border that no crease holds to where the thickness changes",
+          "[stage5][sdf]")
+{
+  // The C shape (a bent tube) in two regions split across the tube at y = 0, where nothing
+  // holds the border: the tube is smooth and of one cross-section, and the halves mirror each
+  // other. The shape diameters say the thin side ends at y = 0.12 instead (about 4 spacings
+  // on, inside the band of 3 rings of about 0.065 each). A point's shape diameter is a mean
+  // over its neighbors, so the points within a neighbor radius (0.065) of the step are of
+  // mixed thickness; the slab looked at is 0 < y < step / 2, clearly on the thin side.
+  const Stages_01 c = stages_01(LS::Sample_shape::c_shape, 6000);
+  const std::size_t n = c.points.size();
+  const double step = 0.12;
+  LS::Regions regions;
+  regions.region_of_point.resize(n);
+  regions.region_kind.assign(2, LS::Region_kind::unclassified);
+  std::vector<std::size_t> thin_side(n);
+  std::size_t south = n, north = n;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const double y = c.points[i].y();
+    regions.region_of_point[i] = y > 0. ? 1 : 0;
+    thin_side[i] = y < step ? 0 : 1;
+    if(y < -0.3)
+      south = i;
+    if(y > 0.3)
+      north = i;
+  }
+  REQUIRE(south < n);
+  REQUIRE(north < n);
+  const std::vector<double> sdf = two_thickness_sdf(thin_side, 3.), even = two_thickness_sdf(thin_side, 1.);
+  const LS::Graph_cut_options defaults;
+  CHECK(defaults.sdf_weight == 3.);
+  CHECK(defaults.sdf_ratio == 2.);
+  const auto cut = [&](const LS::Graph_cut_options& options, const std::vector<double>* diameters) {
+    return LS::boundary_graph_cut(c.points, c.graph, c.features, regions, options, diameters);
+  };
+  // The share of the points with 0 < y < step / 2 that end with the thin side's label, and
+  // whether the points far from both borders kept their side's label.
+  const auto slab_share_thin = [&](const std::vector<std::size_t>& labels) {
+    std::size_t slab = 0, thin = 0;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const double y = c.points[i].y();
+      if(y > 0. && y < step / 2)
+      {
+        ++slab;
+        thin += labels[i] == labels[south] ? 1 : 0;
+      }
+    }
+    REQUIRE(slab > 50);
+    UNSCOPED_INFO("slab of " << slab << " points, " << thin << " with the thin side's label");
+    return double(thin) / double(slab);
+  };
+  const auto far_points_kept = [&](const std::vector<std::size_t>& labels) {
+    if(labels[south] == labels[north])
+      return false;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const double y = c.points[i].y();
+      if((y < -0.3 && labels[i] != labels[south]) || (y > 0.3 && labels[i] != labels[north]))
+        return false;
+    }
+    return true;
+  };
+
+  // Without shape diameters the border stays where it was (the slab keeps the y > 0 label).
+  const std::vector<std::size_t> plain = cut(defaults, nullptr);
+  CHECK(far_points_kept(plain));
+  CHECK(slab_share_thin(plain) < 0.2);
+  // With them, it moves to the thickness step.
+  const std::vector<std::size_t> moved = cut(defaults, &sdf);
+  CHECK(far_points_kept(moved));
+  CHECK(slab_share_thin(moved) > 0.8);
+  // The term weighs thickness ratios, not thicknesses: one thickness everywhere changes
+  // nothing; nor does a weight of 0.
+  CHECK(cut(defaults, &even) == plain);
+  LS::Graph_cut_options off = defaults;
+  off.sdf_weight = 0.;
+  CHECK(cut(off, &sdf) == plain);
+  // Shape diameters must come one per point.
+  const std::vector<double> short_sdf(n - 1, 0.1);
+  CHECK_THROWS_AS(cut(defaults, &short_sdf), LS::Invalid_input_error);
 }
 
 TEST_CASE("stage 5: the restricted alpha expansion finds CGAL's labels", "[stage5]")

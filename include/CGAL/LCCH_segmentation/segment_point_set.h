@@ -337,8 +337,9 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
          0.01, `sdf_merging_threshold` 0.14, `sdf_maximum_concave_border_share` 0.5,
          `sdf_minimum_convex_border_share` 0.3, `sdf_minimum_neck` 3,
          `sdf_maximum_convex_thickness_ratio` 1.5, `sdf_minimum_relative_range` 1); stage 5 `graph_cut_band_rings`,
-         `graph_cut_smoothness`, `graph_cut_concavity_scale`, `graph_cut_data_cap` and
-         `minimum_segment_size`, the fields of `Graph_cut_options` (`boundary_graph_cut()`),
+         `graph_cut_smoothness`, `graph_cut_concavity_scale`, `graph_cut_data_cap`,
+         `minimum_segment_size`, `graph_cut_sdf_weight` and `graph_cut_sdf_ratio`, the fields of
+         `Graph_cut_options` (`boundary_graph_cut()`, given the shape diameters of stage 4),
          preceded by the concave splitting's `split_segments`, `split_maximum_normalized_cut`,
          `split_neck_maximum_normalized_cut`, `split_neck_maximum_ratio`,
          `split_protrusion_maximum_normalized_cut`, `split_protrusion_maximum_part_share`,
@@ -599,7 +600,8 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
           regions.region_kind[split[i]] = regions.region_kind[regions.region_of_point[i]];
         regions.region_of_point.swap(split);
       }
-      segment = boundary_graph_cut(pts, graph, features, regions, internal::graph_cut_options(np));
+      segment = boundary_graph_cut(pts, graph, features, regions, internal::graph_cut_options(np),
+                                   sdf.empty() ? nullptr : &sdf);
       // Merging across weak cuts: the converse of the splitting, once the borders lie on the creases.
       segment = merge_across_weak_cuts(graph, features, std::move(segment), internal::weak_cut_merging_options(np),
                                        sdf.empty() ? nullptr : &sdf);
