@@ -459,17 +459,24 @@ inline std::vector<std::size_t> boundary_graph_cut(const std::vector<internal::P
     std::vector<double> point_log_sdf(use_sdf ? n : 0, nan), label_log_sdf(K, nan);
     if(use_sdf)
     {
-      const auto has_sdf = [&](std::size_t i) { return (*sdf)[i] > 0. && std::isfinite((*sdf)[i]); };
+      std::vector<double> log_sdf(n, nan); // NaN where there is no shape diameter
+      for(std::size_t i = 0; i < n; ++i)
+        if((*sdf)[i] > 0. && std::isfinite((*sdf)[i]))
+          log_sdf[i] = std::log((*sdf)[i]);
       for(std::size_t i = 0; i < n; ++i)
       {
-        double sum = has_sdf(i) ? std::log((*sdf)[i]) : 0.;
-        int count = has_sdf(i) ? 1 : 0;
-        for(auto j : graph.neighbors(i))
-          if(has_sdf(j))
+        double sum = 0.;
+        int count = 0;
+        const auto add = [&](std::size_t j) {
+          if(std::isfinite(log_sdf[j]))
           {
-            sum += std::log((*sdf)[j]);
+            sum += log_sdf[j];
             ++count;
           }
+        };
+        add(i);
+        for(auto j : graph.neighbors(i))
+          add(j);
         if(count > 0)
           point_log_sdf[i] = sum / count;
       }
@@ -480,8 +487,8 @@ inline std::vector<std::size_t> boundary_graph_cut(const std::vector<internal::P
         {
           values.clear();
           for(std::size_t i : *points_of_label)
-            if(has_sdf(i))
-              values.push_back(std::log((*sdf)[i]));
+            if(std::isfinite(log_sdf[i]))
+              values.push_back(log_sdf[i]);
           if(values.size() >= 10)
             break;
         }
