@@ -451,7 +451,7 @@ inline std::vector<std::size_t> boundary_graph_cut(const std::vector<internal::P
       if(!members[l].empty())
         proxy[l].fit(points, core[l].size() >= 20 ? core[l] : members[l]);
 
-    // The thickness term: a point's log shape diameter is the mean over itself and its
+    // The thickness term: a band point's log shape diameter is the mean over itself and its
     // neighbors that have one (stage 4 shoots rays from every 4th point by default); a label's
     // is the median over its core points (over all its points if fewer than 10 of those have one).
     const bool use_sdf = sdf != nullptr && options.sdf_weight > 0.;
@@ -461,9 +461,9 @@ inline std::vector<std::size_t> boundary_graph_cut(const std::vector<internal::P
     {
       std::vector<double> log_sdf(n, nan); // NaN where there is no shape diameter
       for(std::size_t i = 0; i < n; ++i)
-        if((*sdf)[i] > 0. && std::isfinite((*sdf)[i]))
+        if(internal::is_shape_diameter((*sdf)[i]))
           log_sdf[i] = std::log((*sdf)[i]);
-      for(std::size_t i = 0; i < n; ++i)
+      for(std::size_t i : band) // only band points have a data term
       {
         double sum = 0.;
         int count = 0;

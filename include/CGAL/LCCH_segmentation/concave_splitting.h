@@ -698,7 +698,7 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
     if(use_sdf)
     {
       for(std::size_t i = 0; i < n; ++i)
-        if((*sdf)[i] > 0. && std::isfinite((*sdf)[i]))
+        if(internal::is_shape_diameter((*sdf)[i]))
           sdf_values[labels[i]].push_back((*sdf)[i]);
       for(std::size_t a = 0; a < K; ++a)
         update_median(a);

@@ -600,11 +600,11 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
           regions.region_kind[split[i]] = regions.region_kind[regions.region_of_point[i]];
         regions.region_of_point.swap(split);
       }
-      segment = boundary_graph_cut(pts, graph, features, regions, internal::graph_cut_options(np),
-                                   sdf.empty() ? nullptr : &sdf);
+      const std::vector<double>* shape_diameters = sdf.empty() ? nullptr : &sdf;
+      segment = boundary_graph_cut(pts, graph, features, regions, internal::graph_cut_options(np), shape_diameters);
       // Merging across weak cuts: the converse of the splitting, once the borders lie on the creases.
       segment = merge_across_weak_cuts(graph, features, std::move(segment), internal::weak_cut_merging_options(np),
-                                       sdf.empty() ? nullptr : &sdf);
+                                       shape_diameters);
       report.seconds[5] = timer.time();
     }
     else

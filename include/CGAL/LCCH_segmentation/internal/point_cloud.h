@@ -96,6 +96,10 @@ inline double upper_median(std::vector<double> values)
   return values[std::size_t(h)];
 }
 
+// Whether a point's entry in a vector of shape diameters holds one (stage 5 reads
+// `no_sdf_value`, and any value that is not finite and positive, as none).
+inline bool is_shape_diameter(double sdf) { return sdf > 0. && std::isfinite(sdf); }
+
 // A property map from an index 0..n-1 to an element of an array (points, normals, ...).
 template <typename T>
 struct Indexed_map
