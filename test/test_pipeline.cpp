@@ -340,6 +340,7 @@ TEST_CASE("The stage-5 named parameters reach the graph cut; bad values name the
   CHECK_THAT(message_of(LP::graph_cut_sdf_ratio(1.)), Catch::Contains("graph_cut_sdf_ratio"));
   CHECK_THAT(message_of(LP::graph_cut_sdf_ratio(std::numeric_limits<double>::infinity())),
              Catch::Contains("graph_cut_sdf_ratio"));
+  CHECK_THAT(message_of(LP::graph_cut_rounds(0)), Catch::Contains("graph_cut_rounds"));
 }
 
 namespace {
@@ -1185,6 +1186,101 @@ TEST_CASE("The graph cut's thickness term moves a border that no crease holds to
   // Shape diameters must come one per point.
   const std::vector<double> short_sdf(n - 1, 0.1);
   CHECK_THROWS_AS(cut(defaults, &short_sdf), LS::Invalid_input_error);
+}
+
+TEST_CASE("A second round of stage 5 moves a border farther than one graph cut's band reaches", "[stage5][rounds]")
+{
+  // The C shape in two regions split across the tube at y = 0, as above, but the thin side
+  // really ends beyond the reach of one band: one graph cut relabels only points within
+  // `band_rings` rings of the border, so it stops at the band's edge; the second round's band
+  // lies around the border the first one left, and reaches the thickness step.
+  const Stages_01 c = stages_01(LS::Sample_shape::c_shape, 6000);
+  const std::size_t n = c.points.size();
+  LS::Regions regions;
+  regions.region_of_point.resize(n);
+  regions.region_kind.assign(2, LS::Region_kind::unclassified);
+  for(std::size_t i = 0; i < n; ++i)
+    regions.region_of_point[i] = c.points[i].y() > 0. ? 1 : 0;
+  const LS::Graph_cut_options defaults;
+  CHECK(defaults.rounds == 2);
+  // How far one round moves the border: a point may take only a label present in its 2-ring,
+  // so one cut moves the border by at most 2 rings. ring[i]: the rings of point i from the
+  // y <= 0 side (n beyond 5); reach[k]: the largest y within k rings of it.
+  std::vector<std::size_t> ring(n, n);
+  std::vector<std::size_t> front;
+  for(std::size_t i = 0; i < n; ++i)
+    if(regions.region_of_point[i] == 0)
+    {
+      ring[i] = 0;
+      front.push_back(i);
+    }
+  std::vector<double> reach(6, 0.);
+  for(std::size_t r = 1; r < reach.size(); ++r)
+  {
+    std::vector<std::size_t> next;
+    for(std::size_t i : front)
+      for(auto j : c.graph.neighbors(i))
+        if(ring[j] == n)
+        {
+          ring[j] = r;
+          next.push_back(j);
+          reach[r] = (std::max)(reach[r], c.points[j].y());
+        }
+    front.swap(next);
+  }
+  // The thin side ends 5 rings on. The slab looked at is ring 3: beyond the reach of one round
+  // (2 rings), within that of two (4), and 2 rings from the step, so its shape diameters,
+  // averaged over the neighbors, are all of the thin side.
+  const double step = reach[5];
+  INFO("reach of 2 rings " << reach[2] << ", of 5 rings " << step);
+  std::vector<std::size_t> thin_side(n);
+  std::size_t south = n, north = n;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const double y = c.points[i].y();
+    thin_side[i] = y < step ? 0 : 1;
+    if(y < -0.3)
+      south = i;
+    if(y > 2. * step)
+      north = i;
+  }
+  REQUIRE(south < n);
+  REQUIRE(north < n);
+  const std::vector<double> sdf = two_thickness_sdf(thin_side, 3.);
+  const auto slab_share_thin = [&](const std::vector<std::size_t>& labels) {
+    REQUIRE(labels[south] != labels[north]);
+    std::size_t slab = 0, thin = 0;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      if(ring[i] == 3)
+      {
+        ++slab;
+        thin += labels[i] == labels[south] ? 1 : 0;
+      }
+    }
+    REQUIRE(slab > 30);
+    UNSCOPED_INFO("slab of " << slab << " points, " << thin << " with the thin side's label");
+    return double(thin) / double(slab);
+  };
+  LS::Graph_cut_options one = defaults, two = defaults;
+  one.rounds = 1;
+  two.rounds = 2;
+  const LS::Weak_cut_merging_options merging;
+  const std::vector<std::size_t> after_one = LS::refine_segments(c.points, c.graph, c.features, regions, one, merging, &sdf);
+  const std::vector<std::size_t> after_two = LS::refine_segments(c.points, c.graph, c.features, regions, two, merging, &sdf);
+  CHECK(slab_share_thin(after_one) < 0.2);
+  CHECK(slab_share_thin(after_two) > 0.8);
+  // One round is the graph cut, then the merging; the second round starts from its segments.
+  const std::vector<std::size_t> composed = LS::merge_across_weak_cuts(
+      c.graph, c.features, LS::boundary_graph_cut(c.points, c.graph, c.features, regions, one, &sdf), merging, &sdf);
+  CHECK(after_one == composed);
+  LS::Regions merged;
+  merged.region_of_point = composed;
+  merged.region_kind.assign(segment_count(composed), LS::Region_kind::unclassified);
+  CHECK(after_two == LS::refine_segments(c.points, c.graph, c.features, merged, one, merging, &sdf));
+  LS::Graph_cut_options none = defaults;
+  none.rounds = 0;
+  CHECK_THROWS_AS(LS::refine_segments(c.points, c.graph, c.features, regions, none, merging, &sdf), LS::Invalid_input_error);
 }
 
 TEST_CASE("stage 5: the restricted alpha expansion finds CGAL's labels", "[stage5]")

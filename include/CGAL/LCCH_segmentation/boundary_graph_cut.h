@@ -31,6 +31,7 @@ CGAL_LCCH_DEFINE_NAMED_PARAMETER(graph_cut_data_cap)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(minimum_segment_size)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(graph_cut_sdf_weight)
 CGAL_LCCH_DEFINE_NAMED_PARAMETER(graph_cut_sdf_ratio)
+CGAL_LCCH_DEFINE_NAMED_PARAMETER(graph_cut_rounds)
 
 namespace CGAL {
 namespace LCCH_segmentation {
@@ -75,6 +76,14 @@ struct Graph_cut_options
   /// Default 2: a limb is usually at least half as thick as what it grows from. Ratio 1.5 (weight
   /// 2) gave 0.0993, ratio 3 (weight 4) 0.0990, on the runs above.
   double sdf_ratio = 2.;
+  /// Rounds of graph cut and merging in `refine_segments()` (stage 5 of `segment_point_set()`;
+  /// `boundary_graph_cut()` itself cuts once), at least 1. After the first round's merging, a
+  /// second round cuts again with the merged segments as labels, so the borders are placed with
+  /// the proxies and median thicknesses of the final parts, and merges again across the borders
+  /// it finds. Default 2: on the 95 Princeton models (20,000 points; mean 1-RI over sampling
+  /// seeds 1, 2 and 3) one round gave 0.0990, two 0.0984 (better at each seed), three 0.0989;
+  /// a second cut without a second merging 0.0987.
+  std::size_t rounds = 2;
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -625,7 +634,7 @@ namespace internal {
 
 // The stage-5 named parameters (`graph_cut_band_rings`, `graph_cut_smoothness`,
 // `graph_cut_concavity_scale`, `graph_cut_data_cap`, `minimum_segment_size`, `graph_cut_sdf_weight`,
-// `graph_cut_sdf_ratio`) over the defaults.
+// `graph_cut_sdf_ratio`, `graph_cut_rounds`) over the defaults.
 template <typename NamedParameters>
 Graph_cut_options graph_cut_options(const NamedParameters& np)
 {
@@ -654,6 +663,10 @@ Graph_cut_options graph_cut_options(const NamedParameters& np)
   o.sdf_ratio = CGAL_LCCH_GET_PARAMETER(np, graph_cut_sdf_ratio, o.sdf_ratio);
   if(!(o.sdf_ratio > 1.) || !std::isfinite(o.sdf_ratio))
     throw Invalid_input_error("graph_cut_sdf_ratio must be finite and greater than 1, got " + std::to_string(o.sdf_ratio));
+  const int rounds = CGAL_LCCH_GET_PARAMETER(np, graph_cut_rounds, int(o.rounds));
+  if(rounds < 1)
+    throw Invalid_input_error("graph_cut_rounds must be at least 1, got " + std::to_string(rounds));
+  o.rounds = std::size_t(rounds);
   return o;
 }
 

@@ -9,6 +9,7 @@
 #ifndef CGAL_LCCH_SEGMENTATION_CONCAVE_SPLITTING_H
 #define CGAL_LCCH_SEGMENTATION_CONCAVE_SPLITTING_H
 
+#include <CGAL/LCCH_segmentation/boundary_graph_cut.h>
 #include <CGAL/LCCH_segmentation/concave_convex_features.h>
 #include <CGAL/LCCH_segmentation/internal/named_parameter.h>
 #include <CGAL/LCCH_segmentation/internal/point_cloud.h>
@@ -793,6 +794,58 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
     }
   }
   return internal::relabel_by_first_appearance(labels, K);
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationStage5
+
+  The graph cut and the merging of stage 5, in `Graph_cut_options::rounds` rounds (the
+  concave splitting, which `segment_point_set()` runs first, is not part of it). Each round is
+  `boundary_graph_cut()` followed by `merge_across_weak_cuts()`. The first round's labels are
+  `regions`; each later round's labels are the segments of the round before, all of them parts
+  (`Region_kind::unclassified`): their borders are placed again with the quadric proxies and
+  the median thicknesses of the merged segments, within a band around the borders of the round
+  before, and the merging then sees those borders.
+
+  \param points the positions (indexed like the graph).
+  \param graph the neighborhood graph (stage 0).
+  \param features the concave-convex features over `graph` (stage 1).
+  \param regions the regions of the first round, with their kinds (as for `boundary_graph_cut()`).
+  \param cut_options the parameters of the graph cuts, and the number of rounds.
+  \param merge_options the parameters of the merging.
+  \param sdf optional: one shape diameter per point (stage 4), for both.
+  \pre as for `boundary_graph_cut()`.
+  \throws Invalid_input_error if `cut_options.rounds` is 0, or `sdf` is given and its size is not
+          the number of points.
+
+  \return the segment of every point, ids `0..K-1`.
+*/
+inline std::vector<std::size_t> refine_segments(const std::vector<internal::Point>& points,
+                                                const Neighborhood_graph& graph,
+                                                const Concave_convex_features& features,
+                                                Regions regions,
+                                                const Graph_cut_options& cut_options = Graph_cut_options(),
+                                                const Weak_cut_merging_options& merge_options = Weak_cut_merging_options(),
+                                                const std::vector<double>* sdf = nullptr)
+{
+  if(cut_options.rounds == 0)
+    throw Invalid_input_error("refine_segments: Graph_cut_options::rounds must be at least 1");
+  std::vector<std::size_t> segment;
+  for(std::size_t round = 0; round < cut_options.rounds; ++round)
+  {
+    if(round > 0)
+    {
+      std::size_t count = 0;
+      for(std::size_t l : segment)
+        count = (std::max)(count, l + 1);
+      regions.region_of_point = std::move(segment);
+      regions.region_kind.assign(count, Region_kind::unclassified);
+    }
+    segment = boundary_graph_cut(points, graph, features, regions, cut_options, sdf);
+    // Merging across weak cuts: the converse of the splitting, once the borders lie on the creases.
+    segment = merge_across_weak_cuts(graph, features, std::move(segment), merge_options, sdf);
+  }
+  return segment;
 }
 
 /// \cond SKIP_IN_MANUAL

@@ -338,8 +338,10 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
          `sdf_minimum_convex_border_share` 0.3, `sdf_minimum_neck` 3,
          `sdf_maximum_convex_thickness_ratio` 1.5, `sdf_minimum_relative_range` 1); stage 5 `graph_cut_band_rings`,
          `graph_cut_smoothness`, `graph_cut_concavity_scale`, `graph_cut_data_cap`,
-         `minimum_segment_size`, `graph_cut_sdf_weight` and `graph_cut_sdf_ratio`, the fields of
-         `Graph_cut_options` (`boundary_graph_cut()`, given the shape diameters of stage 4),
+         `minimum_segment_size`, `graph_cut_sdf_weight`, `graph_cut_sdf_ratio` and
+         `graph_cut_rounds` (2: a graph cut and a merging, then both again on the merged
+         segments), the fields of `Graph_cut_options` (`boundary_graph_cut()`, given the shape
+         diameters of stage 4),
          preceded by the concave splitting's `split_segments`, `split_maximum_normalized_cut`,
          `split_neck_maximum_normalized_cut`, `split_neck_maximum_ratio`,
          `split_protrusion_maximum_normalized_cut`, `split_protrusion_maximum_part_share`,
@@ -601,10 +603,8 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
         regions.region_of_point.swap(split);
       }
       const std::vector<double>* shape_diameters = sdf.empty() ? nullptr : &sdf;
-      segment = boundary_graph_cut(pts, graph, features, regions, internal::graph_cut_options(np), shape_diameters);
-      // Merging across weak cuts: the converse of the splitting, once the borders lie on the creases.
-      segment = merge_across_weak_cuts(graph, features, std::move(segment), internal::weak_cut_merging_options(np),
-                                       shape_diameters);
+      segment = refine_segments(pts, graph, features, std::move(regions), internal::graph_cut_options(np),
+                                internal::weak_cut_merging_options(np), shape_diameters);
       report.seconds[5] = timer.time();
     }
     else
