@@ -1188,12 +1188,12 @@ TEST_CASE("The graph cut's thickness term moves a border that no crease holds to
   CHECK_THROWS_AS(cut(defaults, &short_sdf), LS::Invalid_input_error);
 }
 
-TEST_CASE("A second round of stage 5 moves a border farther than one graph cut's band reaches", "[stage5][rounds]")
+TEST_CASE("A second round of stage 5 moves a border farther than one graph cut can", "[stage5][rounds]")
 {
   // The C shape in two regions split across the tube at y = 0, as above, but the thin side
-  // really ends beyond the reach of one band: one graph cut relabels only points within
-  // `band_rings` rings of the border, so it stops at the band's edge; the second round's band
-  // lies around the border the first one left, and reaches the thickness step.
+  // really ends farther on than one graph cut can move the border: a point may take only a label
+  // present in its 2-ring, so one cut moves it by at most 2 rings; the second round starts from
+  // the border the first one left, and reaches the thickness step.
   const Stages_01 c = stages_01(LS::Sample_shape::c_shape, 6000);
   const std::size_t n = c.points.size();
   LS::Regions regions;
@@ -1205,7 +1205,7 @@ TEST_CASE("A second round of stage 5 moves a border farther than one graph cut's
   CHECK(defaults.rounds == 2);
   // How far one round moves the border: a point may take only a label present in its 2-ring,
   // so one cut moves the border by at most 2 rings. ring[i]: the rings of point i from the
-  // y <= 0 side (n beyond 5); reach[k]: the largest y within k rings of it.
+  // y <= 0 side (n beyond 5); reach[k]: the largest y of the points at ring k.
   std::vector<std::size_t> ring(n, n);
   std::vector<std::size_t> front;
   for(std::size_t i = 0; i < n; ++i)
@@ -1268,6 +1268,8 @@ TEST_CASE("A second round of stage 5 moves a border farther than one graph cut's
   const LS::Weak_cut_merging_options merging;
   const std::vector<std::size_t> after_one = LS::refine_segments(c.points, c.graph, c.features, regions, one, merging, &sdf);
   const std::vector<std::size_t> after_two = LS::refine_segments(c.points, c.graph, c.features, regions, two, merging, &sdf);
+  // The first check confirms the setup (ring 3 is out of one round's reach); the second is the
+  // one at stake: the second round must go on from where the first left the border.
   CHECK(slab_share_thin(after_one) < 0.2);
   CHECK(slab_share_thin(after_two) > 0.8);
   // One round is the graph cut, then the merging; the second round starts from its segments.

@@ -297,8 +297,9 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
   Segments a point set into parts with the whole method: neighborhoods and normals (stage 0),
   concave-convex features (1), semantic clustering (2), variational merging (3), shape
   diameter function and SDF remerging (4), graph-cut boundaries (5), which begins with the
-  concave splitting of `split_at_concave_cuts()` and ends with the merging of
-  `merge_across_weak_cuts()`. Every stage is also
+  concave splitting of `split_at_concave_cuts()` and goes on with `refine_segments()`: the graph
+  cut of `boundary_graph_cut()` and the merging of `merge_across_weak_cuts()`, in two rounds by
+  default (`graph_cut_rounds`). Every stage is also
   callable alone (see their headers).
 
   Every input point gets a label `0..K-1`, written to `label_map` in the order of the range;
@@ -340,8 +341,8 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
          `graph_cut_smoothness`, `graph_cut_concavity_scale`, `graph_cut_data_cap`,
          `minimum_segment_size`, `graph_cut_sdf_weight`, `graph_cut_sdf_ratio` and
          `graph_cut_rounds` (2: a graph cut and a merging, then both again on the merged
-         segments), the fields of `Graph_cut_options` (`boundary_graph_cut()`, given the shape
-         diameters of stage 4),
+         segments; `refine_segments()`), the fields of `Graph_cut_options` (`boundary_graph_cut()`,
+         given the shape diameters of stage 4),
          preceded by the concave splitting's `split_segments`, `split_maximum_normalized_cut`,
          `split_neck_maximum_normalized_cut`, `split_neck_maximum_ratio`,
          `split_protrusion_maximum_normalized_cut`, `split_protrusion_maximum_part_share`,
