@@ -272,9 +272,7 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
   const std::size_t n = graph.number_of_points();
   if(!options.enabled || n == 0)
     return labels;
-  std::size_t K = 0;
-  for(std::size_t l : labels)
-    K = (std::max)(K, l + 1);
+  std::size_t K = internal::number_of_ids(labels);
   const std::size_t minimum_part = (std::max)(std::size_t(2 * (graph.k() + 1)),
                                               std::size_t(std::ceil(options.minimum_part_share * double(n))));
   const double cell_size = 1.5 * graph.mean_spacing();
@@ -590,9 +588,7 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
   if(sdf != nullptr && sdf->size() != n)
     throw Invalid_input_error("merge_across_weak_cuts: " + std::to_string(sdf->size()) + " shape diameters for " +
                               std::to_string(n) + " points");
-  std::size_t K = 0;
-  for(std::size_t l : labels)
-    K = (std::max)(K, l + 1);
+  const std::size_t K = internal::number_of_ids(labels);
   if(options.enabled && n > 0 && K > 1)
   {
     // inside[a]: weight of the entries within a (both directions); cut[a]: per neighbor b, the
@@ -835,9 +831,7 @@ inline std::vector<std::size_t> refine_segments(const std::vector<internal::Poin
   {
     if(round > 0)
     {
-      std::size_t count = 0;
-      for(std::size_t l : segment)
-        count = (std::max)(count, l + 1);
+      const std::size_t count = internal::number_of_ids(segment);
       regions.region_of_point = std::move(segment);
       regions.region_kind.assign(count, Region_kind::unclassified);
     }

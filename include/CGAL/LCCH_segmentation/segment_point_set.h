@@ -566,10 +566,7 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
         regions.region_of_point, regions.number_of_regions(), mergeable, graph, sdf,
         internal::sdf_merging_options_from(np), &features);
       // Kinds follow: a merged region is a boundary only if all its parts were.
-      std::size_t count = 0;
-      for(std::size_t m : merged)
-        count = (std::max)(count, m + 1);
-      std::vector<Region_kind> kinds(count, Region_kind::boundary);
+      std::vector<Region_kind> kinds(internal::number_of_ids(merged), Region_kind::boundary);
       for(std::size_t i = 0; i < merged.size(); ++i)
       {
         const Region_kind old = regions.region_kind[regions.region_of_point[i]];
@@ -595,10 +592,8 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
           frozen[r] = regions.region_kind[r] == Region_kind::boundary;
         std::vector<std::size_t> split = split_at_concave_cuts(pts, graph, features, regions.region_of_point, frozen,
                                                                internal::concave_split_options(np));
-        std::size_t count = regions.number_of_regions();
-        for(std::size_t l : split)
-          count = (std::max)(count, l + 1);
-        regions.region_kind.resize(count, Region_kind::unclassified);
+        regions.region_kind.resize((std::max)(regions.number_of_regions(), internal::number_of_ids(split)),
+                                   Region_kind::unclassified);
         for(std::size_t i = 0; i < split.size(); ++i)
           regions.region_kind[split[i]] = regions.region_kind[regions.region_of_point[i]];
         regions.region_of_point.swap(split);
@@ -618,9 +613,7 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
     return 0;
   }
 
-  std::size_t K = 0;
-  for(std::size_t s : segment)
-    K = (std::max)(K, s + 1);
+  const std::size_t K = internal::number_of_ids(segment);
   report.regions[std::size_t(last_stage)] = K;
   report.number_of_segments = K;
   typedef typename boost::property_traits<LabelMap>::value_type Label;

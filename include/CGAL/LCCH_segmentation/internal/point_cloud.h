@@ -67,6 +67,15 @@ inline std::string to_string(const Point& p)
   return out.str();
 }
 
+// The number of ids a labelling needs: one more than its largest id, 0 when it is empty.
+inline std::size_t number_of_ids(const std::vector<std::size_t>& ids)
+{
+  std::size_t count = 0;
+  for(std::size_t id : ids)
+    count = (std::max)(count, id + 1);
+  return count;
+}
+
 // Relabels region ids contiguously, in the order of first appearance by point index (stage 4
 // and the merging across weak cuts).
 inline std::vector<std::size_t> relabel_by_first_appearance(const std::vector<std::size_t>& ids,
