@@ -1285,6 +1285,72 @@ TEST_CASE("A second round of stage 5 moves a border farther than one graph cut c
   CHECK_THROWS_AS(LS::refine_segments(c.points, c.graph, c.features, regions, none, merging, &sdf), LS::Invalid_input_error);
 }
 
+TEST_CASE("Between rounds, the splitting cuts off a limb that the merging joined to its body", "[stage5][rounds]")
+{
+  // The table with leg 1 (axis at (-0.5, -0.3)) in one region with the quarter of the top round
+  // it (x < -0.2, y < 0), the rest of the top in another, legs 2 to 4 in theirs. The border of
+  // the quarter runs across the flat top, far from the leg's concave root and farther than a
+  // graph cut can move it, so the first round's merging joins the quarter, and the leg with it,
+  // to the top. The splitting of the merged top cuts the leg off at its root again.
+  const Stages_01 table = stages_01(LS::Sample_shape::table, 6000);
+  const std::size_t n = table.points.size();
+  LS::Regions regions;
+  regions.region_of_point.resize(n);
+  regions.region_kind.assign(5, LS::Region_kind::unclassified);
+  std::size_t centre = n;  // a point of the top far from every leg
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const auto& p = table.points[i];
+    const int part = table.truth[i];
+    const bool quarter = part == 0 && p.x() < -0.2 && p.y() < 0.;
+    regions.region_of_point[i] = part == 0 ? (quarter ? 1 : 0) : (part == 1 ? 1 : std::size_t(part));
+    if(part == 0 && std::abs(p.x()) < 0.1 && std::abs(p.y()) < 0.1)
+      centre = i;
+  }
+  REQUIRE(centre < n);
+  // The share of leg 1's points in the segment of the top's centre.
+  const auto leg_share_in_top = [&](const std::vector<std::size_t>& labels) {
+    std::size_t leg = 0, with_top = 0;
+    for(std::size_t i = 0; i < n; ++i)
+      if(table.truth[i] == 1)
+      {
+        ++leg;
+        with_top += labels[i] == labels[centre] ? 1 : 0;
+      }
+    return double(with_top) / double(leg);
+  };
+  const LS::Graph_cut_options cut;
+  const LS::Weak_cut_merging_options merging;
+  LS::Concave_split_options split, no_split = split;
+  CHECK(split.between_rounds);
+  no_split.between_rounds = false;
+  LS::Graph_cut_options one = cut;
+  one.rounds = 1;
+  // The setup: after one round, the leg is in the top's segment.
+  const std::vector<std::size_t> after_one = LS::refine_segments(table.points, table.graph, table.features, regions, one, merging);
+  REQUIRE(leg_share_in_top(after_one) > 0.9);
+  // Two rounds without the splitting between them keep it there; with it (the default), the
+  // leg is a segment of its own again, and the table is its top and legs.
+  const std::vector<std::size_t> kept =
+    LS::refine_segments(table.points, table.graph, table.features, regions, cut, merging, nullptr, no_split);
+  CHECK(leg_share_in_top(kept) > 0.9);
+  const std::vector<std::size_t> split_again =
+    LS::refine_segments(table.points, table.graph, table.features, regions, cut, merging, nullptr, split);
+  CHECK(leg_share_in_top(split_again) < 0.1);
+  CHECK(segment_count(split_again) == 5);
+  CHECK(LS::rand_index(split_again, table.truth) >= 0.95);
+  CHECK(LS::refine_segments(table.points, table.graph, table.features, regions, cut, merging) == split_again);
+  // The second round is the splitting of the first round's segments, then one round; splitting
+  // off (`enabled` false) is no splitting between rounds either.
+  LS::Regions resplit;
+  resplit.region_of_point = LS::split_at_concave_cuts(table.points, table.graph, table.features, after_one, {}, split);
+  resplit.region_kind.assign(segment_count(resplit.region_of_point), LS::Region_kind::unclassified);
+  CHECK(split_again == LS::refine_segments(table.points, table.graph, table.features, resplit, one, merging));
+  LS::Concave_split_options off = split;
+  off.enabled = false;
+  CHECK(LS::refine_segments(table.points, table.graph, table.features, regions, cut, merging, nullptr, off) == kept);
+}
+
 TEST_CASE("stage 5: the restricted alpha expansion finds CGAL's labels", "[stage5]")
 {
   // Random Potts problems on a 12 x 12 grid with 5 labels. Restricting the move of a label to

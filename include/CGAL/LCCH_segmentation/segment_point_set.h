@@ -299,7 +299,8 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
   diameter function and SDF remerging (4), graph-cut boundaries (5), which begins with the
   concave splitting of `split_at_concave_cuts()` and goes on with `refine_segments()`: the graph
   cut of `boundary_graph_cut()` and the merging of `merge_across_weak_cuts()`, in two rounds by
-  default (`graph_cut_rounds`). Every stage is also
+  default (`graph_cut_rounds`), the segments split again between them (`split_between_rounds`).
+  Every stage is also
   callable alone (see their headers).
 
   Every input point gets a label `0..K-1`, written to `label_map` in the order of the range;
@@ -340,10 +341,11 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
          `sdf_maximum_convex_thickness_ratio` 1.5, `sdf_minimum_relative_range` 1); stage 5 `graph_cut_band_rings`,
          `graph_cut_smoothness`, `graph_cut_concavity_scale`, `graph_cut_data_cap`,
          `minimum_segment_size`, `graph_cut_sdf_weight`, `graph_cut_sdf_ratio` and
-         `graph_cut_rounds` (2: a graph cut and a merging, then both again on the merged
-         segments; `refine_segments()`), the fields of `Graph_cut_options` (`boundary_graph_cut()`,
+         `graph_cut_rounds` (2: a graph cut and a merging, then a splitting, a graph cut and a
+         merging of the merged segments; `refine_segments()`), the fields of `Graph_cut_options` (`boundary_graph_cut()`,
          given the shape diameters of stage 4),
-         preceded by the concave splitting's `split_segments`, `split_maximum_normalized_cut`,
+         preceded by the concave splitting's `split_segments`, `split_between_rounds`,
+         `split_maximum_normalized_cut`,
          `split_neck_maximum_normalized_cut`, `split_neck_maximum_ratio`,
          `split_protrusion_maximum_normalized_cut`, `split_protrusion_maximum_part_share`,
          `split_protrusion_maximum_root_weight`,
@@ -586,12 +588,13 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
     {
       timer.reset();
       // Concave splitting: cuts the region growing could not close.
+      const Concave_split_options split_options = internal::concave_split_options(np);
       {
         std::vector<char> frozen(regions.number_of_regions());
         for(std::size_t r = 0; r < frozen.size(); ++r)
           frozen[r] = regions.region_kind[r] == Region_kind::boundary;
         std::vector<std::size_t> split = split_at_concave_cuts(pts, graph, features, regions.region_of_point, frozen,
-                                                               internal::concave_split_options(np));
+                                                               split_options);
         regions.region_kind.resize((std::max)(regions.number_of_regions(), internal::number_of_ids(split)),
                                    Region_kind::unclassified);
         for(std::size_t i = 0; i < split.size(); ++i)
@@ -600,7 +603,7 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
       }
       const std::vector<double>* shape_diameters = sdf.empty() ? nullptr : &sdf;
       segment = refine_segments(pts, graph, features, std::move(regions), internal::graph_cut_options(np),
-                                internal::weak_cut_merging_options(np), shape_diameters);
+                                internal::weak_cut_merging_options(np), shape_diameters, split_options);
       report.seconds[5] = timer.time();
     }
     else
