@@ -1340,12 +1340,35 @@ TEST_CASE("Between rounds, the splitting cuts off a limb that the merging joined
   CHECK(segment_count(split_again) == 5);
   CHECK(LS::rand_index(split_again, table.truth) >= 0.95);
   CHECK(LS::refine_segments(table.points, table.graph, table.features, regions, cut, merging) == split_again);
-  // The second round is the splitting of the first round's segments, then one round; splitting
-  // off (`enabled` false) is no splitting between rounds either.
+  // The second round is the splitting of the segments the first round's merging made (those
+  // that hold more than one label of its cut; the others are frozen), then one round.
+  const std::vector<std::size_t> cut_one = LS::boundary_graph_cut(table.points, table.graph, table.features, regions, one);
+  REQUIRE(LS::merge_across_weak_cuts(table.graph, table.features, cut_one, merging) == after_one);
+  std::set<std::pair<std::size_t, std::size_t> > pieces;  // (segment, label of the cut)
+  for(std::size_t i = 0; i < n; ++i)
+    pieces.insert({after_one[i], cut_one[i]});
+  std::vector<char> frozen(segment_count(after_one), 1);
+  std::size_t previous = n;
+  for(const auto& piece : pieces)
+  {
+    if(piece.first == previous)
+      frozen[piece.first] = 0;
+    previous = piece.first;
+  }
+  CHECK(!frozen[after_one[centre]]);
+  CHECK(std::count(frozen.begin(), frozen.end(), char(1)) == 3);  // legs 2 to 4
   LS::Regions resplit;
-  resplit.region_of_point = LS::split_at_concave_cuts(table.points, table.graph, table.features, after_one, {}, split);
+  resplit.region_of_point = LS::split_at_concave_cuts(table.points, table.graph, table.features, after_one, frozen, split);
   resplit.region_kind.assign(segment_count(resplit.region_of_point), LS::Region_kind::unclassified);
   CHECK(split_again == LS::refine_segments(table.points, table.graph, table.features, resplit, one, merging));
+  // A segment the merging did not make is not split again: the whole table as one region stays
+  // whole, though the splitting alone cuts it into its top and legs.
+  LS::Regions whole;
+  whole.region_of_point.assign(n, 0);
+  whole.region_kind.assign(1, LS::Region_kind::unclassified);
+  REQUIRE(segment_count(LS::split_at_concave_cuts(table.points, table.graph, table.features, whole.region_of_point, {}, split)) == 5);
+  CHECK(segment_count(LS::refine_segments(table.points, table.graph, table.features, whole, cut, merging)) == 1);
+  // Splitting off (`enabled` false) is no splitting between rounds either.
   LS::Concave_split_options off = split;
   off.enabled = false;
   CHECK(LS::refine_segments(table.points, table.graph, table.features, regions, cut, merging, nullptr, off) == kept);

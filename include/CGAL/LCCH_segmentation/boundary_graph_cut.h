@@ -82,7 +82,8 @@ struct Graph_cut_options
   /// the proxies and median thicknesses of the final parts, and merges again across the borders
   /// it finds. Default 2: on the 95 Princeton models (20,000 points; mean 1-RI over sampling
   /// seeds 1, 2 and 3) one round gave 0.0990, two 0.0984 (better at each seed), three 0.0989;
-  /// a second cut without a second merging 0.0987.
+  /// a second cut without a second merging 0.0987. With the splitting between rounds
+  /// (`Concave_split_options::between_rounds`), two rounds 0.0976.
   std::size_t rounds = 2;
 };
 

@@ -71,14 +71,16 @@ struct Concave_split_options
 {
   /// Split at all (the pipeline's named parameter `split_segments`).
   bool enabled = true;
-  /// In `refine_segments()`, split the segments left by each round's merging again before the
-  /// next round's graph cut (the named parameter `split_between_rounds`; only when `enabled`).
-  /// The merging may join a segment that holds a limb together with a patch of the body around
-  /// its root, because their border runs across smooth surface: a thumb cut off with a piece of
-  /// the palm, then merged into the palm. The merged segment now has the limb's concave root
-  /// inside it, which the splitting cuts. Default true: on the 95 Princeton models (20,000
-  /// points; 1-RI at sampling seeds 1, 2 and 3) 0.0974, 0.0972 and 0.1006 (off, mean 0.0984) to
-  /// 0.0963, 0.0970 and 0.1000 (mean 0.0978; Hand 0.146 to 0.138).
+  /// In `refine_segments()`, split the segments that each round's merging made (those holding
+  /// more than one label of that round's graph cut) again before the next round's graph cut
+  /// (the named parameter `split_between_rounds`; only when `enabled`). The merging may join a
+  /// segment that holds a limb together with a patch of the body round its root, because their
+  /// border runs across smooth surface: a thumb cut off with a piece of the palm, then merged
+  /// into the palm. The merged segment now has the limb's concave root inside it, which the
+  /// splitting cuts. Default true: on the 95 Princeton models (20,000 points; 1-RI at sampling
+  /// seeds 1, 2 and 3) 0.0974, 0.0972 and 0.1006 (off, mean 0.0984) to 0.0960, 0.0969 and
+  /// 0.1000 (mean 0.0976; Hand 0.146 to 0.138); splitting every segment again, merged or not,
+  /// 0.0978 (a tentacle cut again where it thins).
   bool between_rounds = true;
   /// A cut is taken if `sqrt(n)` times its normalized cut is at most this, `n` the number of
   /// points, whatever its shape along the sweep. Default 0.6.
@@ -808,10 +810,11 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
   The graph cut and the merging of stage 5, in `Graph_cut_options::rounds` rounds (the first
   concave splitting, which `segment_point_set()` runs before, is not part of it). Each round is
   `boundary_graph_cut()` followed by `merge_across_weak_cuts()`. The first round's labels are
-  `regions`; each later round's labels are the segments of the round before, split again by
-  `split_at_concave_cuts()` (unless `split_options.enabled` or `split_options.between_rounds`
-  is false), all of them parts (`Region_kind::unclassified`): the splitting cuts a limb that the
-  merging joined to its body together with a patch round its root, the borders are placed
+  `regions`; each later round's labels are the segments of the round before, those that its
+  merging made (holding more than one label of its cut) split again by `split_at_concave_cuts()`
+  (unless `split_options.enabled` or `split_options.between_rounds` is false), all of them parts
+  (`Region_kind::unclassified`): the splitting cuts a limb that the merging joined to its body
+  together with a patch round its root, the borders are placed
   again with the quadric proxies and the median thicknesses of the merged segments, within a
   band around the borders of the round before, and the merging then sees those borders.
 
@@ -840,21 +843,36 @@ inline std::vector<std::size_t> refine_segments(const std::vector<internal::Poin
 {
   if(cut_options.rounds == 0)
     throw Invalid_input_error("refine_segments: Graph_cut_options::rounds must be at least 1");
-  std::vector<std::size_t> segment;
+  std::vector<std::size_t> segment, cut;
   for(std::size_t round = 0; round < cut_options.rounds; ++round)
   {
     if(round > 0)
     {
-      // The merged segments may hold a limb joined with a patch round its root: split again.
+      // A segment the merging made may hold a limb joined with a patch round its root: split
+      // those again. The others (one label of the cut) are left as they are.
       if(split_options.between_rounds)
-        segment = split_at_concave_cuts(points, graph, features, std::move(segment), std::vector<char>(), split_options);
+      {
+        const std::size_t count = internal::number_of_ids(segment);
+        const std::size_t none = std::numeric_limits<std::size_t>::max();
+        std::vector<std::size_t> first_label(count, none);
+        std::vector<char> unmerged(count, 1);
+        for(std::size_t i = 0; i < segment.size(); ++i)
+        {
+          std::size_t& first = first_label[segment[i]];
+          if(first == none)
+            first = cut[i];
+          else if(first != cut[i])
+            unmerged[segment[i]] = 0;
+        }
+        segment = split_at_concave_cuts(points, graph, features, std::move(segment), unmerged, split_options);
+      }
       const std::size_t count = internal::number_of_ids(segment);
       regions.region_of_point = std::move(segment);
       regions.region_kind.assign(count, Region_kind::unclassified);
     }
-    segment = boundary_graph_cut(points, graph, features, regions, cut_options, sdf);
+    cut = boundary_graph_cut(points, graph, features, regions, cut_options, sdf);
     // Merging across weak cuts: the converse of the splitting, once the borders lie on the creases.
-    segment = merge_across_weak_cuts(graph, features, std::move(segment), merge_options, sdf);
+    segment = merge_across_weak_cuts(graph, features, cut, merge_options, sdf);
   }
   return segment;
 }

@@ -299,7 +299,8 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
   diameter function and SDF remerging (4), graph-cut boundaries (5), which begins with the
   concave splitting of `split_at_concave_cuts()` and goes on with `refine_segments()`: the graph
   cut of `boundary_graph_cut()` and the merging of `merge_across_weak_cuts()`, in two rounds by
-  default (`graph_cut_rounds`), the segments split again between them (`split_between_rounds`).
+  default (`graph_cut_rounds`), the segments the first merging made split again between them
+  (`split_between_rounds`).
   Every stage is also
   callable alone (see their headers).
 
@@ -341,8 +342,8 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
          `sdf_maximum_convex_thickness_ratio` 1.5, `sdf_minimum_relative_range` 1); stage 5 `graph_cut_band_rings`,
          `graph_cut_smoothness`, `graph_cut_concavity_scale`, `graph_cut_data_cap`,
          `minimum_segment_size`, `graph_cut_sdf_weight`, `graph_cut_sdf_ratio` and
-         `graph_cut_rounds` (2: a graph cut and a merging, then a splitting, a graph cut and a
-         merging of the merged segments; `refine_segments()`), the fields of `Graph_cut_options` (`boundary_graph_cut()`,
+         `graph_cut_rounds` (2: a graph cut and a merging, then a splitting of the merged segments,
+         a graph cut and a merging; `refine_segments()`), the fields of `Graph_cut_options` (`boundary_graph_cut()`,
          given the shape diameters of stage 4),
          preceded by the concave splitting's `split_segments`, `split_between_rounds`,
          `split_maximum_normalized_cut`,
