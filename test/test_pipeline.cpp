@@ -1267,7 +1267,11 @@ TEST_CASE("A second round of stage 5 moves a border farther than one graph cut c
   two.rounds = 2;
   const LS::Weak_cut_merging_options merging;
   const std::vector<std::size_t> after_one = LS::refine_segments(c.points, c.graph, c.features, regions, one, merging, &sdf);
-  const std::vector<std::size_t> after_two = LS::refine_segments(c.points, c.graph, c.features, regions, two, merging, &sdf);
+  // Rounds of cut and merging alone: the splitting between rounds is the next test's.
+  LS::Concave_split_options no_split;
+  no_split.between_rounds = false;
+  const std::vector<std::size_t> after_two =
+    LS::refine_segments(c.points, c.graph, c.features, regions, two, merging, &sdf, no_split);
   // The first check confirms the setup (ring 3 is out of one round's reach); the second is the
   // one at stake: the second round must go on from where the first left the border.
   CHECK(slab_share_thin(after_one) < 0.2);
@@ -1280,6 +1284,9 @@ TEST_CASE("A second round of stage 5 moves a border farther than one graph cut c
   merged.region_of_point = composed;
   merged.region_kind.assign(segment_count(composed), LS::Region_kind::unclassified);
   CHECK(after_two == LS::refine_segments(c.points, c.graph, c.features, merged, one, merging, &sdf));
+  // Neither segment of the first round was made by its merging, so the default splitting between
+  // rounds leaves them alone.
+  CHECK(LS::refine_segments(c.points, c.graph, c.features, regions, two, merging, &sdf) == after_two);
   LS::Graph_cut_options none = defaults;
   none.rounds = 0;
   CHECK_THROWS_AS(LS::refine_segments(c.points, c.graph, c.features, regions, none, merging, &sdf), LS::Invalid_input_error);

@@ -510,6 +510,42 @@ TEST_CASE("thumbnails: colours matched to the reference, a PNG per model, listed
 // End to end on the data
 // ------------------------------------------------------------------------------------------
 
+TEST_CASE("end to end: on hand 184 the splitting between rounds cuts off the thumb the merging joined to the palm",
+          "[psb_runner][data]") {
+  const std::string data = LCCH_PSB_DATA_DIR;
+  if (data.empty() || psb::available_models(data).empty()) {
+    WARN("SKIPPED: no Princeton benchmark data in '" << data << "' (set LCCH_PSB_DATA_DIR)");
+    return;
+  }
+  // The first round cuts the thumb off with a piece of the palm, whose border across the palm
+  // the merging finds weak: the thumb joins the palm. Splitting that merged segment before the
+  // second round (the named parameter split_between_rounds, reached through the runner's key)
+  // cuts the thumb off at its root again: one more segment, nearer the humans.
+  const fs::path out = fresh_dir("resplit");
+  const auto run = [&](const std::string& name, const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"--data", data, "--out", (out / name).string(), "--models", "184", "--points",
+                                     "20000", "--seed", "1", "--methods", "lcch", "--progress", "none"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::ostringstream log;
+    const psb::Run_result r = psb::run_benchmark(psb::parse_arguments(args), log);
+    INFO(log.str());
+    for (const auto& row : r.rows)
+      if (row.method == "lcch") {
+        REQUIRE(row.error.empty());
+        return row.scores;
+      }
+    FAIL("no lcch row");
+    return psb::ModelScores();
+  };
+  const psb::ModelScores on = run("on", {});
+  const psb::ModelScores off = run("off", {"--param", "split_between_rounds=0"});
+  INFO("1-RI " << on.ri << " (" << on.num_segments << " segments) against " << off.ri << " (" << off.num_segments
+               << ") without the splitting between rounds");
+  CHECK(on.num_segments > off.num_segments);
+  CHECK(on.ri < off.ri);
+  CHECK(run("on_again", {"--param", "split_between_rounds=1"}).ri == on.ri);
+}
+
 TEST_CASE("end to end: one model per category, one_segment on all, cgal_sdf on three", "[psb_runner][data]") {
   const std::string data = LCCH_PSB_DATA_DIR;
   if (data.empty() || psb::available_models(data).empty()) {

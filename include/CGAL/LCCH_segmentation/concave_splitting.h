@@ -79,7 +79,7 @@ struct Concave_split_options
   /// into the palm. The merged segment now has the limb's concave root inside it, which the
   /// splitting cuts. Default true: on the 95 Princeton models (20,000 points; 1-RI at sampling
   /// seeds 1, 2 and 3) 0.0974, 0.0972 and 0.1006 (off, mean 0.0984) to 0.0960, 0.0969 and
-  /// 0.1000 (mean 0.0976; Hand 0.146 to 0.138); splitting every segment again, merged or not,
+  /// 0.1000 (mean 0.0976; Hand 0.1462 to 0.1375); splitting every segment again, merged or not,
   /// 0.0978 (a tentacle cut again where it thins).
   bool between_rounds = true;
   /// A cut is taken if `sqrt(n)` times its normalized cut is at most this, `n` the number of
@@ -810,13 +810,13 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
   The graph cut and the merging of stage 5, in `Graph_cut_options::rounds` rounds (the first
   concave splitting, which `segment_point_set()` runs before, is not part of it). Each round is
   `boundary_graph_cut()` followed by `merge_across_weak_cuts()`. The first round's labels are
-  `regions`; each later round's labels are the segments of the round before, those that its
-  merging made (holding more than one label of its cut) split again by `split_at_concave_cuts()`
-  (unless `split_options.enabled` or `split_options.between_rounds` is false), all of them parts
-  (`Region_kind::unclassified`): the splitting cuts a limb that the merging joined to its body
-  together with a patch round its root, the borders are placed
-  again with the quadric proxies and the median thicknesses of the merged segments, within a
-  band around the borders of the round before, and the merging then sees those borders.
+  `regions`; each later round's labels are the segments of the round before, all of them parts
+  (`Region_kind::unclassified`). Those that its merging made (holding more than one label of its
+  cut) are first split again by `split_at_concave_cuts()`, unless `split_options.enabled` or
+  `split_options.between_rounds` is false: this cuts a limb that the merging joined to its body
+  together with a patch round its root. The graph cut then places the borders again with the
+  quadric proxies and the median thicknesses of the merged segments, within a band around the
+  borders of the round before, and the merging sees those borders.
 
   \param points the positions (indexed like the graph).
   \param graph the neighborhood graph (stage 0).
@@ -825,7 +825,9 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
   \param cut_options the parameters of the graph cuts, and the number of rounds.
   \param merge_options the parameters of the merging.
   \param sdf optional: one shape diameter per point (stage 4), for both.
-  \param split_options the parameters of the splitting between rounds.
+  \param split_options the parameters of the splitting between rounds; the default splits
+         (`Concave_split_options::between_rounds`), pass `between_rounds = false` for rounds of
+         graph cut and merging alone.
   \pre as for `boundary_graph_cut()`.
   \throws Invalid_input_error if `cut_options.rounds` is 0, or `sdf` is given and its size is not
           the number of points.

@@ -299,8 +299,8 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
   diameter function and SDF remerging (4), graph-cut boundaries (5), which begins with the
   concave splitting of `split_at_concave_cuts()` and goes on with `refine_segments()`: the graph
   cut of `boundary_graph_cut()` and the merging of `merge_across_weak_cuts()`, in two rounds by
-  default (`graph_cut_rounds`), the segments the first merging made split again between them
-  (`split_between_rounds`).
+  default (`graph_cut_rounds`), the segments each merging but the last made split again before
+  the next round (`split_between_rounds`).
   Every stage is also
   callable alone (see their headers).
 
