@@ -376,6 +376,25 @@ std::size_t segment_count(const std::vector<std::size_t>& labels)
   return std::set<std::size_t>(labels.begin(), labels.end()).size();
 }
 
+// Part regions (`Region_kind::unclassified`), one per label `0..max`.
+LS::Regions part_regions(std::vector<std::size_t> labels)
+{
+  LS::Regions regions;
+  regions.region_kind.assign(labels.empty() ? 0 : *std::max_element(labels.begin(), labels.end()) + 1,
+                             LS::Region_kind::unclassified);
+  regions.region_of_point = std::move(labels);
+  return regions;
+}
+
+// The C shape in two part regions split across the tube at y = 0 (label 1 where y > 0).
+LS::Regions halves_at_y0(const Stages_01& c)
+{
+  std::vector<std::size_t> labels(c.points.size());
+  for(std::size_t i = 0; i < labels.size(); ++i)
+    labels[i] = c.points[i].y() > 0. ? 1 : 0;
+  return part_regions(std::move(labels));
+}
+
 // Shape diameters of two thicknesses: 0.1 on the points of part 0, `ratio` times that on the others.
 std::vector<double> two_thickness_sdf(const std::vector<std::size_t>& halves, double ratio)
 {
@@ -1116,15 +1135,12 @@ TEST_CASE("The graph cut's thickness term moves a border that no crease holds to
   const Stages_01 c = stages_01(LS::Sample_shape::c_shape, 6000);
   const std::size_t n = c.points.size();
   const double step = 0.12;
-  LS::Regions regions;
-  regions.region_of_point.resize(n);
-  regions.region_kind.assign(2, LS::Region_kind::unclassified);
+  const LS::Regions regions = halves_at_y0(c);
   std::vector<std::size_t> thin_side(n);
   std::size_t south = n, north = n;
   for(std::size_t i = 0; i < n; ++i)
   {
     const double y = c.points[i].y();
-    regions.region_of_point[i] = y > 0. ? 1 : 0;
     thin_side[i] = y < step ? 0 : 1;
     if(y < -0.3)
       south = i;
@@ -1196,11 +1212,7 @@ TEST_CASE("A second round of stage 5 moves a border farther than one graph cut c
   // the border the first one left, and reaches the thickness step.
   const Stages_01 c = stages_01(LS::Sample_shape::c_shape, 6000);
   const std::size_t n = c.points.size();
-  LS::Regions regions;
-  regions.region_of_point.resize(n);
-  regions.region_kind.assign(2, LS::Region_kind::unclassified);
-  for(std::size_t i = 0; i < n; ++i)
-    regions.region_of_point[i] = c.points[i].y() > 0. ? 1 : 0;
+  const LS::Regions regions = halves_at_y0(c);
   const LS::Graph_cut_options defaults;
   CHECK(defaults.rounds == 2);
   // How far one round moves the border: a point may take only a label present in its 2-ring,
@@ -1280,10 +1292,7 @@ TEST_CASE("A second round of stage 5 moves a border farther than one graph cut c
   const std::vector<std::size_t> composed = LS::merge_across_weak_cuts(
       c.graph, c.features, LS::boundary_graph_cut(c.points, c.graph, c.features, regions, one, &sdf), merging, &sdf);
   CHECK(after_one == composed);
-  LS::Regions merged;
-  merged.region_of_point = composed;
-  merged.region_kind.assign(segment_count(composed), LS::Region_kind::unclassified);
-  CHECK(after_two == LS::refine_segments(c.points, c.graph, c.features, merged, one, merging, &sdf));
+  CHECK(after_two == LS::refine_segments(c.points, c.graph, c.features, part_regions(composed), one, merging, &sdf));
   // Neither segment of the first round was made by its merging, so the default splitting between
   // rounds leaves them alone.
   CHECK(LS::refine_segments(c.points, c.graph, c.features, regions, two, merging, &sdf) == after_two);
@@ -1301,20 +1310,20 @@ TEST_CASE("Between rounds, the splitting cuts off a limb that the merging joined
   // to the top. The splitting of the merged top cuts the leg off at its root again.
   const Stages_01 table = stages_01(LS::Sample_shape::table, 6000);
   const std::size_t n = table.points.size();
-  LS::Regions regions;
-  regions.region_of_point.resize(n);
-  regions.region_kind.assign(5, LS::Region_kind::unclassified);
+  std::vector<std::size_t> labels(n);
   std::size_t centre = n;  // a point of the top far from every leg
   for(std::size_t i = 0; i < n; ++i)
   {
     const auto& p = table.points[i];
     const int part = table.truth[i];
     const bool quarter = part == 0 && p.x() < -0.2 && p.y() < 0.;
-    regions.region_of_point[i] = part == 0 ? (quarter ? 1 : 0) : (part == 1 ? 1 : std::size_t(part));
+    labels[i] = part == 0 ? (quarter ? 1 : 0) : (part == 1 ? 1 : std::size_t(part));
     if(part == 0 && std::abs(p.x()) < 0.1 && std::abs(p.y()) < 0.1)
       centre = i;
   }
   REQUIRE(centre < n);
+  const LS::Regions regions = part_regions(std::move(labels));
+  REQUIRE(regions.number_of_regions() == 5);
   // The share of leg 1's points in the segment of the top's centre.
   const auto leg_share_in_top = [&](const std::vector<std::size_t>& labels) {
     std::size_t leg = 0, with_top = 0;
@@ -1364,15 +1373,12 @@ TEST_CASE("Between rounds, the splitting cuts off a limb that the merging joined
   }
   CHECK(!frozen[after_one[centre]]);
   CHECK(std::count(frozen.begin(), frozen.end(), char(1)) == 3);  // legs 2 to 4
-  LS::Regions resplit;
-  resplit.region_of_point = LS::split_at_concave_cuts(table.points, table.graph, table.features, after_one, frozen, split);
-  resplit.region_kind.assign(segment_count(resplit.region_of_point), LS::Region_kind::unclassified);
+  const LS::Regions resplit =
+    part_regions(LS::split_at_concave_cuts(table.points, table.graph, table.features, after_one, frozen, split));
   CHECK(split_again == LS::refine_segments(table.points, table.graph, table.features, resplit, one, merging));
   // A segment the merging did not make is not split again: the whole table as one region stays
   // whole, though the splitting alone cuts it into its top and legs.
-  LS::Regions whole;
-  whole.region_of_point.assign(n, 0);
-  whole.region_kind.assign(1, LS::Region_kind::unclassified);
+  const LS::Regions whole = part_regions(std::vector<std::size_t>(n, 0));
   REQUIRE(segment_count(LS::split_at_concave_cuts(table.points, table.graph, table.features, whole.region_of_point, {}, split)) == 5);
   CHECK(segment_count(LS::refine_segments(table.points, table.graph, table.features, whole, cut, merging)) == 1);
   // Splitting off (`enabled` false) is no splitting between rounds either.
