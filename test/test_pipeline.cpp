@@ -380,8 +380,7 @@ std::size_t segment_count(const std::vector<std::size_t>& labels)
 LS::Regions part_regions(std::vector<std::size_t> labels)
 {
   LS::Regions regions;
-  regions.region_kind.assign(labels.empty() ? 0 : *std::max_element(labels.begin(), labels.end()) + 1,
-                             LS::Region_kind::unclassified);
+  regions.region_kind.assign(LS::internal::number_of_ids(labels), LS::Region_kind::unclassified);
   regions.region_of_point = std::move(labels);
   return regions;
 }
