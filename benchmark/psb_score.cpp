@@ -13,7 +13,10 @@
 // SEL: all (default), or a comma-separated list of ids, ranges (1-5) and category names (Cup).
 // With --oracle-merge, each folder also gets a column "<name>+oracle_merge": its segmentation after
 // merging adjacent segments while a union lowers 1 - RI against the humans (psb/oracle_merge.h),
-// a diagnostic of how much of the error is extra cuts and how much is the boundaries.
+// a diagnostic of how much of the error is extra cuts and how much is the boundaries. Each
+// --oracle-weights G,L adds a column "<name>+oracle_merge[gce=G,lce=L]": the oracle merge that
+// lowers 1 - RI + G GCE + L LCE instead, one point of the best trade-off between the Rand index
+// and the consistency errors that merging the folder's segments can reach.
 #include "psb/dataset.h"
 #include "psb/evaluate.h"
 #include "psb/mesh.h"
@@ -22,6 +25,7 @@
 #include "psb/report.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -48,6 +52,9 @@ void usage(std::ostream& os) {
         "  --oracle-merge    also score each folder after the oracle merge: adjacent segments\n"
         "                    merged while that lowers 1-RI against the humans (a diagnostic:\n"
         "                    the error left is the boundaries', not the extra cuts')\n"
+        "  --oracle-weights G,L\n"
+        "                    also score each folder after the oracle merge that lowers\n"
+        "                    1-RI + G GCE + L LCE (G, L >= 0; repeatable, a column each)\n"
         "  --threads N       worker threads over models (default: all cores)\n"
         "  -h, --help        this text\n";
 }
@@ -56,12 +63,43 @@ struct Folder {
   std::string dir, name;
 };
 
+struct Weighted_oracle {
+  psb::Oracle_merge_weights weights;
+  std::string suffix;  // of the column name
+};
+
+// "G,L": two finite non-negative numbers.
+Weighted_oracle parse_oracle_weights(const std::string& text) {
+  const std::size_t comma = text.find(',');
+  const auto number = [&](const std::string& t) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(t, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (t.empty() || used != t.size() || !std::isfinite(v) || v < 0)
+      throw std::invalid_argument("--oracle-weights wants G,L, two non-negative numbers, not '" + text + "'");
+    return v;
+  };
+  if (comma == std::string::npos)
+    throw std::invalid_argument("--oracle-weights wants G,L, two non-negative numbers, not '" + text + "'");
+  Weighted_oracle w;
+  const std::string g = text.substr(0, comma), l = text.substr(comma + 1);
+  w.weights.gce = number(g);
+  w.weights.lce = number(l);
+  w.suffix = "+oracle_merge[gce=" + g + ",lce=" + l + "]";
+  return w;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string data_dir, out_dir, selection = "all";
   bool human = false, oracle = false;
   std::vector<Folder> folders;
+  std::vector<Weighted_oracle> weighted;
   unsigned threads = 0;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -83,6 +121,8 @@ int main(int argc, char** argv) {
         human = true;
       } else if (a == "--oracle-merge") {
         oracle = true;
+      } else if (a == "--oracle-weights") {
+        weighted.push_back(parse_oracle_weights(value()));
       } else if (a == "--seg-folder") {
         const std::string d = value();
         folders.push_back({d, std::filesystem::path(d).lexically_normal().filename().string()});
@@ -102,6 +142,7 @@ int main(int argc, char** argv) {
     if (out_dir.empty()) throw std::invalid_argument("--out is required");
     if (!human && folders.empty()) throw std::invalid_argument("give --human and/or --seg-folder DIR");
     if (oracle && folders.empty()) throw std::invalid_argument("--oracle-merge needs a --seg-folder");
+    if (!weighted.empty() && folders.empty()) throw std::invalid_argument("--oracle-weights needs a --seg-folder");
   } catch (const std::exception& e) {
     std::cerr << "psb_score: " << e.what() << "\n";
     usage(std::cerr);
@@ -134,6 +175,7 @@ int main(int argc, char** argv) {
               r.warnings.push_back(f.name + ": no " + path);
               r.folders.emplace_back();
               if (oracle) r.folders.emplace_back();
+              for (std::size_t w = 0; w < weighted.size(); ++w) r.folders.emplace_back();
               continue;
             }
             const std::vector<int> labels = psb::read_seg(path, d.context.num_faces);
@@ -143,6 +185,13 @@ int main(int argc, char** argv) {
                 r.folders.emplace_back();
               else
                 r.folders.emplace_back(psb::score_against_humans(d, psb::oracle_merge(d.context, labels, d.humans).labels));
+            }
+            for (const auto& w : weighted) {
+              if (d.humans.empty())
+                r.folders.emplace_back();
+              else
+                r.folders.emplace_back(
+                    psb::score_against_humans(d, psb::oracle_merge(d.context, labels, d.humans, w.weights).labels));
             }
           }
           return r;
@@ -154,6 +203,7 @@ int main(int argc, char** argv) {
     for (const auto& f : folders) {
       methods.push_back({f.name, {}});
       if (oracle) methods.push_back({f.name + "+oracle_merge", {}});
+      for (const auto& w : weighted) methods.push_back({f.name + w.suffix, {}});
     }
     std::size_t warnings = 0;
     for (const auto& r : per_model) {

@@ -417,6 +417,94 @@ TEST_CASE("psb: oracle merge joins adjacent segments only, coarsens, and never r
   }
 }
 
+// The weighted objective, computed independently of oracle_merge() with metrics.h.
+double weighted_objective(const psb::MeshContext& ctx, const std::vector<int>& labels,
+                          const std::vector<psb::Segmentation>& humans, const psb::Oracle_merge_weights& w) {
+  const psb::Segmentation s = psb::prepare(ctx, labels);
+  double sum = 0;
+  for (const auto& h : humans) {
+    const psb::Scores r = psb::compare(ctx, s, h);
+    sum += r.ri + w.gce * r.gce + w.lce * r.lce;
+  }
+  return sum / static_cast<double>(humans.size());
+}
+
+TEST_CASE("psb: weighted oracle merge trades 1-RI against the consistency errors", "[psb][oracle]") {
+  const Cube c = cube();
+  const psb::MeshContext ctx(c.mesh);
+  // Two halves, sides {0, 1, 4} and {2, 3, 5}. One human draws them exactly, the other halves the
+  // cube across them ({0, 2, 4} and {1, 3, 5}): against it the halves have a GCE above 0, and the
+  // whole cube, which merging them gives, has GCE and LCE 0 against both.
+  const std::vector<int> halves = by_side(c, {0, 0, 1, 1, 0, 1});
+  const std::vector<psb::Segmentation> humans = {psb::prepare(ctx, halves),
+                                                 psb::prepare(ctx, by_side(c, {0, 1, 0, 1, 0, 1}))};
+  const std::vector<int> whole(12, 0);
+  const psb::Scores across = psb::compare(ctx, psb::prepare(ctx, halves), humans[1]);
+  REQUIRE(across.gce > 0.0);
+  REQUIRE(across.lce > 0.0);
+  const double ri_halves = weighted_objective(ctx, halves, humans, {});
+  const double ri_whole = weighted_objective(ctx, whole, humans, {});
+  REQUIRE(ri_whole > ri_halves);  // 1-RI alone keeps the halves
+  CHECK(psb::oracle_merge(ctx, halves, humans).segments_after == 2);
+  // The halves' mean GCE is across.gce / 2: they merge once w_GCE exceeds the 1-RI they cost over
+  // that, and not below it. The same for w_LCE.
+  const double gce_flip = (ri_whole - ri_halves) / (across.gce / 2.0);
+  const double lce_flip = (ri_whole - ri_halves) / (across.lce / 2.0);
+  const psb::Oracle_merge_result below = psb::oracle_merge(ctx, halves, humans, {0.9 * gce_flip, 0.0});
+  const psb::Oracle_merge_result above = psb::oracle_merge(ctx, halves, humans, {1.1 * gce_flip, 0.0});
+  CHECK(below.segments_after == 2);
+  CHECK(above.segments_after == 1);
+  CHECK(above.error_after == Approx(ri_whole));
+  CHECK(above.objective_before == Approx(weighted_objective(ctx, halves, humans, {1.1 * gce_flip, 0.0})));
+  CHECK(above.objective_after == Approx(ri_whole));
+  CHECK(psb::oracle_merge(ctx, halves, humans, {0.0, 0.9 * lce_flip}).segments_after == 2);
+  CHECK(psb::oracle_merge(ctx, halves, humans, {0.0, 1.1 * lce_flip}).segments_after == 1);
+  CHECK_THROWS_AS(psb::oracle_merge(ctx, halves, humans, {-1.0, 0.0}), std::invalid_argument);
+  CHECK_THROWS_AS(psb::oracle_merge(ctx, halves, humans, {0.0, std::nan("")}), std::invalid_argument);
+
+  // Random segmentations against random humans: the result is a coarsening whose objective (as
+  // metrics.h computes it) is not above the input's, and no union of two adjacent segments of it
+  // lowers that objective further (the greedy merging stopped at a local minimum).
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> pick(0, 5);
+  const psb::Oracle_merge_weights weights[] = {{1.0, 0.0}, {0.0, 2.0}, {0.5, 1.5}};
+  int merged_more = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<int> labels(12);
+    for (int& l : labels) l = pick(rng);
+    std::vector<psb::Segmentation> hs;
+    for (int h = 0; h < 3; ++h) {
+      std::vector<int> hl(12);
+      for (int& l : hl) l = pick(rng) % 3;
+      hs.push_back(psb::prepare(ctx, hl));
+    }
+    const psb::Oracle_merge_result plain = psb::oracle_merge(ctx, labels, hs);
+    for (const auto& w : weights) {
+      const psb::Oracle_merge_result m = psb::oracle_merge(ctx, labels, hs, w);
+      CHECK(m.segments_after <= m.segments_before);
+      for (int f = 0; f < 12; ++f)
+        for (int g = 0; g < 12; ++g)
+          if (labels[std::size_t(f)] == labels[std::size_t(g)]) CHECK(m.labels[std::size_t(f)] == m.labels[std::size_t(g)]);
+      const double after = weighted_objective(ctx, m.labels, hs, w);
+      CHECK(m.objective_after == Approx(after));
+      CHECK(m.objective_before == Approx(weighted_objective(ctx, labels, hs, w)));
+      CHECK(after <= m.objective_before + 1e-12);
+      for (const auto& p : ctx.face_pairs) {
+        const int a = m.labels[std::size_t(p.f0)], b = m.labels[std::size_t(p.f1)];
+        if (a == b) continue;
+        std::vector<int> joined = m.labels;
+        for (int& l : joined)
+          if (l == b) l = a;
+        CHECK(weighted_objective(ctx, joined, hs, w) >= after - 1e-9);
+      }
+      CHECK(psb::oracle_merge(ctx, labels, hs, w).labels == m.labels);
+      if (m.segments_after < plain.segments_after) ++merged_more;
+    }
+  }
+  // The consistency errors forgive coarsenings, so the weights merge further than 1-RI alone.
+  CHECK(merged_more > 0);
+}
+
 TEST_CASE("psb: OFF and SEG input/output", "[psb]") {
   const std::string off = temp_path("quad.off");
   // A comment, counts on their own line, a quad (fan-triangulated into 2 faces), a triangle

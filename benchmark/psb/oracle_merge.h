@@ -7,10 +7,19 @@
 //
 // Greedy, so a bound that can be beaten by other merge orders, but deterministic: ties go to the
 // pair of smallest segment ids.
+//
+// With weights (Oracle_merge_weights), the merging lowers mean 1 - RI + w_GCE mean GCE + w_LCE
+// mean LCE instead: one point of the trade-off between the Rand index, which punishes a missing
+// cut as much as an extra one, and the consistency errors, which forgive a segmentation that is a
+// coarsening of the human one (one segment scores 0). Sweeping the weights draws the best
+// (1 - RI, GCE, LCE) that merging a segmentation's segments can reach, the answers known.
 #pragma once
 
 #include "psb/metrics.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstddef>
 #include <numeric>
 #include <set>
@@ -23,14 +32,63 @@ struct Oracle_merge_result {
   std::vector<int> labels;  ///< per face, 0..K'-1
   int segments_before = 0, segments_after = 0;
   double error_before = 0, error_after = 0;  ///< mean 1 - RI against the humans
+  /// The objective merged against: mean 1 - RI + w_GCE mean GCE + w_LCE mean LCE (equal to the
+  /// error without weights).
+  double objective_before = 0, objective_after = 0;
 };
 
+/// The weights of the consistency errors in the oracle merge's objective; both 0: 1 - RI alone.
+struct Oracle_merge_weights {
+  double gce = 0;
+  double lce = 0;
+};
+
+namespace oracle_detail {
+
+// The weighted objective's per-human state, from the contingency counts of one segmentation
+// against one human (face counts and areas per cell), kept per row (segment) so that a union of
+// two rows changes it in O(human segments). Same formulas as rand_index_error() and
+// consistency_error() (area-weighted) in metrics.h.
+struct Human_terms {
+  std::vector<std::vector<double>> count, area;  // [segment][human segment]
+  std::vector<double> human_faces, human_area;   // per human segment
+  std::vector<double> r12, r21, rmin;            // per segment: its cells' sums of n e12, n e21, n min
+  double same2 = 0;                              // sum over human segments of C(faces, 2)
+  bool trivial = false;                          // one human segment, or one per face
+};
+
+inline double c2(double n) { return 0.5 * n * (n - 1.0); }
+
+// Row terms of a segment with the given cells, face count and area: (sum n e12, sum n e21,
+// sum n min(e12, e21), sum C(n, 2)).
+inline std::array<double, 4> row_terms(const Human_terms& t, const std::vector<double>& count,
+                                       const std::vector<double>& area, double segment_area) {
+  std::array<double, 4> r{0, 0, 0, 0};
+  for (std::size_t c = 0; c < count.size(); ++c) {
+    const double n = count[c];
+    if (n <= 0) continue;
+    const double e12 = segment_area > 0 ? 1.0 - area[c] / segment_area : 0.0;
+    const double e21 = t.human_area[c] > 0 ? 1.0 - area[c] / t.human_area[c] : 0.0;
+    r[0] += n * e12;
+    r[1] += n * e21;
+    r[2] += n * std::min(e12, e21);
+    r[3] += c2(n);
+  }
+  return r;
+}
+
+}  // namespace oracle_detail
+
 /// Merges adjacent segments of `labels` (one id per face of `ctx`) while a union lowers the mean
-/// 1 - RI against `humans`. Throws std::invalid_argument if `humans` is empty or a labelling does
-/// not fit the mesh.
+/// 1 - RI against `humans` (plus the weighted mean GCE and LCE, see Oracle_merge_weights). Throws
+/// std::invalid_argument if `humans` is empty, a labelling does not fit the mesh or a weight is
+/// negative or not finite.
 inline Oracle_merge_result oracle_merge(const MeshContext& ctx, const std::vector<int>& labels,
-                                        const std::vector<Segmentation>& humans) {
+                                        const std::vector<Segmentation>& humans,
+                                        const Oracle_merge_weights& weights = {}) {
   if (humans.empty()) throw std::invalid_argument("psb::oracle_merge: no human segmentation");
+  if (!(weights.gce >= 0 && weights.lce >= 0 && std::isfinite(weights.gce) && std::isfinite(weights.lce)))
+    throw std::invalid_argument("psb::oracle_merge: the weights must be finite and non-negative");
   const Segmentation s = prepare(ctx, labels, false);
   for (const Segmentation& h : humans)
     if (h.labels.size() != ctx.num_faces) throw std::invalid_argument("psb::oracle_merge: a human segmentation of another mesh");
@@ -66,7 +124,153 @@ inline Oracle_merge_result oracle_merge(const MeshContext& ctx, const std::vecto
   };
   std::vector<std::size_t> parent(K);
   std::iota(parent.begin(), parent.end(), std::size_t(0));
-  for (;;) {
+  const bool weighted = weights.gce > 0 || weights.lce > 0;
+  if (weighted) {
+    // Per human, the row terms of every segment; the objective of a candidate union replaces the
+    // two rows' terms by those of their union.
+    std::vector<oracle_detail::Human_terms> terms(H);
+    std::vector<double> area(K, 0.0);
+    for (std::size_t a = 0; a < K; ++a) area[a] = s.segment_area[a];
+    for (std::size_t h = 0; h < H; ++h) {
+      oracle_detail::Human_terms& t = terms[h];
+      const std::size_t C = static_cast<std::size_t>(humans[h].num_segments);
+      t.count = count[h];
+      t.area.assign(K, std::vector<double>(C, 0.0));
+      for (std::size_t f = 0; f < F; ++f)
+        t.area[static_cast<std::size_t>(s.labels[f])][static_cast<std::size_t>(humans[h].labels[f])] += ctx.face_area[f];
+      t.human_faces.assign(C, 0.0);
+      t.human_area.assign(C, 0.0);
+      for (std::size_t c = 0; c < C; ++c) {
+        t.human_faces[c] = static_cast<double>(humans[h].segment_faces[c]);
+        t.human_area[c] = humans[h].segment_area[c];
+        t.same2 += oracle_detail::c2(t.human_faces[c]);
+      }
+      t.trivial = C <= 1 || C == F;
+      t.r12.assign(K, 0.0);
+      t.r21.assign(K, 0.0);
+      t.rmin.assign(K, 0.0);
+    }
+    std::vector<std::vector<double>> both(H, std::vector<double>(K, 0.0));  // per row, sum C(n, 2)
+    for (std::size_t h = 0; h < H; ++h)
+      for (std::size_t a = 0; a < K; ++a) {
+        const auto r = oracle_detail::row_terms(terms[h], terms[h].count[a], terms[h].area[a], area[a]);
+        terms[h].r12[a] = r[0];
+        terms[h].r21[a] = r[1];
+        terms[h].rmin[a] = r[2];
+        both[h][a] = r[3];
+      }
+    std::size_t alive = K;
+    const double pairs = oracle_detail::c2(static_cast<double>(F));
+    // Sums over the live rows, recomputed after each union (no drift): sum C(faces, 2), and per
+    // human the sums of the row terms.
+    double same1 = 0;
+    std::vector<std::array<double, 4>> total(H);
+    const auto sum_rows = [&]() {
+      same1 = 0;
+      for (std::size_t x = 0; x < K; ++x)
+        if (size[x] > 0) same1 += oracle_detail::c2(size[x]);
+      for (std::size_t h = 0; h < H; ++h) {
+        total[h] = {0, 0, 0, 0};
+        for (std::size_t x = 0; x < K; ++x)
+          if (size[x] > 0) {
+            total[h][0] += terms[h].r12[x];
+            total[h][1] += terms[h].r21[x];
+            total[h][2] += terms[h].rmin[x];
+            total[h][3] += both[h][x];
+          }
+      }
+    };
+    // The objective with rows a and b replaced by `merged` (per human: the sums of n e12, n e21,
+    // n min(e12, e21) and C(n, 2) of their union's cells), or the current one when a == K.
+    const auto objective = [&](std::size_t a, std::size_t b, const std::vector<std::array<double, 4>>& merged) {
+      const bool join = a != K;
+      const double s1 = join ? same1 - oracle_detail::c2(size[a]) - oracle_detail::c2(size[b]) +
+                                   oracle_detail::c2(size[a] + size[b])
+                             : same1;
+      const std::size_t k = join ? alive - 1 : alive;
+      const bool trivial = k <= 1 || k == F;
+      double sum = 0;
+      for (std::size_t h = 0; h < H; ++h) {
+        const oracle_detail::Human_terms& t = terms[h];
+        std::array<double, 4> v = total[h];
+        if (join) {
+          v[0] += merged[h][0] - t.r12[a] - t.r12[b];
+          v[1] += merged[h][1] - t.r21[a] - t.r21[b];
+          v[2] += merged[h][2] - t.rmin[a] - t.rmin[b];
+          v[3] += merged[h][3] - both[h][a] - both[h][b];
+        }
+        const double ri = F < 2 ? 0.0 : std::max(0.0, (s1 + t.same2 - 2.0 * v[3]) / pairs);
+        double gce = 0, lce = 0;
+        if (!trivial && !t.trivial) {
+          gce = std::max(0.0, std::min(v[0], v[1]) / static_cast<double>(F));
+          lce = std::max(0.0, v[2] / static_cast<double>(F));
+        }
+        sum += ri + weights.gce * gce + weights.lce * lce;
+      }
+      return sum / static_cast<double>(H);
+    };
+    const auto union_terms = [&](std::size_t a, std::size_t b) {
+      std::vector<std::array<double, 4>> merged(H);
+      for (std::size_t h = 0; h < H; ++h) {
+        const oracle_detail::Human_terms& t = terms[h];
+        std::vector<double> n(t.count[a]), ar(t.area[a]);
+        for (std::size_t c = 0; c < n.size(); ++c) {
+          n[c] += t.count[b][c];
+          ar[c] += t.area[b][c];
+        }
+        merged[h] = oracle_detail::row_terms(t, n, ar, area[a] + area[b]);
+      }
+      return merged;
+    };
+    sum_rows();
+    double current = objective(K, K, {});
+    for (;;) {
+      double best = current;
+      std::size_t best_a = K, best_b = K;
+      for (std::size_t a = 0; a < K; ++a)
+        for (std::size_t b : adjacent[a])
+          if (b > a) {
+            const double o = objective(a, b, union_terms(a, b));
+            if (o < best - 1e-15) {
+              best = o;
+              best_a = a;
+              best_b = b;
+            }
+          }
+      if (best_a == K) break;
+      const std::size_t a = best_a, b = best_b;
+      const auto merged = union_terms(a, b);
+      for (std::size_t h = 0; h < H; ++h) {
+        oracle_detail::Human_terms& t = terms[h];
+        for (std::size_t c = 0; c < t.count[a].size(); ++c) {
+          t.count[a][c] += t.count[b][c];
+          t.area[a][c] += t.area[b][c];
+        }
+        t.r12[a] = merged[h][0];
+        t.r21[a] = merged[h][1];
+        t.rmin[a] = merged[h][2];
+        both[h][a] = merged[h][3];
+      }
+      size[a] += size[b];
+      size[b] = 0;
+      area[a] += area[b];
+      area[b] = 0;
+      --alive;
+      sum_rows();
+      current = objective(K, K, {});
+      for (std::size_t c : adjacent[b]) {
+        adjacent[c].erase(b);
+        if (c != a) {
+          adjacent[c].insert(a);
+          adjacent[a].insert(c);
+        }
+      }
+      adjacent[a].erase(b);
+      adjacent[b].clear();
+      parent[b] = a;
+    }
+  }
+  while (!weighted) {  // 1 - RI alone: the change of its numerator, in counts
     double best = 0;
     std::size_t best_a = K, best_b = K;
     for (std::size_t a = 0; a < K; ++a)
@@ -110,7 +314,12 @@ inline Oracle_merge_result oracle_merge(const MeshContext& ctx, const std::vecto
   for (const Segmentation& h : humans) {
     r.error_before += rand_index_error(ctx, s, h) / static_cast<double>(H);
     r.error_after += rand_index_error(ctx, merged, h) / static_cast<double>(H);
+    const ConsistencyError before = consistency_error(ctx, s, h), after = consistency_error(ctx, merged, h);
+    r.objective_before += (weights.gce * before.gce + weights.lce * before.lce) / static_cast<double>(H);
+    r.objective_after += (weights.gce * after.gce + weights.lce * after.lce) / static_cast<double>(H);
   }
+  r.objective_before += r.error_before;
+  r.objective_after += r.error_after;
   return r;
 }
 
