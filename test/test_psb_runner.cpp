@@ -510,6 +510,76 @@ TEST_CASE("thumbnails: colours matched to the reference, a PNG per model, listed
 // End to end on the data
 // ------------------------------------------------------------------------------------------
 
+TEST_CASE("human_points: the humans through the sampling and the transfer, against the other humans",
+          "[psb_runner][human_points]") {
+  // Model 1 of a benchmark folder of its own: the cube, with three human segmentations.
+  const fs::path dir = fresh_dir("human_points");
+  fs::create_directories(dir / "off");
+  fs::create_directories(dir / "seg" / "1");
+  const psb::Mesh mesh = cube();
+  {
+    std::ofstream off(dir / "off" / "1.off");
+    off << "OFF\n" << mesh.vertices.size() << " " << mesh.faces.size() << " 0\n";
+    for (const auto& v : mesh.vertices) off << v[0] << " " << v[1] << " " << v[2] << "\n";
+    for (const auto& f : mesh.faces) off << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  }
+  const std::vector<std::vector<int>> humans = {{0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2},
+                                                {0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1},
+                                                {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1}};
+  for (std::size_t k = 0; k < humans.size(); ++k)
+    psb::write_seg((dir / "seg" / "1" / ("1_" + std::to_string(k) + ".seg")).string(), humans[k]);
+  const psb::ModelData data = psb::load_model(dir.string(), 1);
+  REQUIRE(data.humans.size() == 3);
+
+  // Every face sampled: the transfer gives each human back, so the scores are the humans' own.
+  const psb::Samples dense = psb::sample_uniform(mesh, 3000, 5);
+  REQUIRE(std::set<int>(dense.faces.begin(), dense.faces.end()).size() == 12);
+  std::vector<int> first;
+  const psb::ModelScores through = psb::score_humans_through_points(data, dense, &first);
+  const psb::ModelScores own = psb::score_humans(data);
+  CHECK(first == humans[0]);
+  CHECK(through.comparisons == 6);
+  CHECK(through.ri == Approx(own.ri));
+  CHECK(through.gce == Approx(own.gce));
+  CHECK(through.lce == Approx(own.lce));
+  CHECK(through.hd == Approx(own.hd));
+  CHECK(through.num_segments == Approx(own.num_segments));
+
+  // One sample, on face 5: every face takes its label, each human becomes one segment; each
+  // other human is compared with it twice, so the scores are one segment's against the humans.
+  psb::Samples one;
+  one.points = {{0.5, 0.5, 0.5}};
+  one.faces = {5};
+  const psb::ModelScores single = psb::score_humans_through_points(data, one, &first);
+  CHECK(first == std::vector<int>(12, humans[0][5]));
+  const psb::ModelScores whole = psb::score_against_humans(data, std::vector<int>(12, 0));
+  CHECK(single.ri == Approx(whole.ri));
+  CHECK(single.hd == Approx(whole.hd));
+  CHECK(single.num_segments == 1);
+  CHECK(single.ri > own.ri);
+
+  // Through the runner: a row of its own, a .seg file, and at one point the one_segment scores.
+  for (const auto& [points, expected] : {std::pair<const char*, double>{"3000", own.ri}, {"1", whole.ri}}) {
+    std::ostringstream log;
+    const psb::Run_result r = psb::run_benchmark(
+        psb::parse_arguments({"--data", dir.string(), "--out", (dir / "out").string(), "--models", "1", "--points",
+                              points, "--methods", "human_points,one_segment", "--progress", "none"}),
+        log);
+    INFO(log.str());
+    CHECK(r.failures == 0);
+    bool found = false;
+    for (const auto& row : r.rows)
+      if (row.method == "human_points") {
+        found = true;
+        CHECK(row.error.empty());
+        CHECK(row.scores.ri == Approx(expected));
+        CHECK(row.scores.comparisons == 6);
+      }
+    CHECK(found);
+    CHECK(psb::read_seg((dir / "out" / "human_points" / "1.seg").string(), 12).size() == 12);
+  }
+}
+
 TEST_CASE("end to end: on hand 184 the splitting between rounds cuts off the thumb the merging joined to the palm",
           "[psb_runner][data]") {
   const std::string data = LCCH_PSB_DATA_DIR;

@@ -102,7 +102,7 @@ inline void print_usage(std::ostream& os) {
         "  --models SEL       all (default) | ids, ranges and categories, comma separated: 1-5,Cup,301\n"
         "  --points N         points sampled per model, uniformly by area (default 20000)\n"
         "  --seed S           sampling seed (default 1); model N is sampled with a hash of (S, N)\n"
-        "  --methods LIST     comma separated, from: lcch, cgal_sdf, one_segment"
+        "  --methods LIST     comma separated, from: lcch, cgal_sdf, one_segment, human_points"
 #ifdef LCCH_HAVE_PCL
         ", pcl_lccp, pcl_cpc"
 #endif
@@ -165,9 +165,46 @@ inline std::vector<std::string> split_list(const std::string& text) {
 // Methods
 // ------------------------------------------------------------------------------------------
 
+/// The reference row "human_points": every human segmentation passed through the runner's
+/// protocol (its face labels given to the samples, then taken back to the faces as a point
+/// method's labels are) and scored against the other humans. A point method that labels every
+/// sample as one human does scores this: the humans' own figures less what the sampling and the
+/// transfer lose.
+inline const std::string& human_points_method_name() {
+  static const std::string name = "human_points";
+  return name;
+}
+
+/// The scores of human_points_method_name() on one model: each human segmentation, through
+/// `samples` and transfer_labels_to_faces(), against each other human segmentation (the pairs of
+/// score_humans()); the number of segments is the mean over the transferred segmentations.
+/// `transferred`, when given, receives the first human's transferred face labels.
+inline ModelScores score_humans_through_points(const ModelData& data, const Samples& samples,
+                                               std::vector<int>* transferred = nullptr) {
+  ModelScores out;
+  out.model = data.model;
+  out.category = data.category;
+  ScoreMean mean;
+  double segments = 0;
+  for (std::size_t i = 0; i < data.humans.size(); ++i) {
+    std::vector<int> labels(samples.size());
+    for (std::size_t k = 0; k < samples.size(); ++k)
+      labels[k] = data.humans[i].labels[static_cast<std::size_t>(samples.faces[k])];
+    std::vector<int> faces = transfer_labels_to_faces(data.mesh, samples, labels);
+    const Segmentation s = prepare(data.context, faces);
+    for (std::size_t j = 0; j < data.humans.size(); ++j)
+      if (j != i) mean.add(compare(data.context, s, data.humans[j]));
+    segments += s.num_segments;
+    if (i == 0 && transferred) *transferred = std::move(faces);
+  }
+  mean.finish(out);
+  out.num_segments = data.humans.empty() ? 0 : segments / static_cast<double>(data.humans.size());
+  return out;
+}
+
 /// Names accepted by --methods in this build.
 inline std::vector<std::string> method_names() {
-  std::vector<std::string> names = {"lcch", "cgal_sdf", "one_segment"};
+  std::vector<std::string> names = {"lcch", "cgal_sdf", "one_segment", human_points_method_name()};
 #ifdef LCCH_HAVE_PCL
   names.push_back("pcl_lccp");
   names.push_back("pcl_cpc");
@@ -266,7 +303,8 @@ inline Runner_options parse_arguments(const std::vector<std::string>& args) {
       throw std::invalid_argument("--methods: 'Human' is always scored, it is not a method to run");
     if (std::find(o.methods.begin(), o.methods.begin() + k, o.methods[k]) != o.methods.begin() + k)
       throw std::invalid_argument("--methods: '" + o.methods[k] + "' given twice");
-    make_method(o.methods[k]);  // throws on an unknown or unavailable name
+    if (o.methods[k] != human_points_method_name())
+      make_method(o.methods[k]);  // throws on an unknown or unavailable name
   }
   return o;
 }
@@ -375,6 +413,23 @@ inline std::vector<Result_row> run_model(const Runner_options& o, int model) {
   for (const auto& name : o.methods) {
     Result_row r = row_for(name);
     r.faces = data.mesh.faces.size();
+    if (name == human_points_method_name()) {
+      try {
+        if (data.humans.size() < 2) throw std::runtime_error("needs two human segmentations");
+        r.points = samples.size();
+        std::vector<int> first;
+        const auto start = std::chrono::steady_clock::now();
+        r.scores = score_humans_through_points(data, samples, &first);
+        r.total_time = seconds_since(start);
+        write_seg(seg_path(o.out_dir, name, model), first);
+        if (o.thumbnails) thumbnail_panels.push_back({name, first});
+      } catch (const std::exception& e) {
+        r.error = e.what();
+        r.scores = row_for(name).scores;
+      }
+      rows.push_back(std::move(r));
+      continue;
+    }
     try {
       Method_instance method = make_method(name);
       Stage_times times;
