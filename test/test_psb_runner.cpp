@@ -13,6 +13,10 @@
 #include "psb/runner.h"
 #include "psb/sampling.h"
 
+#include <CGAL/LCCH_segmentation/sample_shapes.h>
+#include <CGAL/LCCH_segmentation/segment_point_set.h>
+#include <CGAL/Simple_cartesian.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -509,6 +513,37 @@ TEST_CASE("thumbnails: colours matched to the reference, a PNG per model, listed
 // ------------------------------------------------------------------------------------------
 // End to end on the data
 // ------------------------------------------------------------------------------------------
+
+TEST_CASE("lcch without --param runs segment_point_set() at the library's defaults", "[psb_runner][defaults]") {
+  using K = CGAL::Simple_cartesian<double>;
+  namespace LS = CGAL::LCCH_segmentation;
+  const LS::Labeled_point_cloud<K> cloud = LS::generate_sample_shape<K>(LS::Sample_shape::table, 4000, 3);
+  psb::Point_list points, normals;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    points.push_back({cloud.points[i].x(), cloud.points[i].y(), cloud.points[i].z()});
+    normals.push_back({cloud.normals[i].x(), cloud.normals[i].y(), cloud.normals[i].z()});
+  }
+  std::vector<std::size_t> indices(points.size());
+  for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = i;
+  std::vector<K::Point_3> library_points(cloud.points);
+  std::vector<K::Vector_3> library_normals(cloud.normals);
+  for (const bool with_normals : {true, false}) {
+    INFO("with normals: " << with_normals);
+    psb::Stage_times times;
+    const std::vector<int> runner =
+        psb::make_lcch_method()->segment(points, with_normals ? &normals : nullptr, psb::Method_parameters{}, times);
+    std::vector<int> library(points.size(), -1);
+    if (with_normals)
+      LS::segment_point_set(indices, CGAL::make_property_map(library),
+                            CGAL::parameters::point_map(CGAL::make_property_map(library_points))
+                                .normal_map(CGAL::make_property_map(library_normals)));
+    else
+      LS::segment_point_set(indices, CGAL::make_property_map(library),
+                            CGAL::parameters::point_map(CGAL::make_property_map(library_points)));
+    CHECK(std::set<int>(library.begin(), library.end()).size() > 1);
+    CHECK(runner == library);
+  }
+}
 
 TEST_CASE("human_points: the humans through the sampling and the transfer, against the other humans",
           "[psb_runner][human_points]") {
