@@ -680,7 +680,8 @@ TEST_CASE("end to end: one model per category, one_segment on all, cgal_sdf on t
   REQUIRE(ra.rows.size() == 19 * 2);  // Human + one_segment per model
   REQUIRE(rb.rows.size() == 3 * 3);
   // One progress line per model when stderr is not a terminal.
-  CHECK(std::count(log_a.str().begin(), log_a.str().end(), '\n') >= 19);
+  const std::string lines_a = log_a.str();  // one string: begin() and end() of two copies would not pair
+  CHECK(std::count(lines_a.begin(), lines_a.end(), '\n') >= 19);
 
   // Every .seg file is there, has one label per face, every face labelled.
   const auto check_segs = [&](const fs::path& dir, const psb::Run_result& r, const std::string& method) {
