@@ -15,8 +15,8 @@
 // merging adjacent segments while a union lowers 1 - RI against the humans (psb/oracle_merge.h),
 // a diagnostic of how much of the error is extra cuts and how much is the boundaries. Each
 // --oracle-weights G,L adds a column "<name>+oracle_merge[gce=G,lce=L]": the oracle merge that
-// lowers 1 - RI + G GCE + L LCE instead, one point of the best trade-off between the Rand index
-// and the consistency errors that merging the folder's segments can reach.
+// lowers 1 - RI + G GCE + L LCE instead, one point of the trade-off between the Rand index and
+// the consistency errors that a (greedy) merging of the folder's segments reaches.
 #include "psb/dataset.h"
 #include "psb/evaluate.h"
 #include "psb/mesh.h"
@@ -122,7 +122,11 @@ int main(int argc, char** argv) {
       } else if (a == "--oracle-merge") {
         oracle = true;
       } else if (a == "--oracle-weights") {
-        weighted.push_back(parse_oracle_weights(value()));
+        Weighted_oracle w = parse_oracle_weights(value());
+        for (const auto& x : weighted)
+          if (x.weights.gce == w.weights.gce && x.weights.lce == w.weights.lce)
+            throw std::invalid_argument("--oracle-weights " + w.suffix.substr(w.suffix.find('[')) + " given twice");
+        weighted.push_back(std::move(w));
       } else if (a == "--seg-folder") {
         const std::string d = value();
         folders.push_back({d, std::filesystem::path(d).lexically_normal().filename().string()});

@@ -11,6 +11,7 @@
 #include "psb/oracle_merge.h"
 #include "psb/report.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,7 +19,9 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -429,6 +432,49 @@ double weighted_objective(const psb::MeshContext& ctx, const std::vector<int>& l
   return sum / static_cast<double>(humans.size());
 }
 
+// The weighted greedy merging done the slow way, every candidate union scored with metrics.h:
+// the labels it ends with (ids of the input's compacted segments, a union keeping the smaller),
+// or nothing when two candidates of some step score within 1e-9 (a tie that rounding may break
+// either way).
+std::optional<std::vector<int>> reference_greedy(const psb::MeshContext& ctx, const std::vector<int>& input,
+                                                 const std::vector<psb::Segmentation>& humans,
+                                                 const psb::Oracle_merge_weights& w) {
+  std::vector<int> labels = psb::prepare(ctx, input, false).labels;
+  double current = weighted_objective(ctx, labels, humans, w);
+  for (;;) {
+    std::set<std::pair<int, int>> pairs;
+    for (const auto& p : ctx.face_pairs) {
+      const int a = labels[std::size_t(p.f0)], b = labels[std::size_t(p.f1)];
+      if (a != b) pairs.insert({std::min(a, b), std::max(a, b)});
+    }
+    std::vector<double> scores;
+    double best = current;
+    std::pair<int, int> choice{-1, -1};
+    for (const auto& [a, b] : pairs) {
+      std::vector<int> joined = labels;
+      for (int& l : joined)
+        if (l == b) l = a;
+      const double o = weighted_objective(ctx, joined, humans, w);
+      scores.push_back(o);
+      if (o < best) {
+        best = o;
+        choice = {a, b};
+      }
+    }
+    for (double o : scores)
+      if (std::abs(o - best) < 1e-9 && o != best) return std::nullopt;
+    if (choice.first < 0) {
+      for (double o : scores)
+        if (std::abs(o - current) < 1e-9) return std::nullopt;
+      return labels;
+    }
+    if (std::count(scores.begin(), scores.end(), best) > 1) return std::nullopt;
+    for (int& l : labels)
+      if (l == choice.second) l = choice.first;
+    current = best;
+  }
+}
+
 TEST_CASE("psb: weighted oracle merge trades 1-RI against the consistency errors", "[psb][oracle]") {
   const Cube c = cube();
   const psb::MeshContext ctx(c.mesh);
@@ -459,6 +505,11 @@ TEST_CASE("psb: weighted oracle merge trades 1-RI against the consistency errors
   CHECK(above.objective_after == Approx(ri_whole));
   CHECK(psb::oracle_merge(ctx, halves, humans, {0.0, 0.9 * lce_flip}).segments_after == 2);
   CHECK(psb::oracle_merge(ctx, halves, humans, {0.0, 1.1 * lce_flip}).segments_after == 1);
+  // Both weights 0: 1-RI alone, as without weights.
+  const psb::Oracle_merge_result zero = psb::oracle_merge(ctx, by_side(c, {0, 1, 2, 3, 4, 5}), humans, {0.0, 0.0});
+  CHECK(zero.labels == psb::oracle_merge(ctx, by_side(c, {0, 1, 2, 3, 4, 5}), humans).labels);
+  CHECK(zero.objective_after == Approx(zero.error_after));
+  CHECK(zero.objective_before == Approx(zero.error_before));
   CHECK_THROWS_AS(psb::oracle_merge(ctx, halves, humans, {-1.0, 0.0}), std::invalid_argument);
   CHECK_THROWS_AS(psb::oracle_merge(ctx, halves, humans, {0.0, std::nan("")}), std::invalid_argument);
 
@@ -468,7 +519,7 @@ TEST_CASE("psb: weighted oracle merge trades 1-RI against the consistency errors
   std::mt19937 rng(11);
   std::uniform_int_distribution<int> pick(0, 5);
   const psb::Oracle_merge_weights weights[] = {{1.0, 0.0}, {0.0, 2.0}, {0.5, 1.5}};
-  int merged_more = 0;
+  int merged_more = 0, compared = 0;
   for (int trial = 0; trial < 40; ++trial) {
     std::vector<int> labels(12);
     for (int& l : labels) l = pick(rng);
@@ -497,12 +548,25 @@ TEST_CASE("psb: weighted oracle merge trades 1-RI against the consistency errors
           if (l == b) l = a;
         CHECK(weighted_objective(ctx, joined, hs, w) >= after - 1e-9);
       }
-      CHECK(psb::oracle_merge(ctx, labels, hs, w).labels == m.labels);
+      // The same unions as the greedy merging scored with metrics.h, wherever no near-tie makes
+      // the order a matter of rounding.
+      const auto reference = reference_greedy(ctx, labels, hs, w);
+      if (reference) {
+        ++compared;
+        const psb::Segmentation expected = psb::prepare(ctx, *reference, false);
+        CHECK(m.segments_after == expected.num_segments);
+        for (int f = 0; f < 12; ++f)
+          for (int g = 0; g < 12; ++g)
+            CHECK((m.labels[std::size_t(f)] == m.labels[std::size_t(g)]) ==
+                  ((*reference)[std::size_t(f)] == (*reference)[std::size_t(g)]));
+      }
       if (m.segments_after < plain.segments_after) ++merged_more;
     }
   }
   // The consistency errors forgive coarsenings, so the weights merge further than 1-RI alone.
   CHECK(merged_more > 0);
+  // Most cases have no near-tie, so the comparison with the slow greedy merging was made.
+  CHECK(compared >= 60);
 }
 
 TEST_CASE("psb: OFF and SEG input/output", "[psb]") {

@@ -545,7 +545,7 @@ TEST_CASE("lcch without --param runs segment_point_set() at the library's defaul
   }
 }
 
-TEST_CASE("human_points: the humans through the sampling and the transfer, against the other humans",
+TEST_CASE("human_points: a point method that copies a human, through the sampling and the transfer",
           "[psb_runner][human_points]") {
   // Model 1 of a benchmark folder of its own: the cube, with three human segmentations.
   const fs::path dir = fresh_dir("human_points");
@@ -566,22 +566,37 @@ TEST_CASE("human_points: the humans through the sampling and the transfer, again
   const psb::ModelData data = psb::load_model(dir.string(), 1);
   REQUIRE(data.humans.size() == 3);
 
-  // Every face sampled: the transfer gives each human back, so the scores are the humans' own.
+  // Every face sampled: the transfer gives each human back, so the row is the mean of the humans'
+  // scores as methods, against all three humans, their own segmentation included. A copy agrees
+  // with itself, so that is 2/3 of the humans' mutual figures (the Human row, which leaves the
+  // pair of a human with itself out).
   const psb::Samples dense = psb::sample_uniform(mesh, 3000, 5);
   REQUIRE(std::set<int>(dense.faces.begin(), dense.faces.end()).size() == 12);
   std::vector<int> first;
   const psb::ModelScores through = psb::score_humans_through_points(data, dense, &first);
   const psb::ModelScores own = psb::score_humans(data);
+  REQUIRE(own.ri > 0.0);
+  REQUIRE(own.gce > 0.0);
+  double ri = 0, gce = 0, lce = 0, hd = 0;
+  for (const auto& h : humans) {
+    const psb::ModelScores m = psb::score_against_humans(data, h);
+    ri += m.ri / 3.0;
+    gce += m.gce / 3.0;
+    lce += m.lce / 3.0;
+    hd += m.hd / 3.0;
+  }
   CHECK(first == humans[0]);
-  CHECK(through.comparisons == 6);
-  CHECK(through.ri == Approx(own.ri));
-  CHECK(through.gce == Approx(own.gce));
-  CHECK(through.lce == Approx(own.lce));
-  CHECK(through.hd == Approx(own.hd));
+  CHECK(through.comparisons == 9);
+  CHECK(through.ri == Approx(ri));
+  CHECK(through.gce == Approx(gce));
+  CHECK(through.lce == Approx(lce));
+  CHECK(through.hd == Approx(hd));
+  CHECK(through.ri == Approx(own.ri * 2.0 / 3.0));
+  CHECK(through.gce == Approx(own.gce * 2.0 / 3.0));
   CHECK(through.num_segments == Approx(own.num_segments));
 
-  // One sample, on face 5: every face takes its label, each human becomes one segment; each
-  // other human is compared with it twice, so the scores are one segment's against the humans.
+  // One sample, on face 5: every face takes its label, each copy is one segment, so the row is
+  // one segment's scores.
   psb::Samples one;
   one.points = {{0.5, 0.5, 0.5}};
   one.faces = {5};
@@ -591,27 +606,41 @@ TEST_CASE("human_points: the humans through the sampling and the transfer, again
   CHECK(single.ri == Approx(whole.ri));
   CHECK(single.hd == Approx(whole.hd));
   CHECK(single.num_segments == 1);
-  CHECK(single.ri > own.ri);
+  CHECK(single.ri > through.ri);
 
-  // Through the runner: a row of its own, a .seg file, and at one point the one_segment scores.
-  for (const auto& [points, expected] : {std::pair<const char*, double>{"3000", own.ri}, {"1", whole.ri}}) {
+  psb::ModelData none = data;
+  none.humans.clear();
+  CHECK_THROWS_AS(psb::score_humans_through_points(none, dense), std::invalid_argument);
+
+  // Through the runner: a row of its own, scored as above, and the first human's copy as .seg.
+  struct Case {
+    const char* points;
+    double ri;
+    std::vector<int> seg;
+  };
+  for (const Case& c : {Case{"3000", ri, humans[0]}, Case{"1", whole.ri, {}}}) {
     std::ostringstream log;
     const psb::Run_result r = psb::run_benchmark(
         psb::parse_arguments({"--data", dir.string(), "--out", (dir / "out").string(), "--models", "1", "--points",
-                              points, "--methods", "human_points,one_segment", "--progress", "none"}),
+                              c.points, "--methods", "human_points,one_segment", "--progress", "none"}),
         log);
-    INFO(log.str());
+    INFO(log.str() << " points " << c.points);
     CHECK(r.failures == 0);
     bool found = false;
     for (const auto& row : r.rows)
       if (row.method == "human_points") {
         found = true;
         CHECK(row.error.empty());
-        CHECK(row.scores.ri == Approx(expected));
-        CHECK(row.scores.comparisons == 6);
+        CHECK(row.scores.ri == Approx(c.ri));
+        CHECK(row.scores.comparisons == 9);
+        CHECK_FALSE(row.total_time.has_value());  // not a method: no time
       }
     CHECK(found);
-    CHECK(psb::read_seg((dir / "out" / "human_points" / "1.seg").string(), 12).size() == 12);
+    const std::vector<int> seg = psb::read_seg((dir / "out" / "human_points" / "1.seg").string(), 12);
+    if (!c.seg.empty())
+      CHECK(seg == c.seg);
+    else
+      CHECK(std::set<int>(seg.begin(), seg.end()).size() == 1);
   }
 }
 

@@ -11,8 +11,10 @@
 // With weights (Oracle_merge_weights), the merging lowers mean 1 - RI + w_GCE mean GCE + w_LCE
 // mean LCE instead: one point of the trade-off between the Rand index, which punishes a missing
 // cut as much as an extra one, and the consistency errors, which forgive a segmentation that is a
-// coarsening of the human one (one segment scores 0). Sweeping the weights draws the best
-// (1 - RI, GCE, LCE) that merging a segmentation's segments can reach, the answers known.
+// coarsening of the human one (one segment scores 0). Sweeping the weights traces the trade-off
+// between them that a (greedy) merging of a segmentation's segments reaches, the answers known.
+// For given weights, a mean of the weighted sum above what a target's figures give shows that
+// no merging meets the target, up to what the greedy order misses.
 #pragma once
 
 #include "psb/metrics.h"
@@ -231,7 +233,7 @@ inline Oracle_merge_result oracle_merge(const MeshContext& ctx, const std::vecto
         for (std::size_t b : adjacent[a])
           if (b > a) {
             const double o = objective(a, b, union_terms(a, b));
-            if (o < best - 1e-15) {
+            if (o < best - 1e-12 * std::max(1.0, std::abs(best))) {  // a relative margin: ties to the smallest ids
               best = o;
               best_a = a;
               best_b = b;

@@ -354,10 +354,13 @@ inline void write_summary(std::ostream& os, const std::vector<Result_row>& rows,
   }
   os << text.substr(title_end + 2);
 
-  // Time: mean total time per model, per category and method (Human has none).
+  // Time: mean total time per model, per category and method (Human and the references, which
+  // have no time in any row, are left out).
   std::vector<std::string> timed;
   for (const auto& m : method_order(rows))
-    if (m != human_method_name()) timed.push_back(m);
+    if (m != human_method_name() &&
+        std::any_of(rows.begin(), rows.end(), [&](const Result_row& r) { return r.method == m && r.total_time; }))
+      timed.push_back(m);
   if (!timed.empty()) {
     std::vector<std::string> cats = present_categories(methods);
     cats.push_back("All");

@@ -165,22 +165,26 @@ inline std::vector<std::string> split_list(const std::string& text) {
 // Methods
 // ------------------------------------------------------------------------------------------
 
-/// The reference row "human_points": every human segmentation passed through the runner's
-/// protocol (its face labels given to the samples, then taken back to the faces as a point
-/// method's labels are) and scored against the other humans. A point method that labels every
-/// sample as one human does scores this: the humans' own figures less what the sampling and the
-/// transfer lose.
+/// The reference row "human_points": what a point method that labels every sample exactly as
+/// one of the humans does would score. Each human segmentation's face labels are given to the
+/// samples, taken back to the faces as a point method's labels are, and scored as a method is,
+/// against every human segmentation (the copied one too); the row is the mean over the humans
+/// copied. It is a reference, not a method: it sees the answers.
 inline const std::string& human_points_method_name() {
   static const std::string name = "human_points";
   return name;
 }
 
-/// The scores of human_points_method_name() on one model: each human segmentation, through
-/// `samples` and transfer_labels_to_faces(), against each other human segmentation (the pairs of
-/// score_humans()); the number of segments is the mean over the transferred segmentations.
-/// `transferred`, when given, receives the first human's transferred face labels.
+/// The scores of human_points_method_name() on one model: each human segmentation, its labels
+/// through `samples` and transfer_labels_to_faces(), compared with every human segmentation (the
+/// copied one too), as score_against_humans() compares a method's; the mean over all those
+/// pairs, which is the mean over the copied humans of their method scores (each has as many
+/// comparisons). The number of segments is the mean over the transferred segmentations.
+/// `transferred`, when given, receives the first human's transferred face labels. Throws
+/// std::invalid_argument when the model has no human segmentation.
 inline ModelScores score_humans_through_points(const ModelData& data, const Samples& samples,
                                                std::vector<int>* transferred = nullptr) {
+  if (data.humans.empty()) throw std::invalid_argument("no human segmentation");
   ModelScores out;
   out.model = data.model;
   out.category = data.category;
@@ -192,13 +196,12 @@ inline ModelScores score_humans_through_points(const ModelData& data, const Samp
       labels[k] = data.humans[i].labels[static_cast<std::size_t>(samples.faces[k])];
     std::vector<int> faces = transfer_labels_to_faces(data.mesh, samples, labels);
     const Segmentation s = prepare(data.context, faces);
-    for (std::size_t j = 0; j < data.humans.size(); ++j)
-      if (j != i) mean.add(compare(data.context, s, data.humans[j]));
+    for (const Segmentation& h : data.humans) mean.add(compare(data.context, s, h));
     segments += s.num_segments;
     if (i == 0 && transferred) *transferred = std::move(faces);
   }
   mean.finish(out);
-  out.num_segments = data.humans.empty() ? 0 : segments / static_cast<double>(data.humans.size());
+  out.num_segments = segments / static_cast<double>(data.humans.size());
   return out;
 }
 
@@ -415,12 +418,9 @@ inline std::vector<Result_row> run_model(const Runner_options& o, int model) {
     r.faces = data.mesh.faces.size();
     if (name == human_points_method_name()) {
       try {
-        if (data.humans.size() < 2) throw std::runtime_error("needs two human segmentations");
         r.points = samples.size();
         std::vector<int> first;
-        const auto start = std::chrono::steady_clock::now();
-        r.scores = score_humans_through_points(data, samples, &first);
-        r.total_time = seconds_since(start);
+        r.scores = score_humans_through_points(data, samples, &first);  // no time: not a method
         write_seg(seg_path(o.out_dir, name, model), first);
         if (o.thumbnails) thumbnail_panels.push_back({name, first});
       } catch (const std::exception& e) {
