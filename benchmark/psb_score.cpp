@@ -70,21 +70,16 @@ struct Weighted_oracle {
 
 // "G,L": two finite non-negative numbers.
 Weighted_oracle parse_oracle_weights(const std::string& text) {
+  const auto bad = [&] {
+    return std::invalid_argument("--oracle-weights wants G,L, two non-negative numbers, not '" + text + "'");
+  };
   const std::size_t comma = text.find(',');
+  if (comma == std::string::npos) throw bad();
   const auto number = [&](const std::string& t) {
-    std::size_t used = 0;
     double v = 0;
-    try {
-      v = std::stod(t, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (t.empty() || used != t.size() || !std::isfinite(v) || v < 0)
-      throw std::invalid_argument("--oracle-weights wants G,L, two non-negative numbers, not '" + text + "'");
+    if (!psb::detail::parse_number(t, v) || !std::isfinite(v) || v < 0) throw bad();
     return v;
   };
-  if (comma == std::string::npos)
-    throw std::invalid_argument("--oracle-weights wants G,L, two non-negative numbers, not '" + text + "'");
   Weighted_oracle w;
   const std::string g = text.substr(0, comma), l = text.substr(comma + 1);
   w.weights.gce = number(g);

@@ -354,6 +354,20 @@ TEST_CASE("psb: the sparse contingency path (K1*K2 >> F) agrees with the formula
   CHECK(*s.cd == Approx(sum / count / ctx.average_radius));
 }
 
+// A random labelling of the cube's 12 faces (ids from `pick`) and three random human
+// segmentations of it (ids from `pick` modulo 3), drawn in that order from `rng`.
+void random_case(const psb::MeshContext& ctx, std::mt19937& rng, std::uniform_int_distribution<int>& pick,
+                 std::vector<int>& labels, std::vector<psb::Segmentation>& humans) {
+  labels.assign(12, 0);
+  for (int& l : labels) l = pick(rng);
+  humans.clear();
+  for (int h = 0; h < 3; ++h) {
+    std::vector<int> hl(12);
+    for (int& l : hl) l = pick(rng) % 3;
+    humans.push_back(psb::prepare(ctx, hl));
+  }
+}
+
 TEST_CASE("psb: oracle merge of a refinement gives the human segmentation back", "[psb][oracle]") {
   const Cube c = cube();
   const psb::MeshContext ctx(c.mesh);
@@ -397,14 +411,9 @@ TEST_CASE("psb: oracle merge joins adjacent segments only, coarsens, and never r
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> pick(0, 4);
   for (int trial = 0; trial < 50; ++trial) {
-    std::vector<int> labels(12);
-    for (int& l : labels) l = pick(rng);
+    std::vector<int> labels;
     std::vector<psb::Segmentation> humans;
-    for (int h = 0; h < 3; ++h) {
-      std::vector<int> hl(12);
-      for (int& l : hl) l = pick(rng) % 3;
-      humans.push_back(psb::prepare(ctx, hl));
-    }
+    random_case(ctx, rng, pick, labels, humans);
     const psb::Oracle_merge_result m = psb::oracle_merge(ctx, labels, humans);
     CHECK(m.error_after <= m.error_before + 1e-12);
     CHECK(m.segments_after <= m.segments_before);
@@ -521,14 +530,9 @@ TEST_CASE("psb: weighted oracle merge trades 1-RI against the consistency errors
   const psb::Oracle_merge_weights weights[] = {{1.0, 0.0}, {0.0, 2.0}, {0.5, 1.5}};
   int merged_more = 0, compared = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    std::vector<int> labels(12);
-    for (int& l : labels) l = pick(rng);
+    std::vector<int> labels;
     std::vector<psb::Segmentation> hs;
-    for (int h = 0; h < 3; ++h) {
-      std::vector<int> hl(12);
-      for (int& l : hl) l = pick(rng) % 3;
-      hs.push_back(psb::prepare(ctx, hl));
-    }
+    random_case(ctx, rng, pick, labels, hs);
     const psb::Oracle_merge_result plain = psb::oracle_merge(ctx, labels, hs);
     for (const auto& w : weights) {
       const psb::Oracle_merge_result m = psb::oracle_merge(ctx, labels, hs, w);

@@ -517,7 +517,7 @@ TEST_CASE("thumbnails: colours matched to the reference, a PNG per model, listed
 TEST_CASE("lcch without --param runs segment_point_set() at the library's defaults", "[psb_runner][defaults]") {
   using K = CGAL::Simple_cartesian<double>;
   namespace LS = CGAL::LCCH_segmentation;
-  const LS::Labeled_point_cloud<K> cloud = LS::generate_sample_shape<K>(LS::Sample_shape::table, 4000, 3);
+  LS::Labeled_point_cloud<K> cloud = LS::generate_sample_shape<K>(LS::Sample_shape::table, 4000, 3);
   psb::Point_list points, normals;
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     points.push_back({cloud.points[i].x(), cloud.points[i].y(), cloud.points[i].z()});
@@ -525,8 +525,6 @@ TEST_CASE("lcch without --param runs segment_point_set() at the library's defaul
   }
   std::vector<std::size_t> indices(points.size());
   for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = i;
-  std::vector<K::Point_3> library_points(cloud.points);
-  std::vector<K::Vector_3> library_normals(cloud.normals);
   for (const bool with_normals : {true, false}) {
     INFO("with normals: " << with_normals);
     psb::Stage_times times;
@@ -535,11 +533,11 @@ TEST_CASE("lcch without --param runs segment_point_set() at the library's defaul
     std::vector<int> library(points.size(), -1);
     if (with_normals)
       LS::segment_point_set(indices, CGAL::make_property_map(library),
-                            CGAL::parameters::point_map(CGAL::make_property_map(library_points))
-                                .normal_map(CGAL::make_property_map(library_normals)));
+                            CGAL::parameters::point_map(CGAL::make_property_map(cloud.points))
+                                .normal_map(CGAL::make_property_map(cloud.normals)));
     else
       LS::segment_point_set(indices, CGAL::make_property_map(library),
-                            CGAL::parameters::point_map(CGAL::make_property_map(library_points)));
+                            CGAL::parameters::point_map(CGAL::make_property_map(cloud.points)));
     CHECK(std::set<int>(library.begin(), library.end()).size() > 1);
     CHECK(runner == library);
   }

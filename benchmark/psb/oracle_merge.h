@@ -52,11 +52,11 @@ namespace oracle_detail {
 // two rows changes it in O(human segments). Same formulas as rand_index_error() and
 // consistency_error() (area-weighted) in metrics.h.
 struct Human_terms {
-  std::vector<std::vector<double>> count, area;  // [segment][human segment]
-  std::vector<double> human_faces, human_area;   // per human segment
-  std::vector<double> r12, r21, rmin;            // per segment: its cells' sums of n e12, n e21, n min
-  double same2 = 0;                              // sum over human segments of C(faces, 2)
-  bool trivial = false;                          // one human segment, or one per face
+  std::vector<std::vector<double>> area;  // [segment][human segment] (the face counts are the oracle's)
+  std::vector<double> human_area;         // per human segment
+  std::vector<std::array<double, 4>> rows;  // per segment: row_terms() of its cells
+  double same2 = 0;                       // sum over human segments of C(faces, 2)
+  bool trivial = false;                   // one human segment, or one per face
 };
 
 inline double c2(double n) { return 0.5 * n * (n - 1.0); }
@@ -126,6 +126,23 @@ inline Oracle_merge_result oracle_merge(const MeshContext& ctx, const std::vecto
   };
   std::vector<std::size_t> parent(K);
   std::iota(parent.begin(), parent.end(), std::size_t(0));
+  // The union of b into a, in the state both objectives share: counts, sizes, adjacency, parent.
+  const auto unite = [&](std::size_t a, std::size_t b) {
+    for (std::size_t h = 0; h < H; ++h)
+      for (std::size_t c = 0; c < count[h][a].size(); ++c) count[h][a][c] += count[h][b][c];
+    size[a] += size[b];
+    size[b] = 0;
+    for (std::size_t c : adjacent[b]) {
+      adjacent[c].erase(b);
+      if (c != a) {
+        adjacent[c].insert(a);
+        adjacent[a].insert(c);
+      }
+    }
+    adjacent[a].erase(b);
+    adjacent[b].clear();
+    parent[b] = a;
+  };
   const bool weighted = weights.gce > 0 || weights.lce > 0;
   if (weighted) {
     // Per human, the row terms of every segment; the objective of a candidate union replaces the
@@ -136,31 +153,15 @@ inline Oracle_merge_result oracle_merge(const MeshContext& ctx, const std::vecto
     for (std::size_t h = 0; h < H; ++h) {
       oracle_detail::Human_terms& t = terms[h];
       const std::size_t C = static_cast<std::size_t>(humans[h].num_segments);
-      t.count = count[h];
       t.area.assign(K, std::vector<double>(C, 0.0));
       for (std::size_t f = 0; f < F; ++f)
         t.area[static_cast<std::size_t>(s.labels[f])][static_cast<std::size_t>(humans[h].labels[f])] += ctx.face_area[f];
-      t.human_faces.assign(C, 0.0);
-      t.human_area.assign(C, 0.0);
-      for (std::size_t c = 0; c < C; ++c) {
-        t.human_faces[c] = static_cast<double>(humans[h].segment_faces[c]);
-        t.human_area[c] = humans[h].segment_area[c];
-        t.same2 += oracle_detail::c2(t.human_faces[c]);
-      }
+      t.human_area = humans[h].segment_area;
+      for (std::size_t n : humans[h].segment_faces) t.same2 += oracle_detail::c2(static_cast<double>(n));
       t.trivial = C <= 1 || C == F;
-      t.r12.assign(K, 0.0);
-      t.r21.assign(K, 0.0);
-      t.rmin.assign(K, 0.0);
+      t.rows.resize(K);
+      for (std::size_t a = 0; a < K; ++a) t.rows[a] = oracle_detail::row_terms(t, count[h][a], t.area[a], area[a]);
     }
-    std::vector<std::vector<double>> both(H, std::vector<double>(K, 0.0));  // per row, sum C(n, 2)
-    for (std::size_t h = 0; h < H; ++h)
-      for (std::size_t a = 0; a < K; ++a) {
-        const auto r = oracle_detail::row_terms(terms[h], terms[h].count[a], terms[h].area[a], area[a]);
-        terms[h].r12[a] = r[0];
-        terms[h].r21[a] = r[1];
-        terms[h].rmin[a] = r[2];
-        both[h][a] = r[3];
-      }
     std::size_t alive = K;
     const double pairs = oracle_detail::c2(static_cast<double>(F));
     // Sums over the live rows, recomputed after each union (no drift): sum C(faces, 2), and per
@@ -174,16 +175,12 @@ inline Oracle_merge_result oracle_merge(const MeshContext& ctx, const std::vecto
       for (std::size_t h = 0; h < H; ++h) {
         total[h] = {0, 0, 0, 0};
         for (std::size_t x = 0; x < K; ++x)
-          if (size[x] > 0) {
-            total[h][0] += terms[h].r12[x];
-            total[h][1] += terms[h].r21[x];
-            total[h][2] += terms[h].rmin[x];
-            total[h][3] += both[h][x];
-          }
+          if (size[x] > 0)
+            for (std::size_t i = 0; i < 4; ++i) total[h][i] += terms[h].rows[x][i];
       }
     };
-    // The objective with rows a and b replaced by `merged` (per human: the sums of n e12, n e21,
-    // n min(e12, e21) and C(n, 2) of their union's cells), or the current one when a == K.
+    // The objective with rows a and b replaced by `merged` (per human: the row terms of their
+    // union's cells), or the current one when a == K.
     const auto objective = [&](std::size_t a, std::size_t b, const std::vector<std::array<double, 4>>& merged) {
       const bool join = a != K;
       const double s1 = join ? same1 - oracle_detail::c2(size[a]) - oracle_detail::c2(size[b]) +
@@ -195,12 +192,8 @@ inline Oracle_merge_result oracle_merge(const MeshContext& ctx, const std::vecto
       for (std::size_t h = 0; h < H; ++h) {
         const oracle_detail::Human_terms& t = terms[h];
         std::array<double, 4> v = total[h];
-        if (join) {
-          v[0] += merged[h][0] - t.r12[a] - t.r12[b];
-          v[1] += merged[h][1] - t.r21[a] - t.r21[b];
-          v[2] += merged[h][2] - t.rmin[a] - t.rmin[b];
-          v[3] += merged[h][3] - both[h][a] - both[h][b];
-        }
+        if (join)
+          for (std::size_t i = 0; i < 4; ++i) v[i] += merged[h][i] - t.rows[a][i] - t.rows[b][i];
         const double ri = F < 2 ? 0.0 : std::max(0.0, (s1 + t.same2 - 2.0 * v[3]) / pairs);
         double gce = 0, lce = 0;
         if (!trivial && !t.trivial) {
@@ -215,9 +208,9 @@ inline Oracle_merge_result oracle_merge(const MeshContext& ctx, const std::vecto
       std::vector<std::array<double, 4>> merged(H);
       for (std::size_t h = 0; h < H; ++h) {
         const oracle_detail::Human_terms& t = terms[h];
-        std::vector<double> n(t.count[a]), ar(t.area[a]);
+        std::vector<double> n(count[h][a]), ar(t.area[a]);
         for (std::size_t c = 0; c < n.size(); ++c) {
-          n[c] += t.count[b][c];
+          n[c] += count[h][b][c];
           ar[c] += t.area[b][c];
         }
         merged[h] = oracle_detail::row_terms(t, n, ar, area[a] + area[b]);
@@ -229,47 +222,32 @@ inline Oracle_merge_result oracle_merge(const MeshContext& ctx, const std::vecto
     for (;;) {
       double best = current;
       std::size_t best_a = K, best_b = K;
+      std::vector<std::array<double, 4>> best_terms;
       for (std::size_t a = 0; a < K; ++a)
         for (std::size_t b : adjacent[a])
           if (b > a) {
-            const double o = objective(a, b, union_terms(a, b));
+            std::vector<std::array<double, 4>> merged = union_terms(a, b);
+            const double o = objective(a, b, merged);
             if (o < best - 1e-12 * std::max(1.0, std::abs(best))) {  // a relative margin: ties to the smallest ids
               best = o;
               best_a = a;
               best_b = b;
+              best_terms = std::move(merged);
             }
           }
       if (best_a == K) break;
       const std::size_t a = best_a, b = best_b;
-      const auto merged = union_terms(a, b);
       for (std::size_t h = 0; h < H; ++h) {
         oracle_detail::Human_terms& t = terms[h];
-        for (std::size_t c = 0; c < t.count[a].size(); ++c) {
-          t.count[a][c] += t.count[b][c];
-          t.area[a][c] += t.area[b][c];
-        }
-        t.r12[a] = merged[h][0];
-        t.r21[a] = merged[h][1];
-        t.rmin[a] = merged[h][2];
-        both[h][a] = merged[h][3];
+        for (std::size_t c = 0; c < t.area[a].size(); ++c) t.area[a][c] += t.area[b][c];
+        t.rows[a] = best_terms[h];
       }
-      size[a] += size[b];
-      size[b] = 0;
       area[a] += area[b];
       area[b] = 0;
+      unite(a, b);
       --alive;
       sum_rows();
       current = objective(K, K, {});
-      for (std::size_t c : adjacent[b]) {
-        adjacent[c].erase(b);
-        if (c != a) {
-          adjacent[c].insert(a);
-          adjacent[a].insert(c);
-        }
-      }
-      adjacent[a].erase(b);
-      adjacent[b].clear();
-      parent[b] = a;
     }
   }
   while (!weighted) {  // 1 - RI alone: the change of its numerator, in counts
@@ -286,21 +264,7 @@ inline Oracle_merge_result oracle_merge(const MeshContext& ctx, const std::vecto
           }
         }
     if (best_a == K) break;
-    const std::size_t a = best_a, b = best_b;
-    for (std::size_t h = 0; h < H; ++h)
-      for (std::size_t c = 0; c < count[h][a].size(); ++c) count[h][a][c] += count[h][b][c];
-    size[a] += size[b];
-    size[b] = 0;
-    for (std::size_t c : adjacent[b]) {
-      adjacent[c].erase(b);
-      if (c != a) {
-        adjacent[c].insert(a);
-        adjacent[a].insert(c);
-      }
-    }
-    adjacent[a].erase(b);
-    adjacent[b].clear();
-    parent[b] = a;
+    unite(best_a, best_b);
   }
   const auto root = [&](std::size_t a) {
     while (parent[a] != a) a = parent[a];
