@@ -4,6 +4,10 @@ include(Catch)
 
 add_library(lcch_catch_main OBJECT test_main.cpp)
 target_link_libraries(lcch_catch_main PUBLIC Catch2::Catch2)
+if(LCCH_SANITIZE)
+  # Catch2's own main is not what the sanitizers check (75 s to compile instrumented).
+  target_compile_options(lcch_catch_main PRIVATE -fno-sanitize=all)
+endif()
 
 # lcch_add_test(<name> <sources...>): an executable linked with the package, registered in CTest.
 function(lcch_add_test name)
@@ -20,8 +24,9 @@ set(LCCH_PSB_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/psb" CACHE PATH
     "Princeton Segmentation Benchmark folder (off/, seg/); tests that need it skip when absent")
 
 # The sanitized sub-build (LCCH_SANITIZE) builds only the groups that drive the package's entry
-# points and its bad-input contract: one CGAL-heavy translation unit takes minutes under ASan.
-set(LCCH_SANITIZED_TEST_GROUPS stage01 pipeline robustness CACHE STRING
+# points and its bad-input contract: one CGAL-heavy translation unit takes minutes under ASan
+# (test_pipeline: 6 min to compile and 7.6 min to run on a 2-core CI machine).
+set(LCCH_SANITIZED_TEST_GROUPS stage01 robustness CACHE STRING
     "Test groups of the sanitized build (LCCH_SANITIZE)")
 foreach(group IN ITEMS sample_shapes stage01 stage23 stage4 stage5 pipeline robustness psb_metrics psb_runner)
   if(LCCH_SANITIZE AND NOT group IN_LIST LCCH_SANITIZED_TEST_GROUPS)
@@ -86,12 +91,13 @@ foreach(group IN ITEMS sample_shapes stage01 stage23 stage4 stage5 pipeline robu
 endforeach()
 
 if(NOT LCCH_SANITIZE)
-  # The tests of LCCH_SANITIZED_TEST_GROUPS (stage 0-1 entry points, the pipeline, robustness,
-  # which runs lcch_segment) and lcch_segment, built again with -fsanitize=address,undefined in a
-  # sub-build of their own (Debian's g++, -O1 -g1, CGAL assertions on) and run clean: any ASan,
-  # UBSan or leak report fails.
+  # The tests of LCCH_SANITIZED_TEST_GROUPS (stage 0-1 entry points, robustness: bad input,
+  # duplicates, outliers, cancellation, hostile files), built again with
+  # -fsanitize=address,undefined in a sub-build of their own (Debian's g++, -O1 -g1, CGAL
+  # assertions on) and run clean: any ASan, UBSan or leak report fails.
+  string(REPLACE ";" "," sanitized_groups "${LCCH_SANITIZED_TEST_GROUPS}")
   add_test(NAME sanitized_tests
-           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGROUPS=${sanitized_groups}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sanitized
                    -DCXX=${CMAKE_CXX_COMPILER}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized_tests.cmake)
