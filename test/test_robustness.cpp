@@ -35,6 +35,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -670,15 +671,27 @@ TEST_CASE("Parallel reports never overlap and never go back, on a cloud large en
 
 namespace {
 
+// A folder of this process's own under the system's temporary folder, removed at exit (each test
+// case runs in a process of its own under CTest).
+struct Temporary_directory
+{
+  std::filesystem::path path;
+  Temporary_directory()
+    : path(std::filesystem::temp_directory_path() / ("lcch_robustness_" + std::to_string(std::random_device()())))
+  {
+    std::filesystem::create_directories(path);
+  }
+  ~Temporary_directory()
+  {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+
 std::filesystem::path temporary_directory()
 {
-  static const std::filesystem::path dir = [] {
-    const std::filesystem::path d = std::filesystem::temp_directory_path() /
-                                    ("lcch_robustness_" + std::to_string(std::random_device()()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const Temporary_directory dir;
+  return dir.path;
 }
 
 std::string write_file(const std::string& name, const std::string& content)
