@@ -44,6 +44,13 @@ else()
   message(STATUS "psb_benchmark: PCL peers OFF (-DLCCH_WITH_PCL=ON to build pcl_lccp, pcl_cpc)")
 endif()
 
+# psb_borders: the borders of a folder of segmentations on stage 5's own measures, against the
+# humans' (psb/border_analysis.h).
+add_executable(psb_borders psb_borders.cpp)
+target_include_directories(psb_borders PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(psb_borders PRIVATE cxx_std_17)
+target_link_libraries(psb_borders PRIVATE CGAL::LCCH_segmentation Threads::Threads)
+
 # shapes_report: the pipeline on the generator's shapes, regions, Rand index and time per stage.
 add_executable(shapes_report shapes_report.cpp)
 target_link_libraries(shapes_report PRIVATE CGAL::LCCH_segmentation)

@@ -4,6 +4,7 @@
 // the data folder is absent).
 #include <catch2/catch.hpp>
 
+#include "psb/border_analysis.h"
 #include "psb/chart.h"
 #include "psb/dataset.h"
 #include "psb/label_transfer.h"
@@ -640,6 +641,131 @@ TEST_CASE("human_points: a point method that copies a human, through the samplin
     else
       CHECK(std::set<int>(seg.begin(), seg.end()).size() == 1);
   }
+}
+
+TEST_CASE("borders: AUC by ranks, ties count half, none without both kinds", "[psb_runner][borders]") {
+  CHECK(psb::rank_auc({1, 2, 3, 4}, {0, 0, 1, 1}) == 1.0);
+  CHECK(psb::rank_auc({4, 3, 2, 1}, {0, 0, 1, 1}) == 0.0);
+  // 0.35 is above 0.1 and below 0.4, 0.8 above both: 3 of the 4 pairs.
+  CHECK(psb::rank_auc({0.1, 0.4, 0.35, 0.8}, {0, 0, 1, 1}) == Approx(0.75));
+  CHECK(psb::rank_auc({1, 1}, {1, 0}) == Approx(0.5));
+  // A tie between a positive and one of two negatives: (1 + 0.5) / 2.
+  CHECK(psb::rank_auc({2, 1, 2}, {1, 0, 0}) == Approx(0.75));
+  CHECK(std::isnan(psb::rank_auc({1, 2}, {1, 1})));
+  CHECK_THROWS_AS(psb::rank_auc({1, 2}, {1}), std::invalid_argument);
+}
+
+TEST_CASE("borders: the humans' separation of each pair by majority labels", "[psb_runner][borders]") {
+  const std::vector<std::size_t> labels = {0, 0, 1, 1, 2, 2, 2};
+  // Human 1 joins segments 0 and 1; human 2 joins 1 and 2 (segment 2's majority is 2: two of three).
+  const std::vector<std::vector<int>> humans = {{5, 5, 5, 5, 7, 7, 7}, {1, 1, 2, 2, 2, 2, 9}};
+  std::vector<psb::Border_pair> pairs(3);
+  pairs[0].a = 0, pairs[0].b = 1;
+  pairs[1].a = 1, pairs[1].b = 2;
+  pairs[2].a = 0, pairs[2].b = 2;
+  psb::set_separation(pairs, labels, humans);
+  CHECK(pairs[0].separated == 0.5);
+  CHECK(pairs[1].separated == 0.5);
+  CHECK(pairs[2].separated == 1.0);
+  psb::set_separation(pairs, labels, {});
+  CHECK(std::isnan(pairs[0].separated));
+  CHECK_THROWS_AS(psb::set_separation(pairs, labels, {{1, 2}}), std::invalid_argument);
+}
+
+TEST_CASE("borders: the logistic fit weighs the informative column, held out by folds", "[psb_runner][borders]") {
+  // y follows the first column up to a band of overlap; the second column is unrelated.
+  const int n = 400;
+  Eigen::MatrixXd x(n, 2);
+  std::vector<char> y(n);
+  std::vector<int> fold(n);
+  std::uint64_t state = 7;
+  for (int r = 0; r < n; ++r) {
+    const double u = double(psb::splitmix64(state) >> 11) / 9007199254740992.0;
+    const double v = double(psb::splitmix64(state) >> 11) / 9007199254740992.0;
+    x(r, 0) = 10. * u;
+    x(r, 1) = v;
+    y[r] = x(r, 0) + 2. * (v - 0.5) > 5. ? 1 : 0;  // v also blurs the boundary, a little
+    fold[r] = r % 5;
+  }
+  const psb::Logistic_model m = psb::fit_logistic(x, y);
+  CHECK(m.weight[0] > 0.);
+  CHECK(std::abs(m.weight[0]) > 3. * std::abs(m.weight[1]));
+  const std::vector<double> held_out = psb::cross_validated_logistic(x, y, fold, 5);
+  CHECK(psb::rank_auc(held_out, y) > 0.95);
+  // The unrelated column alone ranks no better than chance, give or take.
+  const std::vector<double> noise = psb::cross_validated_logistic(x.col(1), y, fold, 5);
+  CHECK(psb::rank_auc(held_out, y) > psb::rank_auc(noise, y) + 0.2);
+}
+
+TEST_CASE("borders: the measures of a pair are stage 5's, and its rule decides as the merging does",
+          "[psb_runner][borders]") {
+  using K = CGAL::Simple_cartesian<double>;
+  namespace LS = CGAL::LCCH_segmentation;
+  const LS::Weak_cut_merging_options defaults;
+  int merged = 0, kept = 0;
+  const auto check = [&](LS::Sample_shape shape, auto in_first) {
+    const LS::Labeled_point_cloud<K> cloud = LS::generate_sample_shape<K>(shape, 4000, 5);
+    std::vector<CGAL::LCCH_segmentation::internal::Point> points;
+    for (const auto& p : cloud.points) points.emplace_back(p.x(), p.y(), p.z());
+    std::vector<std::size_t> labels(points.size());
+    for (std::size_t i = 0; i < labels.size(); ++i) labels[i] = in_first(cloud, i) ? 0 : 1;
+    const psb::Border_inputs in = psb::border_inputs(points);
+    const std::vector<psb::Border_pair> pairs = psb::border_pairs(in.points, in.graph, in.features, in.sdf, labels, defaults);
+    REQUIRE(pairs.size() == 1);
+    const psb::Border_pair& p = pairs[0];
+    const std::size_t first = std::size_t(std::count(labels.begin(), labels.end(), std::size_t(0)));
+    CHECK(p.smaller == std::min(first, labels.size() - first));
+    CHECK(p.part_score == Approx(p.score * std::sqrt(double(p.smaller) / double(labels.size()))));
+    CHECK(p.mean_weight > 0.);
+    CHECK(p.mean_weight <= 1.);
+    CHECK(p.sdf_ratio >= 1.);
+    const std::vector<std::size_t> after = LS::merge_across_weak_cuts(in.graph, in.features, labels, defaults, &in.sdf);
+    const bool one = std::set<std::size_t>(after.begin(), after.end()).size() == 1;
+    INFO("shape " << int(shape) << ": score " << p.score << ", part score " << p.part_score << ", mean weight "
+                  << p.mean_weight << ", SDF ratio " << p.sdf_ratio);
+    CHECK(psb::merges_as_a_pair(p, defaults) == one);
+    (one ? merged : kept) += 1;
+  };
+  // A snowman's head against the rest: a concave crease. A sphere's cap: a smooth border.
+  check(LS::Sample_shape::snowman, [](const auto& c, std::size_t i) { return c.labels[i] == 2; });
+  check(LS::Sample_shape::snowman, [](const auto& c, std::size_t i) { return c.labels[i] == 0; });
+  // Above a share t of the height: a hemisphere (t = 0.5) and a cap of a fifth of the height.
+  const auto above = [](double t) {
+    return [t](const auto& c, std::size_t i) {
+      double low = c.points[0].z(), high = low;
+      for (const auto& q : c.points) low = std::min(low, q.z()), high = std::max(high, q.z());
+      return c.points[i].z() > low + t * (high - low);
+    };
+  };
+  check(LS::Sample_shape::sphere, above(0.5));
+  check(LS::Sample_shape::sphere, above(0.8));
+  check(LS::Sample_shape::dumbbell, [](const auto& c, std::size_t i) { return c.points[i].x() > 0.; });
+  CHECK(merged > 0);
+  CHECK(kept > 0);
+}
+
+TEST_CASE("borders: on a model, every border of a human's own segmentation is drawn by that human",
+          "[psb_runner][borders][data]") {
+  const std::string data = LCCH_PSB_DATA_DIR;
+  if (data.empty() || psb::available_models(data).empty()) {
+    WARN("SKIPPED: no Princeton benchmark data in '" << data << "' (set LCCH_PSB_DATA_DIR)");
+    return;
+  }
+  const int model = 181;  // a hand: fingers and palm
+  const psb::ModelData d = psb::load_model(data, model);
+  REQUIRE(d.humans.size() > 1);
+  const fs::path dir = fresh_dir("borders");
+  psb::write_seg((dir / "181.seg").string(), d.humans[0].labels);
+  const psb::Model_borders b = psb::model_borders(data, dir.string(), model, 5000, 1);
+  CHECK(b.category == "Hand");
+  REQUIRE(b.pairs.size() >= 4);
+  for (const auto& p : b.pairs) {
+    INFO("segments " << p.a << ", " << p.b);
+    CHECK(p.separated >= 1. / double(d.humans.size()));  // the first human separates them
+    CHECK(p.score > 0.);
+    CHECK(p.edges >= 10.);
+  }
+  CHECK_THROWS_AS(psb::model_borders(data, (dir / "none").string(), model, 5000, 1), std::runtime_error);
 }
 
 TEST_CASE("end to end: on hand 184 the splitting between rounds cuts off the thumb the merging joined to the palm",
