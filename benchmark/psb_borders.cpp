@@ -11,7 +11,8 @@
 // "not separated" when fewer than half of the humans give its two segments different majority
 // labels: a border the humans do not draw.
 //
-// Outputs: OUT/pairs.csv (one row per border), OUT/summary.md: the count of pairs, the area under
+// Outputs: OUT/pairs.csv (one row per border; a and b are the two segments' ids in the .seg
+// file), OUT/summary.md: the count of pairs, the area under
 // the ROC curve of each measure for telling the two kinds apart, the share of pairs that stage 5's
 // first-pass rule gets right, and held-out figures of logistic fits on sets of the measures,
 // cross-validated over 5 folds of models (fold k: the k-th model of each category).
@@ -146,7 +147,8 @@ int main(int argc, char** argv) {
     std::vector<int> fold;
     for (std::size_t t = 0; t < per_model.size(); ++t)
       for (const auto& p : per_model[t].pairs) {
-        os << per_model[t].model << ',' << per_model[t].category << ',' << p.a << ',' << p.b << ',' << p.edges << ','
+        os << per_model[t].model << ',' << per_model[t].category << ',' << per_model[t].segment_id[p.a] << ','
+           << per_model[t].segment_id[p.b] << ',' << p.edges << ','
            << p.smaller << ',' << p.score << ',' << p.part_score << ',' << p.mean_weight << ',' << p.sdf_ratio << ','
            << p.linearity_smaller << ',' << p.linearity_larger << ',' << p.axis_alignment << ',' << p.separated << '\n';
         if (std::isfinite(p.separated)) {

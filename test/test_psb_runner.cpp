@@ -759,8 +759,14 @@ TEST_CASE("borders: on a model, every border of a human's own segmentation is dr
   const psb::Model_borders b = psb::model_borders(data, dir.string(), model, 5000, 1);
   CHECK(b.category == "Hand");
   REQUIRE(b.pairs.size() >= 4);
+  // The segments are the human's, each once, by their ids in the file.
+  const std::set<int> human_ids(d.humans[0].labels.begin(), d.humans[0].labels.end());
+  CHECK(std::set<int>(b.segment_id.begin(), b.segment_id.end()).size() == b.segment_id.size());
+  for (int id : b.segment_id) CHECK(human_ids.count(id) == 1);
   for (const auto& p : b.pairs) {
     INFO("segments " << p.a << ", " << p.b);
+    REQUIRE(p.a < b.segment_id.size());
+    REQUIRE(p.b < b.segment_id.size());
     CHECK(p.separated >= 1. / double(d.humans.size()));  // the first human separates them
     CHECK(p.score > 0.);
     CHECK(p.edges >= 10.);

@@ -312,7 +312,8 @@ inline Border_inputs border_inputs(std::vector<CGAL::LCCH_segmentation::internal
 struct Model_borders {
   int model = 0;
   std::string category;
-  std::vector<Border_pair> pairs;
+  std::vector<Border_pair> pairs;  ///< `a`, `b`: indices into `segment_id`
+  std::vector<int> segment_id;     ///< the id in the .seg file of each segment, in order of first sample
 };
 
 /// For `model`: the runner's `count` samples drawn with `model_seed(seed, model)` (the points of
@@ -337,7 +338,11 @@ inline Model_borders model_borders(const std::string& data_dir, const std::strin
   // Labels 0..K-1 in order of first appearance.
   std::map<int, std::size_t> id;
   std::vector<std::size_t> labels(n);
-  for (std::size_t i = 0; i < n; ++i) labels[i] = id.emplace(faces[samples.faces[i]], id.size()).first->second;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto it = id.emplace(faces[samples.faces[i]], id.size());
+    if (it.second) out.segment_id.push_back(it.first->first);
+    labels[i] = it.first->second;
+  }
   std::vector<std::vector<int>> humans;
   for (const auto& h : data.humans) {
     std::vector<int> l(n);
