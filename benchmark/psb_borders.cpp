@@ -80,17 +80,7 @@ int main(int argc, char** argv) {
         if (i + 1 >= argc) throw std::invalid_argument("missing value after " + a);
         return argv[++i];
       };
-      const auto whole = [&](const std::string& v) {
-        std::size_t used = 0;
-        unsigned long long x = 0;
-        try {
-          x = std::stoull(v, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != v.size() || v.empty() || v[0] == '-') throw std::invalid_argument(a + " wants a whole number, not '" + v + "'");
-        return x;
-      };
+      const auto whole = [&](const std::string& v) { return psb::parse_count_option(a, v); };
       if (a == "-h" || a == "--help") {
         usage(std::cout);
         return 0;

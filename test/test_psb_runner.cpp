@@ -98,6 +98,16 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
+// The Princeton benchmark folder; empty, after a warning, when it holds no model (the test skips).
+std::string psb_data_or_skip() {
+  const std::string data = LCCH_PSB_DATA_DIR;
+  if (data.empty() || psb::available_models(data).empty()) {
+    WARN("SKIPPED: no Princeton benchmark data in '" << data << "' (set LCCH_PSB_DATA_DIR)");
+    return std::string();
+  }
+  return data;
+}
+
 psb::Result_row make_row(int model, const std::string& method, double ri) {
   psb::Result_row r;
   r.model = model;
@@ -746,11 +756,8 @@ TEST_CASE("borders: the measures of a pair are stage 5's, and its rule decides a
 
 TEST_CASE("borders: on a model, every border of a human's own segmentation is drawn by that human",
           "[psb_runner][borders][data]") {
-  const std::string data = LCCH_PSB_DATA_DIR;
-  if (data.empty() || psb::available_models(data).empty()) {
-    WARN("SKIPPED: no Princeton benchmark data in '" << data << "' (set LCCH_PSB_DATA_DIR)");
-    return;
-  }
+  const std::string data = psb_data_or_skip();
+  if (data.empty()) return;
   const int model = 181;  // a hand: fingers and palm
   const psb::ModelData d = psb::load_model(data, model);
   REQUIRE(d.humans.size() > 1);
@@ -776,11 +783,8 @@ TEST_CASE("borders: on a model, every border of a human's own segmentation is dr
 
 TEST_CASE("end to end: on hand 184 the splitting between rounds cuts off the thumb the merging joined to the palm",
           "[psb_runner][data]") {
-  const std::string data = LCCH_PSB_DATA_DIR;
-  if (data.empty() || psb::available_models(data).empty()) {
-    WARN("SKIPPED: no Princeton benchmark data in '" << data << "' (set LCCH_PSB_DATA_DIR)");
-    return;
-  }
+  const std::string data = psb_data_or_skip();
+  if (data.empty()) return;
   // The first round cuts the thumb off with a piece of the palm, whose border across the palm
   // the merging finds weak: the thumb joins the palm. Splitting that merged segment before the
   // second round (the named parameter split_between_rounds, reached through the runner's key)
@@ -811,11 +815,8 @@ TEST_CASE("end to end: on hand 184 the splitting between rounds cuts off the thu
 }
 
 TEST_CASE("end to end: one model per category, one_segment on all, cgal_sdf on three", "[psb_runner][data]") {
-  const std::string data = LCCH_PSB_DATA_DIR;
-  if (data.empty() || psb::available_models(data).empty()) {
-    WARN("SKIPPED: no Princeton benchmark data in '" << data << "' (set LCCH_PSB_DATA_DIR)");
-    return;
-  }
+  const std::string data = psb_data_or_skip();
+  if (data.empty()) return;
   const auto t0 = std::chrono::steady_clock::now();
   std::string first_of_each;
   for (const auto& c : psb::categories()) first_of_each += (first_of_each.empty() ? "" : ",") + std::to_string(c.first);

@@ -229,24 +229,22 @@ inline Logistic_model fit_logistic(const Eigen::MatrixXd& x, const std::vector<c
   if (rows == 0 || Eigen::Index(y.size()) != rows) throw std::invalid_argument("fit_logistic: no rows, or sizes differ");
   Logistic_model m;
   m.mean = x.colwise().mean().transpose();
-  m.scale = ((x.rowwise() - m.mean.transpose()).array().square().colwise().mean()).sqrt().transpose();
+  const Eigen::MatrixXd centred = x.rowwise() - m.mean.transpose();
+  m.scale = centred.array().square().colwise().mean().sqrt().transpose();
   for (Eigen::Index c = 0; c < cols; ++c)
     if (!(m.scale[c] > 0.)) m.scale[c] = 1.;
   Eigen::MatrixXd z(rows, cols + 1);
-  z.leftCols(cols) = (x.rowwise() - m.mean.transpose()).array().rowwise() / m.scale.transpose().array();
+  z.leftCols(cols) = centred.array().rowwise() / m.scale.transpose().array();
   z.col(cols).setOnes();
+  Eigen::VectorXd target(rows);
+  for (Eigen::Index r = 0; r < rows; ++r) target[r] = y[r] ? 1. : 0.;
+  const Eigen::MatrixXd ridge_matrix = ridge * Eigen::MatrixXd::Identity(cols + 1, cols + 1);
   m.weight = Eigen::VectorXd::Zero(cols + 1);
   for (int it = 0; it < iterations; ++it) {
-    Eigen::VectorXd p(rows);
-    for (Eigen::Index r = 0; r < rows; ++r) p[r] = 1. / (1. + std::exp(-z.row(r).dot(m.weight)));
-    Eigen::VectorXd g = Eigen::VectorXd::Zero(cols + 1);
-    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(cols + 1, cols + 1);
-    for (Eigen::Index r = 0; r < rows; ++r) {
-      g += (p[r] - (y[r] ? 1. : 0.)) * z.row(r).transpose();
-      h += (p[r] * (1. - p[r])) * z.row(r).transpose() * z.row(r);
-    }
-    g = g / double(rows) + ridge * m.weight;
-    h = h / double(rows) + ridge * Eigen::MatrixXd::Identity(cols + 1, cols + 1);
+    const Eigen::ArrayXd p = 1. / (1. + (-(z * m.weight)).array().exp());
+    const Eigen::VectorXd g = z.transpose() * (p.matrix() - target) / double(rows) + ridge * m.weight;
+    const Eigen::MatrixXd h =
+        z.transpose() * (p * (1. - p)).matrix().asDiagonal() * z / double(rows) + ridge_matrix;
     m.weight -= h.ldlt().solve(g);
   }
   return m;

@@ -148,6 +148,21 @@ inline std::vector<int> select_models(const std::string& spec, const std::vector
   return out;
 }
 
+/// The value of a command-line option that counts something (--points, --seed, --threads): a
+/// non-negative integer, the whole text. Throws std::invalid_argument naming `option` otherwise.
+inline unsigned long long parse_count_option(const std::string& option, const std::string& v) {
+  std::size_t used = 0;
+  unsigned long long x = 0;
+  try {
+    if (v.empty() || v[0] == '-') throw std::invalid_argument("");
+    x = std::stoull(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != v.size()) throw std::invalid_argument(option + ": expected a non-negative integer, got '" + v + "'");
+  return x;
+}
+
 }  // namespace psb
 
 #endif  // LCCH_PSB_DATASET_H

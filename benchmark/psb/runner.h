@@ -253,18 +253,7 @@ inline Runner_options parse_arguments(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw std::invalid_argument("missing value after " + a);
       return args[++i];
     };
-    const auto unsigned_value = [&](const std::string& v) -> unsigned long long {
-      std::size_t used = 0;
-      unsigned long long x = 0;
-      try {
-        if (v.empty() || v[0] == '-') throw std::invalid_argument("");
-        x = std::stoull(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != v.size()) throw std::invalid_argument(a + ": expected a non-negative integer, got '" + v + "'");
-      return x;
-    };
+    const auto unsigned_value = [&](const std::string& v) { return parse_count_option(a, v); };
     if (a == "--data") o.data_dir = value();
     else if (a == "--out") o.out_dir = value();
     else if (a == "--models") o.models = value();
