@@ -12,6 +12,13 @@ target_compile_features(psb_score PRIVATE cxx_std_17)
 target_link_libraries(psb_score PRIVATE Threads::Threads)
 
 find_package(PNG REQUIRED)
+
+# psb_folds: the 5-fold check of method variants over runs at several seeds (psb/folds.h); the
+# CSV reader of results.h draws charts too, hence libpng.
+add_executable(psb_folds psb_folds.cpp)
+target_include_directories(psb_folds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(psb_folds PRIVATE cxx_std_17)
+target_link_libraries(psb_folds PRIVATE PNG::PNG)
 option(LCCH_WITH_PCL "Build the PCL peers (LCCP, CPC) of psb_benchmark when PCL is found" OFF)
 
 add_executable(psb_benchmark psb_benchmark.cpp)
@@ -50,6 +57,13 @@ add_executable(psb_borders psb_borders.cpp)
 target_include_directories(psb_borders PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(psb_borders PRIVATE cxx_std_17)
 target_link_libraries(psb_borders PRIVATE CGAL::LCCH_segmentation Threads::Threads)
+
+# psb_variants: many variants of lcch's settings on the benchmark, the normals, features and shape
+# diameters shared between the variants that agree on them (the parameter study's tool).
+add_executable(psb_variants psb_variants.cpp)
+target_include_directories(psb_variants PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(psb_variants PRIVATE cxx_std_17)
+target_link_libraries(psb_variants PRIVATE CGAL::LCCH_segmentation PNG::PNG Threads::Threads)
 
 # shapes_report: the pipeline on the generator's shapes, regions, Rand index and time per stage.
 add_executable(shapes_report shapes_report.cpp)

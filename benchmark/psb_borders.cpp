@@ -45,7 +45,8 @@ namespace LI = CGAL::LCCH_segmentation::internal;
 void usage(std::ostream& os) {
   os << "usage: psb_borders --data DIR --seg-folder DIR --out DIR [options]\n"
         "options:\n"
-        "  --data DIR        benchmark folder holding off/<N>.off and seg/<N>/<N>_<k>.seg\n"
+        "  --data DIR        benchmark folder holding off/<N>.off and seg/<N>/<N>_<k>.seg (repeatable:\n"
+        "                    the models of several folders as one set)\n"
         "  --seg-folder DIR  folder of <N>.seg files (one label per face), as psb_benchmark writes\n"
         "  --models SEL      all (default) | ids, ranges and categories, comma separated: 1-5,Cup,301\n"
         "  --points N        samples per model (default 20000, at most "
@@ -69,7 +70,8 @@ double safe_log(double v) { return std::log(std::max(v, 1e-9)); }
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string data_dir, seg_dir, out_dir, selection = "all";
+  psb::Data_folders data;
+  std::string seg_dir, out_dir, selection = "all";
   std::size_t count = 20000;
   std::uint64_t seed = 1;
   unsigned threads = 0;
@@ -85,7 +87,7 @@ int main(int argc, char** argv) {
         usage(std::cout);
         return 0;
       } else if (a == "--data") {
-        data_dir = value();
+        data.dirs.push_back(value());
       } else if (a == "--seg-folder") {
         seg_dir = value();
       } else if (a == "--out") {
@@ -102,7 +104,7 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("unknown argument '" + a + "'");
       }
     }
-    if (data_dir.empty()) throw std::invalid_argument("--data is required");
+    if (data.empty()) throw std::invalid_argument("--data is required");
     if (seg_dir.empty()) throw std::invalid_argument("--seg-folder is required");
     if (out_dir.empty()) throw std::invalid_argument("--out is required");
     if (count < 100 || count > LS::default_simplification_size)
@@ -116,12 +118,12 @@ int main(int argc, char** argv) {
 
   try {
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<int> available = psb::available_models(data_dir);
-    if (available.empty()) throw std::runtime_error("no meshes in '" + data_dir + "/off'");
+    const std::vector<int> available = data.models();
+    if (available.empty()) throw std::runtime_error("no meshes in the off/ folder of " + data.describe());
     const std::vector<int> models = psb::select_models(selection, available);
-    if (models.empty()) throw std::runtime_error("the selection '" + selection + "' matches no model in '" + data_dir + "'");
+    if (models.empty()) throw std::runtime_error("the selection '" + selection + "' matches no model in " + data.describe());
     const auto per_model = psb::for_each_model(
-        models, [&](int m) { return psb::model_borders(data_dir, seg_dir, m, count, seed); }, threads);
+        models, [&](int m) { return psb::model_borders(data.folder_of(m), seg_dir, m, count, seed); }, threads);
 
     // Fold of a model: its index within its category, modulo 5.
     std::map<std::string, int> seen;

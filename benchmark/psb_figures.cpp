@@ -194,7 +194,7 @@ void stages_figure(const Options& o) {
 // The runner on the selection, with thumbnails; then the grid, the thumbnails and the charts.
 void benchmark_figures(const Options& o) {
   psb::Runner_options r;
-  r.data_dir = o.data;
+  r.data = psb::Data_folders(o.data);
   r.out_dir = o.work;
   r.models = o.models;
   r.points = o.points;

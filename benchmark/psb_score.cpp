@@ -43,7 +43,8 @@ void usage(std::ostream& os) {
         "  psb_score --data DIR --human [--models SEL] --out DIR\n"
         "  psb_score --data DIR --seg-folder DIR --method NAME [--models SEL] --out DIR\n"
         "options:\n"
-        "  --data DIR        benchmark folder holding off/<N>.off and seg/<N>/<N>_<k>.seg\n"
+        "  --data DIR        benchmark folder holding off/<N>.off and seg/<N>/<N>_<k>.seg (repeatable:\n"
+        "                    the models of several folders as one set)\n"
         "  --human           score every human segmentation against the other ones of its model\n"
         "  --seg-folder DIR  folder of <N>.seg files to score against the humans (repeatable)\n"
         "  --method NAME     name of the preceding --seg-folder (default: the folder's name)\n"
@@ -91,7 +92,8 @@ Weighted_oracle parse_oracle_weights(const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string data_dir, out_dir, selection = "all";
+  psb::Data_folders data;
+  std::string out_dir, selection = "all";
   bool human = false, oracle = false;
   std::vector<Folder> folders;
   std::vector<Weighted_oracle> weighted;
@@ -107,7 +109,7 @@ int main(int argc, char** argv) {
         usage(std::cout);
         return 0;
       } else if (a == "--data") {
-        data_dir = value();
+        data.dirs.push_back(value());
       } else if (a == "--out") {
         out_dir = value();
       } else if (a == "--models") {
@@ -137,7 +139,7 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("unknown argument '" + a + "'");
       }
     }
-    if (data_dir.empty()) throw std::invalid_argument("--data is required");
+    if (data.empty()) throw std::invalid_argument("--data is required");
     if (out_dir.empty()) throw std::invalid_argument("--out is required");
     if (!human && folders.empty()) throw std::invalid_argument("give --human and/or --seg-folder DIR");
     if (oracle && folders.empty()) throw std::invalid_argument("--oracle-merge needs a --seg-folder");
@@ -150,10 +152,10 @@ int main(int argc, char** argv) {
 
   try {
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<int> available = psb::available_models(data_dir);
-    if (available.empty()) throw std::runtime_error("no meshes in '" + data_dir + "/off'");
+    const std::vector<int> available = data.models();
+    if (available.empty()) throw std::runtime_error("no meshes in the off/ folder of " + data.describe());
     const std::vector<int> models = psb::select_models(selection, available);
-    if (models.empty()) throw std::runtime_error("the selection '" + selection + "' matches no model in '" + data_dir + "'");
+    if (models.empty()) throw std::runtime_error("the selection '" + selection + "' matches no model in " + data.describe());
 
     // Per model: one load of the mesh and human segmentations, scores for every method.
     struct PerModel {
@@ -165,7 +167,7 @@ int main(int argc, char** argv) {
         models,
         [&](int id) {
           PerModel r;
-          const psb::ModelData d = psb::load_model(data_dir, id);
+          const psb::ModelData d = psb::load_model(data, id);
           if (d.humans.empty()) r.warnings.push_back("model " + std::to_string(id) + ": no human segmentation");
           if (human) r.human = psb::score_humans(d);
           for (const auto& f : folders) {

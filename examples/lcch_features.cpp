@@ -9,6 +9,7 @@
 #include <CGAL/LCCH_segmentation/estimate_normals.h>
 #include <CGAL/LCCH_segmentation/io.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
+#include <CGAL/LCCH_segmentation/segmentation_options.h>
 #include <CGAL/LCCH_segmentation/semantic_clustering.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -125,9 +126,12 @@ int main(int argc, char** argv)
     LS::read_point_set(input, points);
     std::cout << "read " << points.size() << " points from " << input << "\n";
 
-    const auto np = LP::combine(LP::number_of_neighbors(k), LP::planar_threshold(planar),
-                                LP::convex_threshold(convex), LP::concave_threshold(concave),
-                                LP::relation_normalization(normalization));
+    LS::Segmentation_options options;
+    options.features.thresholds.planar = planar;
+    options.features.thresholds.convex = convex;
+    options.features.thresholds.concave = concave;
+    options.features.normalization = normalization;
+    const auto np = LP::combine(LP::number_of_neighbors(k), LP::segmentation_options(options));
     CGAL::Real_timer timer;
     timer.start();
     if(force_normals || !points.has_normal_map())

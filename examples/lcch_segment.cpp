@@ -49,7 +49,11 @@ void usage(std::ostream& out)
          "                          4 SDF merging, 5 graph cut; default 5) and write its regions\n"
          "  --mesh-samples N        points sampled on a mesh input (default 20000)\n"
          "  --estimate-normals      estimate normals even if the input has some\n"
-         "  --sdf-threshold T       SDF merging threshold in [0,1] (default 0.14)\n"
+         "  --granularity G         how fine the parts are, in [0, 1]: 0.5 (default) the benchmark's\n"
+         "                          defaults, lower coarser, higher finer\n"
+         "  --option NAME=VALUE     a setting of the stages by its name (repeatable), e.g.\n"
+         "                          --option graph_cut.smoothness=2; --list-options lists them\n"
+         "  --list-options          print every setting's name and default value, and exit\n"
          "  --simplify N            with more distinct points than N, segment N of them and give\n"
          "                          every point the label of its kept point (default 20000; 0: never)\n"
          "  --simplify-method M     random (default: a fixed pseudo-random subset, each point\n"
@@ -160,9 +164,9 @@ int main(int argc, char** argv)
   int k = 16, last_stage = 5;
   std::size_t mesh_samples = 20000;
   unsigned int seed = 1;
-  double sdf_threshold = -1.;
+  double granularity = 0.5;
   int simplification_size = int(LS::default_simplification_size);
-  LS::Simplification_method simplification_method = LS::Simplification_method::random;
+  LS::Segmentation_options options;
   bool force_normals = false, sequential = false, quiet = false;
   try
   {
@@ -187,12 +191,26 @@ int main(int argc, char** argv)
         last_stage = int(parse_integer(arg, value(), -1e9, 1e9));
       else if(arg == "--mesh-samples")
         mesh_samples = std::size_t(parse_integer(arg, value(), 1., 1e9));
-      else if(arg == "--sdf-threshold")
-        sdf_threshold = parse_number(arg, value());
+      else if(arg == "--granularity")
+        granularity = parse_number(arg, value());
+      else if(arg == "--option")
+      {
+        const std::string assignment = value();
+        const std::size_t equal = assignment.find('=');
+        if(equal == std::string::npos || equal == 0)
+          throw std::invalid_argument("--option expects NAME=VALUE, got '" + assignment + "'");
+        LS::set_option(options, assignment.substr(0, equal), assignment.substr(equal + 1)); // names the problem
+      }
+      else if(arg == "--list-options")
+      {
+        for(const std::string& name : LS::option_names())
+          std::cout << name << " = " << LS::option_value(options, name) << "\n";
+        return EXIT_SUCCESS;
+      }
       else if(arg == "--simplify")
         simplification_size = int(parse_number(arg, value()));
       else if(arg == "--simplify-method")
-        simplification_method = LS::simplification_method_from_string(value()); // the error lists the names
+        options.simplification_method = LS::simplification_method_from_string(value()); // the error lists the names
       else if(arg == "--seed")
         seed = (unsigned int)(parse_integer(arg, value(), 0., 4294967295.));
       else if(arg == "--estimate-normals")
@@ -256,10 +274,8 @@ int main(int argc, char** argv)
     auto label = points.add_property_map<int>("segment", -1).first;
     LS::Segmentation_report report;
     const auto np = LP::combine(LP::callback(progress), LP::number_of_neighbors(k), LP::last_stage(last_stage),
-                                LP::segmentation_report(&report),
-                                LP::sdf_merging_threshold(sdf_threshold >= 0. ? sdf_threshold : LS::Sdf_merging_options().threshold),
-                                LP::simplification_size(simplification_size),
-                                LP::simplification_method(simplification_method));
+                                LP::segmentation_report(&report), LP::segmentation_options(options),
+                                LP::granularity(granularity), LP::simplification_size(simplification_size));
     CGAL::Real_timer timer;
     timer.start();
     const std::size_t K = sequential ? LS::segment_point_set<CGAL::Sequential_tag>(points, label, np)
@@ -273,7 +289,7 @@ int main(int argc, char** argv)
                 << " points share the label of their first occurrence\n";
     if(report.working_points < report.distinct_points)
     {
-      if(simplification_method == LS::Simplification_method::grid)
+      if(options.simplification_method == LS::Simplification_method::grid)
         std::cout << "grid simplification: " << report.distinct_points << " -> " << report.working_points
                   << " points (cell " << report.simplification_cell_size << ", " << report.simplification_seconds
                   << " s); every point takes the label of its cell's point\n";

@@ -92,6 +92,41 @@ std::string error_message(const Run& run, const NamedParameters& np)
   return "no error";
 }
 
+// The settings given by name, as `--option name=value` gives them.
+typedef std::initializer_list<std::pair<const char*, const char*> > Settings;
+
+LS::Segmentation_options options_of(Settings settings)
+{
+  LS::Segmentation_options o;
+  for(const auto& s : settings)
+    LS::set_option(o, s.first, s.second);
+  return o;
+}
+
+auto with(Settings settings) { return LP::segmentation_options(options_of(settings)); }
+
+// The message of the Invalid_input_error that naming or using `settings` throws, or "no error".
+template <typename Run>
+std::string error_message(const Run& run, Settings settings)
+{
+  try
+  {
+    return error_message(run, with(settings));
+  }
+  catch(const LS::Invalid_input_error& e)
+  {
+    return e.what();
+  }
+}
+
+// The default options with another simplification method.
+LS::Segmentation_options simplified_by(LS::Simplification_method method)
+{
+  LS::Segmentation_options o;
+  o.simplification_method = method;
+  return o;
+}
+
 // Every id in 0..K-1 is used, and the points of one id are connected in the kNN graph.
 void check_segments(const std::vector<Point>& points, const Result& r)
 {
@@ -204,6 +239,41 @@ TEST_CASE("Every stage can be the last one; each later stage has at most as many
   }
 }
 
+TEST_CASE("Granularity: lower values give fewer segments, higher values more; 0.5 is the defaults",
+          "[pipeline][granularity]")
+{
+  const std::array<double, 5> levels = {{0., 0.25, 0.5, 0.75, 1.}};
+  const std::array<LS::Sample_shape, 8> shapes = {
+    {LS::Sample_shape::sphere, LS::Sample_shape::ellipsoid, LS::Sample_shape::torus, LS::Sample_shape::c_shape,
+     LS::Sample_shape::table, LS::Sample_shape::snowman, LS::Sample_shape::dumbbell, LS::Sample_shape::cup}};
+  std::array<double, 5> mean{};
+  for(LS::Sample_shape shape : shapes)
+  {
+    const Shape_run run(shape, 4000, 2);
+    std::vector<int> defaults, labels;
+    run(with({}), defaults);
+    for(std::size_t l = 0; l < levels.size(); ++l)
+    {
+      const std::size_t K = run(LP::granularity(levels[l]), labels);
+      INFO(LS::to_string(shape) << " at granularity " << levels[l] << ": " << K << " segments");
+      if(levels[l] == 0.5)
+        CHECK(labels == defaults);
+      mean[l] += double(K) / double(shapes.size());
+    }
+  }
+  for(std::size_t l = 0; l + 1 < levels.size(); ++l)
+  {
+    INFO("mean segments " << mean[l] << " at " << levels[l] << ", " << mean[l + 1] << " at " << levels[l + 1]);
+    CHECK(mean[l] <= mean[l + 1]);
+  }
+  CHECK(mean.front() < mean[2]);
+  CHECK(mean[2] < mean.back());
+  // Outside [0, 1] it is an error that names it.
+  const Shape_run run(LS::Sample_shape::sphere, 1000, 1);
+  for(double bad : {-0.1, 1.5, std::numeric_limits<double>::quiet_NaN()})
+    CHECK_THAT(error_message(run, LP::granularity(bad)), Catch::Contains("granularity"));
+}
+
 TEST_CASE("Labels are identical with one thread and with all threads, and across runs", "[pipeline][determinism]")
 {
   const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::cup, 5000, 3);
@@ -313,12 +383,11 @@ TEST_CASE("Duplicates share labels, every input point is labelled, bad input nam
     CHECK(label[idx] == -1);
 }
 
-TEST_CASE("The stage-5 named parameters reach the graph cut; bad values name the parameter", "[pipeline][stage5]")
+TEST_CASE("The graph cut's options reach it; bad values name the option", "[pipeline][stage5]")
 {
   const Shape_run run(LS::Sample_shape::snowman, 4000, 3);
-  const auto& cloud = run.cloud;
   std::vector<int> labels;
-  const std::size_t K_default = run(LP::minimum_segment_size(0), labels);
+  const std::size_t K_default = run(with({}), labels);
   REQUIRE(K_default == 3);
   std::vector<std::size_t> count(K_default, 0);
   for(int l : labels)
@@ -326,21 +395,20 @@ TEST_CASE("The stage-5 named parameters reach the graph cut; bad values name the
   const std::size_t smallest = *std::min_element(count.begin(), count.end());
   // A minimum segment size above the smallest segment gives that segment to a neighbor.
   std::vector<int> fewer;
-  CHECK(run(LP::minimum_segment_size(int(smallest) + 1), fewer) == K_default - 1);
+  const std::string above = std::to_string(smallest + 1);
+  CHECK(run(with({{"graph_cut.minimum_segment_size", above.c_str()}}), fewer) == K_default - 1);
   CHECK(std::count(fewer.begin(), fewer.end(), -1) == 0);
 
-  const auto message_of = [&](const auto& np) { return error_message(run, np); };
-  CHECK_THAT(message_of(LP::graph_cut_band_rings(-1)), Catch::Contains("graph_cut_band_rings"));
-  CHECK_THAT(message_of(LP::graph_cut_smoothness(-1.)), Catch::Contains("graph_cut_smoothness"));
-  CHECK_THAT(message_of(LP::graph_cut_concavity_scale(0.)), Catch::Contains("graph_cut_concavity_scale"));
-  CHECK_THAT(message_of(LP::graph_cut_data_cap(std::numeric_limits<double>::quiet_NaN())),
-             Catch::Contains("graph_cut_data_cap"));
-  CHECK_THAT(message_of(LP::minimum_segment_size(-5)), Catch::Contains("minimum_segment_size"));
-  CHECK_THAT(message_of(LP::graph_cut_sdf_weight(-1.)), Catch::Contains("graph_cut_sdf_weight"));
-  CHECK_THAT(message_of(LP::graph_cut_sdf_ratio(1.)), Catch::Contains("graph_cut_sdf_ratio"));
-  CHECK_THAT(message_of(LP::graph_cut_sdf_ratio(std::numeric_limits<double>::infinity())),
-             Catch::Contains("graph_cut_sdf_ratio"));
-  CHECK_THAT(message_of(LP::graph_cut_rounds(0)), Catch::Contains("graph_cut_rounds"));
+  const auto message_of = [&](Settings settings) { return error_message(run, settings); };
+  CHECK_THAT(message_of({{"graph_cut.band_rings", "-1"}}), Catch::Contains("graph_cut.band_rings"));
+  CHECK_THAT(message_of({{"graph_cut.smoothness", "-1"}}), Catch::Contains("graph_cut.smoothness"));
+  CHECK_THAT(message_of({{"graph_cut.concavity_scale", "0"}}), Catch::Contains("graph_cut.concavity_scale"));
+  CHECK_THAT(message_of({{"graph_cut.data_cap", "nan"}}), Catch::Contains("graph_cut.data_cap"));
+  CHECK_THAT(message_of({{"graph_cut.minimum_segment_size", "-5"}}), Catch::Contains("graph_cut.minimum_segment_size"));
+  CHECK_THAT(message_of({{"graph_cut.sdf_weight", "-1"}}), Catch::Contains("graph_cut.sdf_weight"));
+  CHECK_THAT(message_of({{"graph_cut.sdf_ratio", "1"}}), Catch::Contains("graph_cut.sdf_ratio"));
+  CHECK_THAT(message_of({{"graph_cut.sdf_ratio", "inf"}}), Catch::Contains("graph_cut.sdf_ratio"));
+  CHECK_THAT(message_of({{"graph_cut.rounds", "0"}}), Catch::Contains("graph_cut.rounds"));
 }
 
 namespace {
@@ -365,8 +433,7 @@ Stages_01 stages_01(LS::Sample_shape shape, std::size_t n)
   s.truth = cloud.labels;
   s.graph = LI::build_neighborhood_graph<CGAL::Sequential_tag>(s.points, 16);
   LI::estimate_normals<CGAL::Sequential_tag>(s.points, s.graph, 16, s.normals);
-  s.features = LI::compute_features<CGAL::Sequential_tag>(s.points, s.normals, s.graph, LS::Relation_thresholds(),
-                                                         LS::Relation_normalization::none);
+  s.features = LI::compute_features<CGAL::Sequential_tag>(s.points, s.normals, s.graph, LS::Concave_convex_options());
   return s;
 }
 
@@ -462,50 +529,33 @@ TEST_CASE("The convex share keeps a cavity's floor with its walls", "[pipeline][
   CHECK(std::set<std::size_t>(floorless.begin(), floorless.end()).size() > 2);
 }
 
-TEST_CASE("The splitting's named parameters reach it; bad values name the parameter", "[pipeline][split]")
+TEST_CASE("The splitting's options reach it; bad values name the option", "[pipeline][split]")
 {
   // The table's top and legs are found with and without splitting (the legs meet the top along
   // closed concave rings, which the region growing already follows).
   const Shape_run run(LS::Sample_shape::table, 6000, 1);
   const auto& cloud = run.cloud;
-  std::vector<int> with, without, zero;
-  run(LP::split_segments(true), with);
-  run(LP::split_segments(false), without);
-  CHECK(LS::rand_index(with, cloud.labels) >= 0.97);
+  std::vector<int> with_splitting, without, zero;
+  run(with({{"splitting.enabled", "true"}}), with_splitting);
+  run(with({{"splitting.enabled", "false"}}), without);
+  CHECK(LS::rand_index(with_splitting, cloud.labels) >= 0.97);
   CHECK(LS::rand_index(without, cloud.labels) >= 0.97);
   // Thresholds of 0 (of the three rules) take no cut with a positive normalized cut: as if
   // splitting were off.
-  run(LP::combine(LP::split_maximum_normalized_cut(0.), LP::split_neck_maximum_normalized_cut(0.),
-                  LP::split_protrusion_maximum_normalized_cut(0.)),
+  run(with({{"splitting.maximum_normalized_cut", "0"},
+            {"splitting.neck_maximum_normalized_cut", "0"},
+            {"splitting.protrusion_maximum_normalized_cut", "0"}}),
       zero);
   CHECK(zero == without);
 
-  const auto message_of = [&](const auto& np) { return error_message(run, np); };
-  CHECK_THAT(message_of(LP::split_maximum_normalized_cut(-1.)), Catch::Contains("split_maximum_normalized_cut"));
-  CHECK_THAT(message_of(LP::split_maximum_normalized_cut(std::numeric_limits<double>::infinity())),
-             Catch::Contains("split_maximum_normalized_cut"));
-  CHECK_THAT(message_of(LP::split_minimum_part_share(0.)), Catch::Contains("split_minimum_part_share"));
-  CHECK_THAT(message_of(LP::split_minimum_part_share(0.5)), Catch::Contains("split_minimum_part_share"));
-  CHECK_THAT(message_of(LP::split_neck_maximum_normalized_cut(-1.)), Catch::Contains("split_neck_maximum_normalized_cut"));
-  CHECK_THAT(message_of(LP::split_neck_maximum_normalized_cut(std::numeric_limits<double>::quiet_NaN())),
-             Catch::Contains("split_neck_maximum_normalized_cut"));
-  CHECK_THAT(message_of(LP::split_neck_maximum_ratio(-0.5)), Catch::Contains("split_neck_maximum_ratio"));
-  CHECK_THAT(message_of(LP::split_neck_maximum_ratio(std::numeric_limits<double>::infinity())),
-             Catch::Contains("split_neck_maximum_ratio"));
-  CHECK_THAT(message_of(LP::split_protrusion_maximum_normalized_cut(-0.1)),
-             Catch::Contains("split_protrusion_maximum_normalized_cut"));
-  CHECK_THAT(message_of(LP::split_protrusion_maximum_normalized_cut(std::numeric_limits<double>::quiet_NaN())),
-             Catch::Contains("split_protrusion_maximum_normalized_cut"));
-  CHECK_THAT(message_of(LP::split_protrusion_maximum_normalized_cut(std::numeric_limits<double>::infinity())),
-             Catch::Contains("split_protrusion_maximum_normalized_cut"));
-  CHECK_THAT(message_of(LP::split_protrusion_maximum_part_share(-0.1)),
-             Catch::Contains("split_protrusion_maximum_part_share"));
-  CHECK_THAT(message_of(LP::split_protrusion_maximum_part_share(std::numeric_limits<double>::quiet_NaN())),
-             Catch::Contains("split_protrusion_maximum_part_share"));
-  CHECK_THAT(message_of(LP::split_protrusion_maximum_root_weight(-0.5)),
-             Catch::Contains("split_protrusion_maximum_root_weight"));
-  CHECK_THAT(message_of(LP::split_protrusion_maximum_root_weight(std::numeric_limits<double>::infinity())),
-             Catch::Contains("split_protrusion_maximum_root_weight"));
+  const auto message_of = [&](Settings settings) { return error_message(run, settings); };
+  for(const char* name : {"splitting.maximum_normalized_cut", "splitting.neck_maximum_normalized_cut",
+                          "splitting.neck_maximum_ratio", "splitting.protrusion_maximum_normalized_cut",
+                          "splitting.protrusion_maximum_part_share", "splitting.protrusion_maximum_root_weight"})
+    for(const char* bad : {"-0.5", "nan", "inf"})
+      CHECK_THAT(message_of({{name, bad}}), Catch::Contains(name));
+  CHECK_THAT(message_of({{"splitting.minimum_part_share", "0"}}), Catch::Contains("splitting.minimum_part_share"));
+  CHECK_THAT(message_of({{"splitting.minimum_part_share", "0.5"}}), Catch::Contains("splitting.minimum_part_share"));
 }
 
 TEST_CASE("The protrusion rule cuts limbs off at their roots, measured against the limb: not a tube's "
@@ -743,68 +793,61 @@ TEST_CASE("The part score joins large patches of a smooth surface, not parts beh
   }
 }
 
-TEST_CASE("The merging's named parameters reach it; bad values name the parameter", "[pipeline][merge]")
+TEST_CASE("The merging's options reach it; bad values name the option", "[pipeline][merge]")
 {
   const Shape_run run(LS::Sample_shape::table, 6000, 1);
   const auto& cloud = run.cloud;
-  std::vector<int> with, without, never, everything;
-  run(LP::merge_segments(true), with);
-  run(LP::merge_segments(false), without);
-  CHECK(LS::rand_index(with, cloud.labels) >= 0.97);
+  std::vector<int> with_merging, without, never, everything;
+  run(with({{"weak_cut_merging.enabled", "true"}}), with_merging);
+  run(with({{"weak_cut_merging.enabled", "false"}}), without);
+  CHECK(LS::rand_index(with_merging, cloud.labels) >= 0.97);
   CHECK(LS::rand_index(without, cloud.labels) >= 0.97);
   // Infinite thresholds merge nothing: as if merging were off.
-  run(LP::combine(LP::merge_minimum_normalized_cut(std::numeric_limits<double>::infinity()),
-                  LP::merge_minimum_part_normalized_cut(std::numeric_limits<double>::infinity())),
+  run(with({{"weak_cut_merging.minimum_normalized_cut", "inf"}, {"weak_cut_merging.minimum_part_normalized_cut", "inf"}}),
       never);
   CHECK(never == without);
   // A part score bound of 0 alone, with the thickness guard off, merges everything too.
   std::vector<int> by_part;
-  CHECK(run(LP::combine(LP::merge_minimum_normalized_cut(std::numeric_limits<double>::infinity()),
-                        LP::merge_minimum_part_normalized_cut(0.),
-                        LP::merge_maximum_sdf_ratio(std::numeric_limits<double>::infinity())),
+  CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "inf"},
+                  {"weak_cut_merging.minimum_part_normalized_cut", "0"},
+                  {"weak_cut_merging.maximum_sdf_ratio", "inf"}}),
             by_part) == 1);
   // A threshold of 0 with the thickness guard off merges every pair of adjacent segments: one
   // segment (the table is connected).
-  CHECK(run(LP::combine(LP::merge_minimum_normalized_cut(0.), LP::merge_maximum_sdf_ratio(std::numeric_limits<double>::infinity())),
+  CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "0"}, {"weak_cut_merging.maximum_sdf_ratio", "inf"}}),
             everything) == 1);
   CHECK(std::set<int>(everything.begin(), everything.end()) == std::set<int>{0});
   // With the strictest guard (medians equal) nothing merges even at threshold 0: the guard reaches
   // the merging, given stage 4's shape diameters.
   std::vector<int> strict;
-  CHECK(run(LP::combine(LP::merge_minimum_normalized_cut(0.), LP::merge_maximum_sdf_ratio(1.)), strict) > 1);
-
-  const auto message_of = [&](const auto& np) { return error_message(run, np); };
-  CHECK_THAT(message_of(LP::merge_minimum_normalized_cut(-1.)), Catch::Contains("merge_minimum_normalized_cut"));
-  CHECK_THAT(message_of(LP::merge_minimum_normalized_cut(std::numeric_limits<double>::quiet_NaN())),
-             Catch::Contains("merge_minimum_normalized_cut"));
-  CHECK_THAT(message_of(LP::merge_minimum_part_normalized_cut(-1.)), Catch::Contains("merge_minimum_part_normalized_cut"));
-  CHECK_THAT(message_of(LP::merge_minimum_part_normalized_cut(std::numeric_limits<double>::quiet_NaN())),
-             Catch::Contains("merge_minimum_part_normalized_cut"));
-  CHECK_THAT(message_of(LP::merge_maximum_sdf_ratio(0.5)), Catch::Contains("merge_maximum_sdf_ratio"));
-  CHECK_THAT(message_of(LP::merge_maximum_sdf_ratio(std::numeric_limits<double>::quiet_NaN())),
-             Catch::Contains("merge_maximum_sdf_ratio"));
+  CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "0"}, {"weak_cut_merging.maximum_sdf_ratio", "1"}}),
+            strict) > 1);
   // The relaxed pass: with no segment count too small for it and a bound of 0 (the guard off),
-  // every pair merges although the first pass merges nothing; bad values name the parameter.
+  // every pair merges although the first pass merges nothing.
   std::vector<int> relaxed_all;
-  const double inf = std::numeric_limits<double>::infinity();
-  CHECK(run(LP::combine(LP::merge_minimum_normalized_cut(inf), LP::merge_minimum_part_normalized_cut(inf),
-                        LP::merge_maximum_sdf_ratio(inf), LP::merge_relaxed_minimum_segments(0),
-                        LP::merge_relaxed_minimum_normalized_cut(0.)),
+  CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "inf"},
+                  {"weak_cut_merging.minimum_part_normalized_cut", "inf"},
+                  {"weak_cut_merging.maximum_sdf_ratio", "inf"},
+                  {"weak_cut_merging.relaxed_minimum_segments", "0"},
+                  {"weak_cut_merging.relaxed_minimum_normalized_cut", "0"}}),
             relaxed_all) == 1);
-  CHECK_THAT(message_of(LP::merge_relaxed_minimum_segments(-1)), Catch::Contains("merge_relaxed_minimum_segments"));
-  CHECK_THAT(message_of(LP::merge_relaxed_minimum_normalized_cut(-1.)),
-             Catch::Contains("merge_relaxed_minimum_normalized_cut"));
-  CHECK_THAT(message_of(LP::merge_relaxed_minimum_normalized_cut(std::numeric_limits<double>::quiet_NaN())),
-             Catch::Contains("merge_relaxed_minimum_normalized_cut"));
-  // The like-thickness rule: bad values name the parameter.
-  CHECK_THAT(message_of(LP::merge_like_thickness_ratio(-1.)), Catch::Contains("merge_like_thickness_ratio"));
-  CHECK_THAT(message_of(LP::merge_like_thickness_ratio(inf)), Catch::Contains("merge_like_thickness_ratio"));
-  CHECK_THAT(message_of(LP::merge_like_thickness_ratio(std::numeric_limits<double>::quiet_NaN())),
-             Catch::Contains("merge_like_thickness_ratio"));
-  CHECK_THAT(message_of(LP::merge_like_minimum_part_normalized_cut(-1.)),
-             Catch::Contains("merge_like_minimum_part_normalized_cut"));
-  CHECK_THAT(message_of(LP::merge_like_minimum_border_weight(-0.5)), Catch::Contains("merge_like_minimum_border_weight"));
-  CHECK_THAT(message_of(LP::merge_like_minimum_border_weight(inf)), Catch::Contains("merge_like_minimum_border_weight"));
+
+  const auto message_of = [&](Settings settings) { return error_message(run, settings); };
+  for(const char* name : {"weak_cut_merging.minimum_normalized_cut", "weak_cut_merging.minimum_part_normalized_cut",
+                          "weak_cut_merging.relaxed_minimum_normalized_cut",
+                          "weak_cut_merging.like_minimum_part_normalized_cut"})
+    for(const char* bad : {"-1", "nan"})
+      CHECK_THAT(message_of({{name, bad}}), Catch::Contains(name));
+  CHECK_THAT(message_of({{"weak_cut_merging.maximum_sdf_ratio", "0.5"}}), Catch::Contains("weak_cut_merging.maximum_sdf_ratio"));
+  CHECK_THAT(message_of({{"weak_cut_merging.maximum_sdf_ratio", "nan"}}), Catch::Contains("weak_cut_merging.maximum_sdf_ratio"));
+  CHECK_THAT(message_of({{"weak_cut_merging.relaxed_minimum_segments", "-1"}}),
+             Catch::Contains("weak_cut_merging.relaxed_minimum_segments"));
+  for(const char* bad : {"-1", "inf", "nan"})
+    CHECK_THAT(message_of({{"weak_cut_merging.like_thickness_ratio", bad}}),
+               Catch::Contains("weak_cut_merging.like_thickness_ratio"));
+  for(const char* bad : {"-0.5", "inf"})
+    CHECK_THAT(message_of({{"weak_cut_merging.like_minimum_border_weight", bad}}),
+               Catch::Contains("weak_cut_merging.like_minimum_border_weight"));
 }
 
 TEST_CASE("Pieces of like thickness along a border that is not concave merge at the lower part bound",
@@ -963,13 +1006,13 @@ TEST_CASE("Above simplification_size points, the stages run on a grid simplifica
                           LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(
                                         const_cast<std::vector<Point>&>(cloud.points))),
                                       LP::segmentation_report(&report), LP::simplification_size(size),
-                                      LP::simplification_method(method)));
+                                      LP::segmentation_options(simplified_by(method))));
     else
     LS::segment_point_set(indices, CGAL::make_property_map(labels),
                           LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(
                                         const_cast<std::vector<Point>&>(cloud.points))),
                                       LP::segmentation_report(&report), LP::simplification_size(size),
-                                      LP::simplification_method(method)));
+                                      LP::segmentation_options(simplified_by(method))));
     return labels;
   };
   LS::Segmentation_report report;
@@ -1086,7 +1129,7 @@ TEST_CASE("By default, above simplification_size points the stages run on a rand
   LS::segment_point_set(indices, CGAL::make_property_map(grid_labels),
                         LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(points)),
                                     LP::segmentation_report(&grid), LP::simplification_size(8000),
-                                    LP::simplification_method(LS::Simplification_method::grid)));
+                                    LP::segmentation_options(simplified_by(LS::Simplification_method::grid))));
   CHECK(grid.simplification_cell_size > 0.);
   CHECK(grid.working_points <= 8000);
   // With exact duplicates and given normals (a Point_set_3): the duplicates collapse before the
@@ -1118,7 +1161,7 @@ TEST_CASE("By default, above simplification_size points the stages run on a rand
   CHECK_THROWS_WITH(LS::segment_point_set(indices, CGAL::make_property_map(bad),
                                           LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(points)),
                                                       LP::simplification_size(8000),
-                                                      LP::simplification_method(LS::Simplification_method(7)))),
+                                                      LP::segmentation_options(simplified_by(LS::Simplification_method(7))))),
                     Catch::Contains("simplification_method"));
 }
 

@@ -6,6 +6,7 @@
 
 #include "psb/dataset.h"
 #include "psb/evaluate.h"
+#include "psb/folds.h"
 #include "psb/mesh.h"
 #include "psb/metrics.h"
 #include "psb/oracle_merge.h"
@@ -640,6 +641,61 @@ TEST_CASE("psb: categories and model selection", "[psb]") {
   CHECK(psb::select_models("cup, Bust,1", available) == std::vector<int>{1, 21, 22, 301});
   CHECK(psb::select_models("99", available).empty());
   CHECK_THROWS_AS(psb::select_models("Spring", available), std::invalid_argument);
+}
+
+TEST_CASE("psb: several data folders read as one set; a model in two folders is an error", "[psb]") {
+  const std::filesystem::path root = temp_path("two_folders");
+  std::filesystem::remove_all(root);
+  const auto add_model = [&](const std::string& folder, int id) {
+    std::filesystem::create_directories(root / folder / "off");
+    std::filesystem::create_directories(root / folder / "seg" / std::to_string(id));
+    write_text((root / folder / "off" / (std::to_string(id) + ".off")).string(), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    write_text((root / folder / "seg" / std::to_string(id) / (std::to_string(id) + "_0.seg")).string(), "0\n");
+  };
+  add_model("psb", 1);
+  add_model("psb", 21);
+  add_model("extra", 6);
+  const psb::Data_folders both(std::vector<std::string>{(root / "psb").string(), (root / "extra").string()});
+  CHECK(both.models() == std::vector<int>{1, 6, 21});
+  CHECK(both.folder_of(6) == (root / "extra").string());
+  CHECK(both.folder_of(21) == (root / "psb").string());
+  CHECK(psb::load_model(both, 6).humans.size() == 1);
+  CHECK_THAT(both.describe(), Catch::Contains("psb'") && Catch::Contains(" and ") && Catch::Contains("extra'"));
+  // A model in two folders: which one to score would be a guess.
+  add_model("extra", 21);
+  CHECK_THROWS_WITH(both.models(), Catch::Contains("model 21 has a mesh in both"));
+  std::filesystem::remove_all(root);
+}
+
+TEST_CASE("psb: the 5-fold check chooses on four folds and scores on the fifth", "[psb][folds]") {
+  // Folds by the index within the category: ids 1 and 6 are fold 0, 5 is fold 4, 26 fold 0.
+  CHECK(psb::fold_of(1) == 0);
+  CHECK(psb::fold_of(6) == 0);
+  CHECK(psb::fold_of(5) == 4);
+  CHECK(psb::fold_of(9) == 3);
+  CHECK(psb::fold_of(26) == 0);
+  CHECK(psb::fold_of(389) == 3);
+  CHECK_THROWS(psb::fold_of(270));
+  // Ten models, two per fold. Variant b is better than a on every fold but fold 2, where it is
+  // much worse (dyadic scores, so that the means tie exactly where the comment says).
+  psb::Variant_scores a{"a", {{}}}, b{"b", {{}}};
+  for (int id = 1; id <= 10; ++id) {
+    const int model = id <= 5 ? id : 20 + id - 5;  // ids 1-5 of Human, 21-25 of Cup
+    a.seeds[0][model] = 0.25;
+    b.seeds[0][model] = psb::fold_of(model) == 2 ? 0.625 : 0.125;
+  }
+  const psb::Fold_check c = psb::check_folds({a, b}, 0);
+  CHECK(c.means[0] == 0.25);
+  CHECK(c.means[1] == Approx(0.225));  // b is the better variant on all ten models
+  // Holding fold 2 out, b wins on the other folds (0.125 against 0.25) and is scored on fold 2
+  // (0.625). Holding any other fold out, b's mean over the other four is
+  // (3 * 2 * 0.125 + 2 * 0.625) / 8 = 0.25, a tie, which goes to the earlier variant, a.
+  CHECK(c.chosen == std::vector<int>{0, 0, 1, 0, 0});
+  CHECK(c.held_out == Approx((8 * 0.25 + 2 * 0.625) / 10.));
+  // A variant scored on other models is an error.
+  psb::Variant_scores short_b = b;
+  short_b.seeds[0].erase(3);
+  CHECK_THROWS_WITH(psb::check_folds({a, short_b}, 0), Catch::Contains("other models"));
 }
 
 TEST_CASE("psb: CSV and Markdown reports take several methods", "[psb]") {

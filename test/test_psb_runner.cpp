@@ -330,7 +330,7 @@ TEST_CASE("command line", "[psb_runner][options]") {
       {"--data", "D", "--out", "O", "--models", "Cup,1-3", "--points", "500", "--seed", "9", "--methods",
        "one_segment,cgal_sdf", "--threads", "2", "--shard", "1/4", "--face-normals", "--param", "k=16", "--param",
        "threshold=0.5=x"});
-  CHECK(o.data_dir == "D");
+  CHECK(o.data.dirs == std::vector<std::string>{"D"});
   CHECK(o.out_dir == "O");
   CHECK(o.models == "Cup,1-3");
   CHECK(o.points == 500);
@@ -362,7 +362,7 @@ TEST_CASE("command line", "[psb_runner][options]") {
 #endif
 }
 
-TEST_CASE("lcch parameters: enum options by name, a bad name is reported with the key and the valid names",
+TEST_CASE("lcch parameters: the options by their names, a bad name or value is reported with the key",
           "[psb_runner][options]") {
   psb::Method_instance m = psb::make_method("lcch");
   REQUIRE(m.point);
@@ -376,8 +376,8 @@ TEST_CASE("lcch parameters: enum options by name, a bad name is reported with th
     }
     return std::string("no exception");
   };
-  const std::string bad_normalization = message({{"relation_normalization", "by_density"}});
-  CHECK_THAT(bad_normalization, Catch::Contains("relation_normalization") && Catch::Contains("by_density") &&
+  const std::string bad_normalization = message({{"features.normalization", "by_density"}});
+  CHECK_THAT(bad_normalization, Catch::Contains("features.normalization") && Catch::Contains("by_density") &&
                                   Catch::Contains("none") && Catch::Contains("mean_spacing") &&
                                   Catch::Contains("reference_density"));
   const std::string bad_method = message({{"simplification_method", "Grid"}});
@@ -385,13 +385,25 @@ TEST_CASE("lcch parameters: enum options by name, a bad name is reported with th
                            Catch::Contains("random") && Catch::Contains("grid"));
   // Valid names pass the option parsing: what fails then is the empty cloud, not the option.
   for (const char* name : {"none", "mean_spacing", "reference_density"}) {
-    const std::string e = message({{"relation_normalization", name}});
+    const std::string e = message({{"features.normalization", name}});
     CHECK_THAT(e, !Catch::Contains("parameter") && Catch::Contains("empty"));
   }
   for (const char* name : {"random", "grid"}) {
     const std::string e = message({{"simplification_method", name}});
     CHECK_THAT(e, !Catch::Contains("parameter") && Catch::Contains("empty"));
   }
+  // Every setting's name is a key, and so are the pipeline's named parameters.
+  const CGAL::LCCH_segmentation::Segmentation_options defaults;
+  for (const std::string& name : CGAL::LCCH_segmentation::option_names())
+    CHECK_THAT(message({{name, CGAL::LCCH_segmentation::option_value(defaults, name)}}), Catch::Contains("empty"));
+  for (const auto& kv : psb::Method_parameters{
+           {"number_of_neighbors", "16"}, {"granularity", "0.5"}, {"simplification_size", "20000"}, {"last_stage", "5"}})
+    CHECK_THAT(message({kv}), Catch::Contains("empty"));
+  CHECK_THAT(message({{"graph_cut_smoothness", "2"}}),
+             Catch::Contains("lcch: ") && Catch::Contains("unknown option 'graph_cut_smoothness'"));
+  CHECK_THAT(message({{"graph_cut.smoothness", "two"}}),
+             Catch::Contains("graph_cut.smoothness") && Catch::Contains("expects a number"));
+  CHECK_THAT(message({{"granularity", "fine"}}), Catch::Contains("granularity") && Catch::Contains("expects a number"));
 }
 
 TEST_CASE("results CSV: round trip", "[psb_runner][results]") {
@@ -806,12 +818,44 @@ TEST_CASE("end to end: on hand 184 the splitting between rounds cuts off the thu
     return psb::ModelScores();
   };
   const psb::ModelScores on = run("on", {});
-  const psb::ModelScores off = run("off", {"--param", "split_between_rounds=0"});
+  const psb::ModelScores off = run("off", {"--param", "splitting.between_rounds=false"});
   INFO("1-RI " << on.ri << " (" << on.num_segments << " segments) against " << off.ri << " (" << off.num_segments
                << ") without the splitting between rounds");
   CHECK(on.num_segments > off.num_segments);
   CHECK(on.ri < off.ri);
-  CHECK(run("on_again", {"--param", "split_between_rounds=1"}).ri == on.ri);
+  CHECK(run("on_again", {"--param", "splitting.between_rounds=true"}).ri == on.ri);
+}
+
+TEST_CASE("end to end: the mean number of segments over the Princeton models rises with the granularity",
+          "[psb_runner][data][granularity]") {
+  const std::string data = psb_data_or_skip();
+  if (data.empty()) return;
+  std::string first_of_each;
+  for (const auto& c : psb::categories()) first_of_each += (first_of_each.empty() ? "" : ",") + std::to_string(c.first);
+  const fs::path out = fresh_dir("granularity");
+  const auto mean_segments = [&](const std::string& granularity) {
+    std::ostringstream log;
+    const psb::Run_result r = psb::run_benchmark(
+        psb::parse_arguments({"--data", data, "--out", (out / granularity).string(), "--models", first_of_each,
+                              "--points", "8000", "--methods", "lcch", "--threads", "2", "--progress", "none",
+                              "--param", "granularity=" + granularity}),
+        log);
+    INFO(log.str());
+    REQUIRE(r.failures == 0);
+    double sum = 0;
+    std::size_t count = 0;
+    for (const auto& row : r.rows)
+      if (row.method == "lcch") {
+        sum += row.scores.num_segments;
+        ++count;
+      }
+    REQUIRE(count == 19);
+    return sum / double(count);
+  };
+  const double coarse = mean_segments("0"), middle = mean_segments("0.5"), fine = mean_segments("1");
+  INFO("mean segments " << coarse << ", " << middle << ", " << fine << " at granularity 0, 0.5, 1");
+  CHECK(coarse < middle);
+  CHECK(middle < fine);
 }
 
 TEST_CASE("end to end: one model per category, one_segment on all, cgal_sdf on three", "[psb_runner][data]") {

@@ -427,10 +427,13 @@ TEST_CASE("Normal neighborhoods too small for a jet or larger than the input: an
   const Outcome small_k = segment(pts, nullptr, LP::number_of_neighbors(4));
   check_labelling(small_k, pts.size());
   CHECK(small_k.report.normals_estimated);
-  check_error(segment(pts, nullptr, LP::number_of_normal_neighbors(4)), "number_of_normal_neighbors must be at least 6");
+  LS::Segmentation_options jet;
+  jet.number_of_normal_neighbors = 4;
+  check_error(segment(pts, nullptr, LP::segmentation_options(jet)), "number_of_normal_neighbors must be at least 6");
   check_error(segment(std::vector<Point>(pts.begin(), pts.begin() + 6), nullptr, LP::number_of_neighbors(4)),
               "at least 7 are needed");
-  check_error(segment(pts, nullptr, LP::number_of_normal_neighbors(100)), "at least 101 are needed");
+  jet.number_of_normal_neighbors = 100;
+  check_error(segment(pts, nullptr, LP::segmentation_options(jet)), "at least 101 are needed");
   // Given normals need no jet: 6 points with k = 4 and normals are segmented.
   const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::sphere, 6, 1);
   check_labelling(segment(cloud.points, &cloud.normals, LP::number_of_neighbors(4)), 6);

@@ -7,6 +7,7 @@
 #include <CGAL/LCCH_segmentation/estimate_normals.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
 #include <CGAL/LCCH_segmentation/sample_shapes.h>
+#include <CGAL/LCCH_segmentation/segmentation_options.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
@@ -654,8 +655,10 @@ TEST_CASE("Bad input gives a clear error naming the problem", "[stage0][stage1][
 
   // Inconsistent thresholds.
   CHECK(contains(message_of([&] {
-                   LS::compute_concave_convex_features(
-                     pwn, g, LP::combine(pwn_parameters(), LP::planar_threshold(0.2), LP::convex_threshold(0.1)));
+                   LS::Segmentation_options o;
+                   o.features.thresholds.planar = 0.2;
+                   o.features.thresholds.convex = 0.1;
+                   LS::compute_concave_convex_features(pwn, g, LP::combine(pwn_parameters(), LP::segmentation_options(o)));
                  }),
                  "thresholds"));
 }
@@ -713,9 +716,9 @@ TEST_CASE("Non-unit normals are normalized; duplicates never produce NaN shares"
 TEST_CASE("combine joins CGAL's and the package's named parameters; the later value wins", "[parameters]")
 {
   const auto np = LP::combine(CGAL::parameters::point_map(Point_map()), LP::number_of_neighbors(12),
-                              LP::planar_threshold(0.07), LP::number_of_neighbors(20));
+                              LP::granularity(0.7), LP::number_of_neighbors(20));
   CHECK(CGAL::parameters::choose_parameter(
-          CGAL::parameters::get_parameter(np, LS::internal_np::planar_threshold), 0.) == 0.07);
+          CGAL::parameters::get_parameter(np, LS::internal_np::granularity), 0.) == 0.7);
   CHECK(CGAL::parameters::choose_parameter(
           CGAL::parameters::get_parameter(np, LS::internal_np::number_of_neighbors), 0) == 20);
   CHECK(!CGAL::parameters::is_default_parameter<decltype(np), CGAL::internal_np::point_t>::value);
@@ -819,9 +822,10 @@ TEST_CASE("Reference-density normalization makes relation values independent of 
     const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::sphere, n, 1);
     const Pwn_vector pts = with_exact_normals(cloud);
     const auto g = LS::build_neighborhood_graph(pts, pwn_parameters());
-    const auto f = LS::compute_concave_convex_features(
-      pts, g, LP::combine(pwn_parameters(), LP::relation_normalization(normalization),
-                          LP::reference_number_of_points(3000.)));
+    LS::Segmentation_options o;
+    o.features.normalization = normalization;
+    o.features.reference_number_of_points = 3000.;
+    const auto f = LS::compute_concave_convex_features(pts, g, LP::combine(pwn_parameters(), LP::segmentation_options(o)));
     double sum = 0.;
     for(std::size_t e = 0; e < g.number_of_entries(); ++e)
       sum += f.relation(e);

@@ -92,8 +92,7 @@ Pipeline_23 stages_01(LS::Sample_shape shape, std::size_t n, bool exact_normals,
   else
     LI::estimate_normals<CGAL::Parallel_if_available_tag>(p.points, p.graph, 16, p.normals);
   p.features = LI::compute_features<CGAL::Parallel_if_available_tag>(p.points, p.normals, p.graph,
-                                                                     LS::Relation_thresholds(),
-                                                                     LS::Relation_normalization::none);
+                                                                     LS::Concave_convex_options());
   return p;
 }
 

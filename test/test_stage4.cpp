@@ -6,6 +6,7 @@
 
 #include <CGAL/LCCH_segmentation/sample_shapes.h>
 #include <CGAL/LCCH_segmentation/sdf_merging.h>
+#include <CGAL/LCCH_segmentation/segmentation_options.h>
 #include <CGAL/LCCH_segmentation/shape_diameter_function.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -501,10 +502,12 @@ TEST_CASE("compute_shape_diameter_function: ranges, maps, parameters, errors", "
 
   SECTION("vector of pairs, stride and classic weighting")
   {
+    LS::Segmentation_options o;
+    o.sdf.sample_stride = 4;
+    o.sdf.weighting = LS::Sdf_weighting::classic;
+    o.sdf.number_of_rays = 20;
     const std::size_t count = LS::compute_shape_diameter_function<CGAL::Sequential_tag>(
-      pwn, sdf_map,
-      LP::combine(np, LP::sdf_sample_stride(4), LP::sdf_weighting(LS::Sdf_weighting::classic),
-                  LP::sdf_number_of_rays(20), LP::number_of_neighbors(12)));
+      pwn, sdf_map, LP::combine(np, LP::segmentation_options(o), LP::number_of_neighbors(12)));
     CHECK(count == (n + 3) / 4);
     for(std::size_t i = 0; i < n; ++i)
       CHECK((i % 4 == 0) == (values[i] != LS::no_sdf_value));
@@ -535,15 +538,21 @@ TEST_CASE("compute_shape_diameter_function: ranges, maps, parameters, errors", "
 
   SECTION("bad parameters")
   {
-    CHECK_THROWS_AS(LS::compute_shape_diameter_function(pwn, sdf_map, LP::combine(np, LP::sdf_cone_angle(0.))),
-                    LS::Invalid_input_error);
-    CHECK_THROWS_AS(LS::compute_shape_diameter_function(pwn, sdf_map, LP::combine(np, LP::sdf_number_of_rays(0))),
-                    LS::Invalid_input_error);
-    CHECK_THROWS_AS(
-      LS::compute_shape_diameter_function(pwn, sdf_map, LP::combine(np, LP::sdf_order_relation_ratio(0.5))),
-      LS::Invalid_input_error);
-    CHECK_THROWS_AS(LS::compute_shape_diameter_function(pwn, sdf_map, LP::combine(np, LP::sdf_sample_stride(0))),
-                    LS::Invalid_input_error);
+    const auto with = [&](const auto& change) {
+      LS::Segmentation_options o;
+      change(o.sdf);
+      return LP::combine(np, LP::segmentation_options(o));
+    };
+    CHECK_THROWS_WITH(LS::compute_shape_diameter_function(pwn, sdf_map, with([](LS::Sdf_options& o) { o.cone_angle = 0.; })),
+                      Catch::Matchers::Contains("sdf.cone_angle"));
+    CHECK_THROWS_WITH(
+      LS::compute_shape_diameter_function(pwn, sdf_map, with([](LS::Sdf_options& o) { o.number_of_rays = 0; })),
+      Catch::Matchers::Contains("sdf.number_of_rays"));
+    CHECK_THROWS_WITH(LS::compute_shape_diameter_function(pwn, sdf_map, with([](LS::Sdf_options& o) { o.gamma = 0.5; })),
+                      Catch::Matchers::Contains("sdf.gamma"));
+    CHECK_THROWS_WITH(
+      LS::compute_shape_diameter_function(pwn, sdf_map, with([](LS::Sdf_options& o) { o.sample_stride = 0; })),
+      Catch::Matchers::Contains("sdf.sample_stride"));
     Pwn_vector few(pwn.begin(), pwn.begin() + 10);
     CHECK_THROWS_AS(LS::compute_shape_diameter_function(few, sdf_map, np), LS::Invalid_input_error);
   }
@@ -614,8 +623,7 @@ struct Merging_fixture
       const LI::Vector n = LI::to_internal_vector(cloud.normals[i]);
       normals.push_back(inward ? -n : n);
     }
-    return LI::compute_features<CGAL::Sequential_tag>(points, normals, graph, LS::Relation_thresholds(),
-                                                      LS::Relation_normalization::none);
+    return LI::compute_features<CGAL::Sequential_tag>(points, normals, graph, LS::Concave_convex_options());
   }
 };
 
@@ -866,9 +874,11 @@ TEST_CASE("SDF merging: a convex border through a narrow neck does not join part
   // A bad ratio names the parameter.
   o = options;
   o.maximum_convex_thickness_ratio = 0.5;
-  CHECK_THROWS_WITH(merge(o), Catch::Matchers::Contains("sdf_maximum_convex_thickness_ratio"));
+  CHECK_THROWS_WITH(merge(o), Catch::Matchers::Contains("sdf_merging.maximum_convex_thickness_ratio"));
   o.maximum_convex_thickness_ratio = std::numeric_limits<double>::quiet_NaN();
-  CHECK_THROWS_WITH(merge(o), Catch::Matchers::Contains("sdf_maximum_convex_thickness_ratio"));
-  // The named parameter reaches the options.
-  CHECK(LI::sdf_merging_options_from(LP::sdf_maximum_convex_thickness_ratio(3.)).maximum_convex_thickness_ratio == 3.);
+  CHECK_THROWS_WITH(merge(o), Catch::Matchers::Contains("sdf_merging.maximum_convex_thickness_ratio"));
+  // The option's name reaches the options.
+  LS::Segmentation_options all;
+  LS::set_option(all, "sdf_merging.maximum_convex_thickness_ratio", "3");
+  CHECK(LI::sdf_merging_options(LP::segmentation_options(all)).maximum_convex_thickness_ratio == 3.);
 }

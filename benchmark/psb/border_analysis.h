@@ -289,19 +289,17 @@ struct Border_inputs {
 inline Border_inputs border_inputs(std::vector<CGAL::LCCH_segmentation::internal::Point> points) {
   namespace LS = CGAL::LCCH_segmentation;
   namespace LI = CGAL::LCCH_segmentation::internal;
-  const auto np = CGAL::parameters::default_values();
+  const LS::Segmentation_options options;
+  const std::size_t k = LI::number_of_neighbors(CGAL::parameters::default_values());
   Border_inputs in;
   in.points = std::move(points);
   LI::normalize_positions(in.points);
-  in.graph = LI::build_neighborhood_graph<CGAL::Sequential_tag>(in.points, LI::number_of_neighbors(np), LI::Progress());
-  LI::estimate_normals<CGAL::Sequential_tag>(in.points, in.graph, LI::number_of_normal_neighbors(np), in.normals,
-                                             LI::Progress());
-  in.features = LI::compute_features<CGAL::Sequential_tag>(in.points, in.normals, in.graph, LI::relation_thresholds(np),
-                                                           LI::relation_normalization(np),
-                                                           LI::reference_number_of_points(np));
-  LS::Sdf_options sdf_options;
-  sdf_options.sample_stride = LS::pipeline_sdf_sample_stride;
-  sdf_options.number_of_rays = LS::pipeline_sdf_number_of_rays;
+  in.graph = LI::build_neighborhood_graph<CGAL::Sequential_tag>(in.points, k, LI::Progress());
+  LI::estimate_normals<CGAL::Sequential_tag>(in.points, in.graph,
+                                             LI::number_of_normal_neighbors(options.number_of_normal_neighbors, k),
+                                             in.normals, LI::Progress());
+  in.features = LI::compute_features<CGAL::Sequential_tag>(in.points, in.normals, in.graph, options.features);
+  const LS::Sdf_options& sdf_options = options.sdf;
   LI::shape_diameter_function<CGAL::Sequential_tag>(in.points, in.normals, in.graph, sdf_options, in.sdf);
   return in;
 }

@@ -76,6 +76,53 @@ inline std::vector<int> available_models(const std::string& data_dir) {
   return ids;
 }
 
+/// The benchmark folders of a run: `--data` given once or more (the 95 models of `psb/` and the
+/// 76 of `psb_extra/`, say). Each model is read from the folder that holds its mesh.
+struct Data_folders {
+  std::vector<std::string> dirs;
+
+  Data_folders() = default;
+  explicit Data_folders(std::vector<std::string> d) : dirs(std::move(d)) {}
+  explicit Data_folders(const std::string& d) : dirs(1, d) {}
+
+  bool empty() const { return dirs.empty(); }
+
+  /// The folders for messages: 'a', or 'a' and 'b'.
+  std::string describe() const {
+    std::string s;
+    for (std::size_t i = 0; i < dirs.size(); ++i)
+      s += (i == 0 ? "" : (i + 1 == dirs.size() ? " and " : ", ")) + ("'" + dirs[i] + "'");
+    return s;
+  }
+
+  /// The models with a mesh in some folder, sorted. Throws std::runtime_error when a model has
+  /// a mesh in two folders: which one to score would be a guess.
+  std::vector<int> models() const {
+    std::vector<std::pair<int, std::size_t>> found;
+    for (std::size_t f = 0; f < dirs.size(); ++f)
+      for (int id : available_models(dirs[f])) found.emplace_back(id, f);
+    std::sort(found.begin(), found.end());
+    std::vector<int> ids;
+    for (std::size_t k = 0; k < found.size(); ++k) {
+      if (k > 0 && found[k].first == found[k - 1].first)
+        throw std::runtime_error("model " + std::to_string(found[k].first) + " has a mesh in both '" +
+                                 dirs[found[k - 1].second] + "' and '" + dirs[found[k].second] + "'");
+      ids.push_back(found[k].first);
+    }
+    return ids;
+  }
+
+  /// The folder that holds the mesh of `model`; the first folder when none does, so that the
+  /// error of reading it names a path.
+  std::string folder_of(int model) const {
+    for (const auto& d : dirs) {
+      std::error_code ec;
+      if (std::filesystem::is_regular_file(off_path(d, model), ec)) return d;
+    }
+    return dirs.empty() ? std::string() : dirs.front();
+  }
+};
+
 /// The human segmentation files of a model, <data_dir>/seg/<N>/<N>_<k>.seg, sorted by k.
 inline std::vector<std::string> human_seg_files(const std::string& data_dir, int model) {
   std::vector<std::pair<int, std::string>> found;

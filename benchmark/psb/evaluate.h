@@ -101,6 +101,11 @@ inline ModelData load_model(const std::string& data_dir, int model) {
   return d;
 }
 
+/// The same from the folder of `folders` that holds the model.
+inline ModelData load_model(const Data_folders& folders, int model) {
+  return load_model(folders.folder_of(model), model);
+}
+
 /// Human mode on one model: every human segmentation against every other one.
 inline ModelScores score_humans(const MeshContext& ctx, const std::vector<Segmentation>& humans) {
   ModelScores out;

@@ -71,7 +71,7 @@ struct Shard {
 };
 
 struct Runner_options {
-  std::string data_dir;
+  Data_folders data;  ///< --data, given once or more
   std::string out_dir;
   std::string models = "all";
   std::size_t points = 20000;
@@ -92,12 +92,13 @@ struct Runner_options {
 
 inline void print_usage(std::ostream& os) {
   os << "usage:\n"
-        "  psb_benchmark --data DIR --out DIR [--models SEL] [--points N] [--seed S]\n"
+        "  psb_benchmark --data DIR [--data DIR]... --out DIR [--models SEL] [--points N] [--seed S]\n"
         "                [--methods M1,M2,...] [--threads T] [--shard i/n] [--face-normals]\n"
         "                [--param key=value]... [--thumbnails]\n"
         "  psb_benchmark --merge DIR1 DIR2 ... --out DIR\n"
         "options:\n"
-        "  --data DIR         benchmark folder: off/<N>.off, seg/<N>/<N>_<k>.seg\n"
+        "  --data DIR         benchmark folder: off/<N>.off, seg/<N>/<N>_<k>.seg; repeat it to run\n"
+        "                     the models of several folders as one set\n"
         "  --out DIR          output folder (created): <method>/<N>.seg, results.csv, summary.md, *.png\n"
         "  --models SEL       all (default) | ids, ranges and categories, comma separated: 1-5,Cup,301\n"
         "  --points N         points sampled per model, uniformly by area (default 20000)\n"
@@ -254,7 +255,7 @@ inline Runner_options parse_arguments(const std::vector<std::string>& args) {
       return args[++i];
     };
     const auto unsigned_value = [&](const std::string& v) { return parse_count_option(a, v); };
-    if (a == "--data") o.data_dir = value();
+    if (a == "--data") o.data.dirs.push_back(value());
     else if (a == "--out") o.out_dir = value();
     else if (a == "--models") o.models = value();
     else if (a == "--points") o.points = static_cast<std::size_t>(unsigned_value(value()));
@@ -287,7 +288,7 @@ inline Runner_options parse_arguments(const std::vector<std::string>& args) {
     if (o.merge_inputs.empty()) throw std::invalid_argument("--merge needs at least one folder");
     return o;
   }
-  if (o.data_dir.empty()) throw std::invalid_argument("--data is required");
+  if (o.data.empty()) throw std::invalid_argument("--data is required");
   if (o.points == 0) throw std::invalid_argument("--points must be positive");
   if (o.methods.empty()) throw std::invalid_argument(methods_given ? "--methods: empty list" : "no method");
   for (std::size_t k = 0; k < o.methods.size(); ++k) {
@@ -381,7 +382,7 @@ inline std::vector<Result_row> run_model(const Runner_options& o, int model) {
   ModelData data;
   Samples samples;
   try {
-    data = load_model(o.data_dir, model);
+    data = load_model(o.data, model);
     samples = sample_uniform(data.mesh, o.points, model_seed(o.seed, model));
   } catch (const std::exception& e) {
     for (const auto& m : o.methods) {
@@ -591,10 +592,10 @@ inline std::vector<std::string> run_info(const Runner_options& o, const Run_resu
 inline Run_result run_benchmark(const Runner_options& o, std::ostream& log = std::cerr) {
   const auto start = std::chrono::steady_clock::now();
   Run_result result;
-  const std::vector<int> available = available_models(o.data_dir);
-  if (available.empty()) throw std::runtime_error("no meshes in '" + o.data_dir + "/off'");
+  const std::vector<int> available = o.data.models();
+  if (available.empty()) throw std::runtime_error("no meshes in the off/ folder of " + o.data.describe());
   const std::vector<int> selected = select_models(o.models, available);
-  if (selected.empty()) throw std::runtime_error("the selection '" + o.models + "' matches no model in '" + o.data_dir + "'");
+  if (selected.empty()) throw std::runtime_error("the selection '" + o.models + "' matches no model in " + o.data.describe());
   result.models = shard_models(selected, o.shard);
 
   std::filesystem::create_directories(o.out_dir);

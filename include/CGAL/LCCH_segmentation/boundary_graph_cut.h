@@ -8,9 +8,9 @@
 #define CGAL_LCCH_SEGMENTATION_BOUNDARY_GRAPH_CUT_H
 
 #include <CGAL/LCCH_segmentation/concave_convex_features.h>
-#include <CGAL/LCCH_segmentation/internal/named_parameter.h>
 #include <CGAL/LCCH_segmentation/internal/point_cloud.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
+#include <CGAL/LCCH_segmentation/parameters.h>
 #include <CGAL/LCCH_segmentation/quadric_proxy.h>
 #include <CGAL/LCCH_segmentation/region_growing.h>
 
@@ -20,18 +20,10 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
+#include <string>
 #include <utility>
 #include <vector>
-
-// Named parameters of stage 5 (`segment_point_set()` reads them into `Graph_cut_options`).
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(graph_cut_band_rings)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(graph_cut_smoothness)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(graph_cut_concavity_scale)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(graph_cut_data_cap)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(minimum_segment_size)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(graph_cut_sdf_weight)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(graph_cut_sdf_ratio)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(graph_cut_rounds)
 
 namespace CGAL {
 namespace LCCH_segmentation {
@@ -56,10 +48,10 @@ struct Graph_cut_options
   /// The data term of a point for a label is its squared Sampson distance to the label's
   /// quadric proxy in units of the squared mean spacing, capped at this value.
   double data_cap = 4.;
-  /// Connected pieces of a segment smaller than this many points (0: the default rule
-  /// max(10, n / 1000)) are given to the neighboring segment they share most edges with;
-  /// larger pieces become segments of their own.
-  std::size_t minimum_segment_size = 0;
+  /// Connected pieces of a segment smaller than this many points are given to the neighboring
+  /// segment they share most edges with; larger pieces become segments of their own. Default:
+  /// none given, max(10, n / 1000) for n points.
+  std::optional<std::size_t> minimum_segment_size;
   /// When shape diameters are given, the data term of a point for a label also holds
   /// `sdf_weight * min(1, (ln(s / m) / ln(sdf_ratio))^2)`, where s is the point's shape
   /// diameter (the geometric mean over the point and its graph neighbors that have one) and m
@@ -89,6 +81,23 @@ struct Graph_cut_options
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
+
+inline void check_graph_cut_options(const Graph_cut_options& o)
+{
+  if(!(o.smoothness >= 0.) || !std::isfinite(o.smoothness))
+    throw Invalid_input_error("graph_cut.smoothness must be finite and non-negative, got " + std::to_string(o.smoothness));
+  if(!(o.concavity_scale > 0.) || !std::isfinite(o.concavity_scale))
+    throw Invalid_input_error("graph_cut.concavity_scale must be finite and positive, got " +
+                              std::to_string(o.concavity_scale));
+  if(!(o.data_cap > 0.) || !std::isfinite(o.data_cap))
+    throw Invalid_input_error("graph_cut.data_cap must be finite and positive, got " + std::to_string(o.data_cap));
+  if(!(o.sdf_weight >= 0.) || !std::isfinite(o.sdf_weight))
+    throw Invalid_input_error("graph_cut.sdf_weight must be finite and non-negative, got " + std::to_string(o.sdf_weight));
+  if(!(o.sdf_ratio > 1.) || !std::isfinite(o.sdf_ratio))
+    throw Invalid_input_error("graph_cut.sdf_ratio must be finite and greater than 1, got " + std::to_string(o.sdf_ratio));
+  if(o.rounds < 1)
+    throw Invalid_input_error("graph_cut.rounds must be at least 1");
+}
 
 // Alpha expansion (Boykov, Veksler and Zabih) of the Potts energy
 //   sum_i cost[l_i][i] + sum_(i,j) edge_cost_ij [l_i != l_j],
@@ -375,8 +384,9 @@ inline std::vector<std::size_t> boundary_graph_cut(const std::vector<internal::P
     throw Invalid_input_error("boundary_graph_cut: " + std::to_string(sdf->size()) + " shape diameters for " +
                               std::to_string(n) + " points");
   const std::size_t R = regions.number_of_regions();
-  const std::size_t minimum_size = options.minimum_segment_size > 0 ? options.minimum_segment_size
-                                                                     : (std::max)(std::size_t(10), n / 1000);
+  internal::check_graph_cut_options(options);
+  const std::size_t minimum_size =
+    options.minimum_segment_size ? *options.minimum_segment_size : (std::max)(std::size_t(10), n / 1000);
   // Part labels.
   std::vector<std::size_t> label_of_region(R, no_region);
   std::size_t K = 0;
@@ -629,50 +639,6 @@ inline std::vector<std::size_t> boundary_graph_cut(const std::vector<internal::P
   }
   return internal::split_disconnected_segments(graph, label, minimum_size);
 }
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-
-// The stage-5 named parameters (`graph_cut_band_rings`, `graph_cut_smoothness`,
-// `graph_cut_concavity_scale`, `graph_cut_data_cap`, `minimum_segment_size`, `graph_cut_sdf_weight`,
-// `graph_cut_sdf_ratio`, `graph_cut_rounds`) over the defaults.
-template <typename NamedParameters>
-Graph_cut_options graph_cut_options(const NamedParameters& np)
-{
-  Graph_cut_options o;
-  const int rings = CGAL_LCCH_GET_PARAMETER(np, graph_cut_band_rings, int(o.band_rings));
-  if(rings < 0)
-    throw Invalid_input_error("graph_cut_band_rings must be non-negative, got " + std::to_string(rings));
-  o.band_rings = std::size_t(rings);
-  o.smoothness = CGAL_LCCH_GET_PARAMETER(np, graph_cut_smoothness, o.smoothness);
-  if(!(o.smoothness >= 0.) || !std::isfinite(o.smoothness))
-    throw Invalid_input_error("graph_cut_smoothness must be finite and non-negative, got " + std::to_string(o.smoothness));
-  o.concavity_scale = CGAL_LCCH_GET_PARAMETER(np, graph_cut_concavity_scale, o.concavity_scale);
-  if(!(o.concavity_scale > 0.) || !std::isfinite(o.concavity_scale))
-    throw Invalid_input_error("graph_cut_concavity_scale must be finite and positive, got " +
-                              std::to_string(o.concavity_scale));
-  o.data_cap = CGAL_LCCH_GET_PARAMETER(np, graph_cut_data_cap, o.data_cap);
-  if(!(o.data_cap > 0.) || !std::isfinite(o.data_cap))
-    throw Invalid_input_error("graph_cut_data_cap must be finite and positive, got " + std::to_string(o.data_cap));
-  const int minimum = CGAL_LCCH_GET_PARAMETER(np, minimum_segment_size, int(o.minimum_segment_size));
-  if(minimum < 0)
-    throw Invalid_input_error("minimum_segment_size must be non-negative, got " + std::to_string(minimum));
-  o.minimum_segment_size = std::size_t(minimum);
-  o.sdf_weight = CGAL_LCCH_GET_PARAMETER(np, graph_cut_sdf_weight, o.sdf_weight);
-  if(!(o.sdf_weight >= 0.) || !std::isfinite(o.sdf_weight))
-    throw Invalid_input_error("graph_cut_sdf_weight must be finite and non-negative, got " + std::to_string(o.sdf_weight));
-  o.sdf_ratio = CGAL_LCCH_GET_PARAMETER(np, graph_cut_sdf_ratio, o.sdf_ratio);
-  if(!(o.sdf_ratio > 1.) || !std::isfinite(o.sdf_ratio))
-    throw Invalid_input_error("graph_cut_sdf_ratio must be finite and greater than 1, got " + std::to_string(o.sdf_ratio));
-  const int rounds = CGAL_LCCH_GET_PARAMETER(np, graph_cut_rounds, int(o.rounds));
-  if(rounds < 1)
-    throw Invalid_input_error("graph_cut_rounds must be at least 1, got " + std::to_string(rounds));
-  o.rounds = std::size_t(rounds);
-  return o;
-}
-
-} // namespace internal
-/// \endcond
 
 } // namespace LCCH_segmentation
 } // namespace CGAL

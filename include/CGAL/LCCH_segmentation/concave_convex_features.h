@@ -82,6 +82,21 @@ struct Relation_thresholds
 
 /*!
   \ingroup PkgLCCHSegmentationStage1
+  The settings of stage 1.
+*/
+struct Concave_convex_options
+{
+  /// The thresholds of the five classes. Default: the paper's {0.05, 0.15, -0.15}.
+  Relation_thresholds thresholds;
+  /// How relation values are scaled before they are classified. Default
+  /// `Relation_normalization::none`, as in the paper.
+  Relation_normalization normalization = Relation_normalization::none;
+  /// The \f$n_{ref}\f$ of `Relation_normalization::reference_density`, at least 1. Default 5000.
+  double reference_number_of_points = 5000.;
+};
+
+/*!
+  \ingroup PkgLCCHSegmentationStage1
 
   The result of stage 1 over a `Neighborhood_graph`: the relation value
   \f$c_{ij} = (n_i - n_j) \cdot (c_i - c_j) / |c_i - c_j|\f$ of every graph entry (positive:
@@ -193,32 +208,43 @@ inline double concavity_weight(double relation, double scale)
 }
 
 
-template <typename NamedParameters>
-Relation_thresholds relation_thresholds(const NamedParameters& np)
+// The thresholds must order the classes: 0 < planar <= convex and concave <= -planar.
+inline void check_relation_thresholds(const Relation_thresholds& t)
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  namespace lnp = LCCH_segmentation::internal_np;
-  Relation_thresholds t;
-  t.planar = choose_parameter(get_parameter(np, lnp::planar_threshold), t.planar);
-  t.convex = choose_parameter(get_parameter(np, lnp::convex_threshold), t.convex);
-  t.concave = choose_parameter(get_parameter(np, lnp::concave_threshold), t.concave);
-  if(!(t.planar > 0.) || !(t.convex >= t.planar) || !(t.concave <= -t.planar))
+  if(!(t.planar > 0.) || !(t.convex >= t.planar) || !(t.concave <= -t.planar) || !std::isfinite(t.convex) ||
+     !std::isfinite(t.concave))
     throw Invalid_input_error("relation thresholds must satisfy 0 < planar <= convex and "
                               "concave <= -planar; got planar " + std::to_string(t.planar) +
                               ", convex " + std::to_string(t.convex) + ", concave " +
                               std::to_string(t.concave));
-  return t;
+}
+
+inline void check_concave_convex_options(const Concave_convex_options& o)
+{
+  check_relation_thresholds(o.thresholds);
+  if(!(o.reference_number_of_points >= 1.) || !std::isfinite(o.reference_number_of_points))
+    throw Invalid_input_error("features.reference_number_of_points must be finite and at least 1, got " +
+                              std::to_string(o.reference_number_of_points));
+}
+
+template <typename NamedParameters>
+Concave_convex_options concave_convex_options(const NamedParameters& np)
+{
+  const Concave_convex_options o =
+    stage_options(np, [](const auto& options) { return options.features; }, Concave_convex_options());
+  check_concave_convex_options(o);
+  return o;
 }
 
 template <typename ConcurrencyTag>
 Concave_convex_features compute_features(const std::vector<Point>& points,
                                          const std::vector<Vector>& normals,
                                          const Neighborhood_graph& graph,
-                                         const Relation_thresholds& thresholds,
-                                         Relation_normalization normalization,
-                                         double reference_number_of_points = 5000.)
+                                         const Concave_convex_options& options)
 {
+  const Relation_thresholds& thresholds = options.thresholds;
+  const Relation_normalization normalization = options.normalization;
+  const double reference_number_of_points = options.reference_number_of_points;
   typedef Concave_convex_features::Histogram Histogram;
   const std::size_t n = points.size();
   CGAL_precondition(graph.number_of_points() == n && normals.size() == n);
@@ -266,24 +292,6 @@ Concave_convex_features compute_features(const std::vector<Point>& points,
                                  thresholds);
 }
 
-template <typename NamedParameters>
-double reference_number_of_points(const NamedParameters& np)
-{
-  const double n = CGAL::parameters::choose_parameter(
-    CGAL::parameters::get_parameter(np, LCCH_segmentation::internal_np::reference_number_of_points), 5000.);
-  if(!(n >= 1.))
-    throw Invalid_input_error("reference_number_of_points must be at least 1");
-  return n;
-}
-
-template <typename NamedParameters>
-Relation_normalization relation_normalization(const NamedParameters& np)
-{
-  return CGAL::parameters::choose_parameter(
-    CGAL::parameters::get_parameter(np, LCCH_segmentation::internal_np::relation_normalization),
-    Relation_normalization::none);
-}
-
 } // namespace internal
 /// \endcond
 
@@ -313,27 +321,9 @@ Relation_normalization relation_normalization(const NamedParameters& np)
       \cgalParamDefault{the normal map of a `CGAL::Point_set_3`; required for other ranges}
       \cgalParamExtra{normals need not be unit: they are normalized; a zero normal is an error}
     \cgalParamNEnd
-    \cgalParamNBegin{planar_threshold}
-      \cgalParamDescription{relations with \f$|c| <\f$ this are planar}
-      \cgalParamType{`double`} \cgalParamDefault{0.05}
-    \cgalParamNEnd
-    \cgalParamNBegin{convex_threshold}
-      \cgalParamDescription{relations with \f$c \ge\f$ this are convex; between the planar
-                            threshold and this, weak convex}
-      \cgalParamType{`double`} \cgalParamDefault{0.15}
-    \cgalParamNEnd
-    \cgalParamNBegin{concave_threshold}
-      \cgalParamDescription{relations with \f$c \le\f$ this are concave; between this and minus
-                            the planar threshold, weak concave}
-      \cgalParamType{`double`} \cgalParamDefault{-0.15}
-    \cgalParamNEnd
-    \cgalParamNBegin{relation_normalization}
-      \cgalParamDescription{how relation values are scaled before classification}
-      \cgalParamType{`Relation_normalization`} \cgalParamDefault{`Relation_normalization::none`}
-    \cgalParamNEnd
-    \cgalParamNBegin{reference_number_of_points}
-      \cgalParamDescription{the \f$n_{ref}\f$ of `Relation_normalization::reference_density`}
-      \cgalParamType{`double`, at least 1} \cgalParamDefault{5000}
+    \cgalParamNBegin{segmentation_options}
+      \cgalParamDescription{the settings of the stages; this function reads `Segmentation_options::features`}
+      \cgalParamType{`Segmentation_options`} \cgalParamDefault{`Segmentation_options()`}
     \cgalParamNEnd
   \cgalNamedParamsEnd
   \return the relation value and class of every entry of `graph` and the histogram of every point.
@@ -360,9 +350,7 @@ Concave_convex_features compute_concave_convex_features(const PointRange& points
     throw Invalid_input_error("the neighborhood graph has " + std::to_string(graph.number_of_points()) +
                               " points but the range has " + std::to_string(point_copy.size()));
   return internal::compute_features<ConcurrencyTag>(point_copy, normal_copy, graph,
-                                                    internal::relation_thresholds(np),
-                                                    internal::relation_normalization(np),
-                                                    internal::reference_number_of_points(np));
+                                                    internal::concave_convex_options(np));
 }
 
 } // namespace LCCH_segmentation

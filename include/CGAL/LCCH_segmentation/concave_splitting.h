@@ -11,7 +11,6 @@
 
 #include <CGAL/LCCH_segmentation/boundary_graph_cut.h>
 #include <CGAL/LCCH_segmentation/concave_convex_features.h>
-#include <CGAL/LCCH_segmentation/internal/named_parameter.h>
 #include <CGAL/LCCH_segmentation/internal/point_cloud.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
 #include <CGAL/LCCH_segmentation/parameters.h>
@@ -29,27 +28,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
-// Named parameters of the splitting (`segment_point_set()` reads them into `Concave_split_options`).
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_segments)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_between_rounds)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_maximum_normalized_cut)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_minimum_part_share)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_minimum_convex_share)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_neck_maximum_normalized_cut)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_neck_maximum_ratio)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_protrusion_maximum_normalized_cut)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_protrusion_maximum_part_share)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(split_protrusion_maximum_root_weight)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_segments)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_minimum_normalized_cut)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_minimum_part_normalized_cut)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_maximum_sdf_ratio)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_relaxed_minimum_segments)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_relaxed_minimum_normalized_cut)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_like_thickness_ratio)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_like_minimum_part_normalized_cut)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(merge_like_minimum_border_weight)
 
 namespace CGAL {
 namespace LCCH_segmentation {
@@ -148,6 +126,31 @@ struct Concave_split_options
 };
 
 namespace internal {
+
+// A bound of the splitting or the merging: non-negative, and finite unless `finite` is false
+// (where infinity turns a rule off), or an error naming the setting; `note` ends the rule.
+inline void check_bound(double value, const char* name, const char* note, bool finite = true)
+{
+  if(!(value >= 0.) || (finite && !std::isfinite(value)))
+    throw Invalid_input_error(std::string(name) + (finite ? " must be finite and non-negative" : " must be non-negative") +
+                              note + ", got " + std::to_string(value));
+}
+
+inline void check_concave_split_options(const Concave_split_options& o)
+{
+  check_bound(o.maximum_normalized_cut, "splitting.maximum_normalized_cut", "");
+  check_bound(o.neck_maximum_normalized_cut, "splitting.neck_maximum_normalized_cut", "");
+  check_bound(o.neck_maximum_ratio, "splitting.neck_maximum_ratio", "");
+  check_bound(o.protrusion_maximum_normalized_cut, "splitting.protrusion_maximum_normalized_cut", " (0: off)");
+  check_bound(o.protrusion_maximum_part_share, "splitting.protrusion_maximum_part_share", " (0.5 or more: no restriction)");
+  check_bound(o.protrusion_maximum_root_weight, "splitting.protrusion_maximum_root_weight", " (0: off)");
+  if(!(o.minimum_part_share > 0.) || !(o.minimum_part_share < 0.5))
+    throw Invalid_input_error("splitting.minimum_part_share must lie in (0, 0.5), got " + std::to_string(o.minimum_part_share));
+  if(!(o.minimum_convex_share >= 0.) || !(o.minimum_convex_share <= 1.))
+    throw Invalid_input_error("splitting.minimum_convex_share must lie in [0, 1], got " + std::to_string(o.minimum_convex_share));
+  if(!(o.concavity_scale > 0.) || !std::isfinite(o.concavity_scale))
+    throw Invalid_input_error("splitting.concavity_scale must be finite and positive, got " + std::to_string(o.concavity_scale));
+}
 
 // The edge weight of the splitting and of the merging across weak cuts: the concavity weight
 // lifted to at least `floor`.
@@ -281,6 +284,7 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
                                                       const std::vector<char>& frozen,
                                                       const Concave_split_options& options = Concave_split_options())
 {
+  internal::check_concave_split_options(options);
   const std::size_t n = graph.number_of_points();
   if(!options.enabled || n == 0)
     return labels;
@@ -557,6 +561,30 @@ struct Weak_cut_merging_options
   double like_minimum_border_weight = 0.5;
 };
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+inline void check_weak_cut_merging_options(const Weak_cut_merging_options& o)
+{
+  check_bound(o.minimum_normalized_cut, "weak_cut_merging.minimum_normalized_cut", "", false);
+  check_bound(o.minimum_part_normalized_cut, "weak_cut_merging.minimum_part_normalized_cut", " (infinity: off)", false);
+  if(!(o.maximum_sdf_ratio >= 1.))
+    throw Invalid_input_error("weak_cut_merging.maximum_sdf_ratio must be at least 1 (infinity: off), got " +
+                              std::to_string(o.maximum_sdf_ratio));
+  check_bound(o.relaxed_minimum_normalized_cut, "weak_cut_merging.relaxed_minimum_normalized_cut", " (infinity: off)", false);
+  if(!(o.like_thickness_ratio >= 0.) || !std::isfinite(o.like_thickness_ratio))
+    throw Invalid_input_error("weak_cut_merging.like_thickness_ratio must be finite and non-negative (below 1: off), got " +
+                              std::to_string(o.like_thickness_ratio));
+  check_bound(o.like_minimum_part_normalized_cut, "weak_cut_merging.like_minimum_part_normalized_cut", " (infinity: off)", false);
+  check_bound(o.like_minimum_border_weight, "weak_cut_merging.like_minimum_border_weight", "");
+  if(!(o.concavity_scale > 0.) || !std::isfinite(o.concavity_scale))
+    throw Invalid_input_error("weak_cut_merging.concavity_scale must be finite and positive, got " +
+                              std::to_string(o.concavity_scale));
+}
+
+} // namespace internal
+/// \endcond
+
 /*!
   \ingroup PkgLCCHSegmentationStage5
 
@@ -596,6 +624,7 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
                                                        const Weak_cut_merging_options& options = Weak_cut_merging_options(),
                                                        const std::vector<double>* sdf = nullptr)
 {
+  internal::check_weak_cut_merging_options(options);
   const std::size_t n = graph.number_of_points();
   if(sdf != nullptr && sdf->size() != n)
     throw Invalid_input_error("merge_across_weak_cuts: " + std::to_string(sdf->size()) + " shape diameters for " +
@@ -878,96 +907,6 @@ inline std::vector<std::size_t> refine_segments(const std::vector<internal::Poin
   }
   return segment;
 }
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-
-// A bound read from a named parameter: non-negative, and finite unless `finite` is false (where
-// infinity turns a rule off), or an error naming the parameter; `note` ends the message's rule.
-inline double non_negative_bound(double value, const char* name, const char* note, bool finite = true)
-{
-  if(!(value >= 0.) || (finite && !std::isfinite(value)))
-    throw Invalid_input_error(std::string(name) + (finite ? " must be finite and non-negative" : " must be non-negative") +
-                              note + ", got " + std::to_string(value));
-  return value;
-}
-
-// The named parameters of the splitting over the defaults.
-template <typename NamedParameters>
-Concave_split_options concave_split_options(const NamedParameters& np)
-{
-  Concave_split_options o;
-  o.enabled = CGAL_LCCH_GET_PARAMETER(np, split_segments, o.enabled);
-  o.between_rounds = CGAL_LCCH_GET_PARAMETER(np, split_between_rounds, o.between_rounds);
-  // The bounds of the three rules, the neck ratio and the protrusion's part share and root
-  // weight: finite and non-negative.
-  o.maximum_normalized_cut =
-    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, split_maximum_normalized_cut, o.maximum_normalized_cut),
-                       "split_maximum_normalized_cut", "");
-  o.neck_maximum_normalized_cut =
-    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, split_neck_maximum_normalized_cut, o.neck_maximum_normalized_cut),
-                       "split_neck_maximum_normalized_cut", "");
-  o.neck_maximum_ratio =
-    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, split_neck_maximum_ratio, o.neck_maximum_ratio),
-                       "split_neck_maximum_ratio", "");
-  o.protrusion_maximum_normalized_cut =
-    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_normalized_cut, o.protrusion_maximum_normalized_cut),
-                       "split_protrusion_maximum_normalized_cut", " (0: off)");
-  o.protrusion_maximum_part_share =
-    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_part_share, o.protrusion_maximum_part_share),
-                       "split_protrusion_maximum_part_share", " (0.5 or more: no restriction)");
-  o.protrusion_maximum_root_weight =
-    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, split_protrusion_maximum_root_weight, o.protrusion_maximum_root_weight),
-                       "split_protrusion_maximum_root_weight", " (0: off)");
-  o.minimum_part_share = CGAL_LCCH_GET_PARAMETER(np, split_minimum_part_share, o.minimum_part_share);
-  if(!(o.minimum_part_share > 0.) || !(o.minimum_part_share < 0.5))
-    throw Invalid_input_error("split_minimum_part_share must lie in (0, 0.5), got " + std::to_string(o.minimum_part_share));
-  o.minimum_convex_share = CGAL_LCCH_GET_PARAMETER(np, split_minimum_convex_share, o.minimum_convex_share);
-  if(!(o.minimum_convex_share >= 0.) || !(o.minimum_convex_share <= 1.))
-    throw Invalid_input_error("split_minimum_convex_share must lie in [0, 1], got " + std::to_string(o.minimum_convex_share));
-  return o;
-}
-
-// The named parameters of the merging across weak cuts over the defaults.
-template <typename NamedParameters>
-Weak_cut_merging_options weak_cut_merging_options(const NamedParameters& np)
-{
-  Weak_cut_merging_options o;
-  o.enabled = CGAL_LCCH_GET_PARAMETER(np, merge_segments, o.enabled);
-  // The two thresholds: non-negative, infinity allowed (never merges).
-  o.minimum_normalized_cut =
-    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, merge_minimum_normalized_cut, o.minimum_normalized_cut),
-                       "merge_minimum_normalized_cut", "", false);
-  o.minimum_part_normalized_cut =
-    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, merge_minimum_part_normalized_cut, o.minimum_part_normalized_cut),
-                       "merge_minimum_part_normalized_cut", " (infinity: off)", false);
-  o.maximum_sdf_ratio = CGAL_LCCH_GET_PARAMETER(np, merge_maximum_sdf_ratio, o.maximum_sdf_ratio);
-  if(!(o.maximum_sdf_ratio >= 1.))
-    throw Invalid_input_error("merge_maximum_sdf_ratio must be at least 1 (infinity: off), got " +
-                              std::to_string(o.maximum_sdf_ratio));
-  const int relaxed_segments = CGAL_LCCH_GET_PARAMETER(np, merge_relaxed_minimum_segments, int(o.relaxed_minimum_segments));
-  if(relaxed_segments < 0)
-    throw Invalid_input_error("merge_relaxed_minimum_segments must be non-negative, got " +
-                              std::to_string(relaxed_segments));
-  o.relaxed_minimum_segments = std::size_t(relaxed_segments);
-  o.relaxed_minimum_normalized_cut =
-    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, merge_relaxed_minimum_normalized_cut, o.relaxed_minimum_normalized_cut),
-                       "merge_relaxed_minimum_normalized_cut", " (infinity: off)", false);
-  o.like_thickness_ratio = CGAL_LCCH_GET_PARAMETER(np, merge_like_thickness_ratio, o.like_thickness_ratio);
-  if(!(o.like_thickness_ratio >= 0.) || !std::isfinite(o.like_thickness_ratio))
-    throw Invalid_input_error("merge_like_thickness_ratio must be finite and non-negative (below 1: off), got " +
-                              std::to_string(o.like_thickness_ratio));
-  o.like_minimum_part_normalized_cut =
-    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, merge_like_minimum_part_normalized_cut, o.like_minimum_part_normalized_cut),
-                       "merge_like_minimum_part_normalized_cut", " (infinity: off)", false);
-  o.like_minimum_border_weight =
-    non_negative_bound(CGAL_LCCH_GET_PARAMETER(np, merge_like_minimum_border_weight, o.like_minimum_border_weight),
-                       "merge_like_minimum_border_weight", "");
-  return o;
-}
-
-} // namespace internal
-/// \endcond
 
 } // namespace LCCH_segmentation
 } // namespace CGAL

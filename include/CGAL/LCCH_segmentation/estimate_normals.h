@@ -27,6 +27,7 @@
 #include <limits>
 #include <utility>
 #include <numeric>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -285,19 +286,25 @@ void estimate_normals(const std::vector<Point>& points, const Neighborhood_graph
   orient_outward(points, graph, normals);
 }
 
+// The neighbors of the jet fitting: `requested`, or number_of_neighbors but at least 6. A
+// degree-2 jet has 6 coefficients: CGAL's fitting needs at least 6 points (with fewer its
+// precondition fails, or, with assertions off, it fits garbage).
+inline std::size_t number_of_normal_neighbors(const std::optional<std::size_t>& requested, std::size_t k)
+{
+  const std::size_t k_normals = requested ? *requested : (std::max)(std::size_t(6), k);
+  if(k_normals < 6)
+    throw Invalid_input_error("number_of_normal_neighbors must be at least 6 (a degree-2 jet has 6 coefficients), got " +
+                              std::to_string(k_normals));
+  return k_normals;
+}
+
 template <typename NamedParameters>
 std::size_t number_of_normal_neighbors(const NamedParameters& np)
 {
-  // A degree-2 jet has 6 coefficients: CGAL's fitting needs at least 6 points (with fewer its
-  // precondition fails, or, with assertions off, it fits garbage). The default follows
-  // number_of_neighbors but is at least 6.
-  const int k = CGAL::parameters::choose_parameter(
-    CGAL::parameters::get_parameter(np, LCCH_segmentation::internal_np::number_of_normal_neighbors),
-    (std::max)(6, int(number_of_neighbors(np))));
-  if(k < 6)
-    throw Invalid_input_error("number_of_normal_neighbors must be at least 6 (a degree-2 jet has 6 coefficients), got " +
-                              std::to_string(k));
-  return std::size_t(k);
+  return number_of_normal_neighbors(
+    stage_options(np, [](const auto& options) { return options.number_of_normal_neighbors; },
+                  std::optional<std::size_t>()),
+    number_of_neighbors(np));
 }
 
 template <typename PointRange>
@@ -346,10 +353,12 @@ void prepare_normal_map(CGAL::Point_set_3<P, V>& points)
       \cgalParamType{a model of `WritablePropertyMap` whose value type is a `Vector_3`}
       \cgalParamDefault{the normal map of a `CGAL::Point_set_3`; required for other ranges}
     \cgalParamNEnd
-    \cgalParamNBegin{number_of_normal_neighbors}
-      \cgalParamDescription{the number of neighbors of the jet fitting and of the orientation graph}
-      \cgalParamType{`int`, at least 6 (the coefficients of a degree-2 jet)}
-      \cgalParamDefault{the value of `number_of_neighbors` (16 by default), at least 6}
+    \cgalParamNBegin{segmentation_options}
+      \cgalParamDescription{the settings of the stages; this function reads
+                            `Segmentation_options::number_of_normal_neighbors`, the neighbors of
+                            the jet fitting and of the orientation graph}
+      \cgalParamType{`Segmentation_options`}
+      \cgalParamDefault{`Segmentation_options()`: as many neighbors as `number_of_neighbors`, at least 6}
     \cgalParamNEnd
     \cgalParamNBegin{number_of_neighbors}
       \cgalParamDescription{the k of the neighborhood graph whose components are oriented outward}

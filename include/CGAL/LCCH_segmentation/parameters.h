@@ -99,12 +99,11 @@ namespace internal_np {
 
 // Own tags (CGAL's named-parameter lookup accepts any tag type).
 enum number_of_neighbors_t { number_of_neighbors };
-enum number_of_normal_neighbors_t { number_of_normal_neighbors };
-enum planar_threshold_t { planar_threshold };
-enum convex_threshold_t { convex_threshold };
-enum concave_threshold_t { concave_threshold };
-enum relation_normalization_t { relation_normalization };
-enum reference_number_of_points_t { reference_number_of_points };
+enum segmentation_options_t { segmentation_options };
+enum granularity_t { granularity };
+enum simplification_size_t { simplification_size };
+enum last_stage_t { last_stage };
+enum segmentation_report_t { segmentation_report };
 
 } // namespace internal_np
 
@@ -156,7 +155,7 @@ auto append(const NPA& a, const CGAL::Named_function_parameters<T, Tag, Base>& b
   \code
   namespace LP = CGAL::LCCH_segmentation::parameters;
   auto np = LP::combine(CGAL::parameters::point_map(pm).normal_map(nm),
-                        LP::number_of_neighbors(16), LP::planar_threshold(0.05));
+                        LP::number_of_neighbors(16), LP::granularity(0.6));
   \endcode
   When a tag appears twice, the later occurrence wins.
   \tparam NP a named-parameter chain (the other overload takes any number of chains).
@@ -184,28 +183,24 @@ auto combine(const NP1& np1, const NP2& np2, const NPs&... nps)
     return CGAL::Named_function_parameters<T, internal_np::NAME##_t>(value);                 \
   }
 
-/// \name Stage 0: neighborhoods and normals
+/// \name The package's own named parameters
+/// Every function documents those it reads; `segment_point_set()` reads them all.
 /// @{
 
 /// Number k of nearest neighbors of each point in the neighborhood graph (default 16).
 CGAL_LCCH_ADD_NAMED_PARAMETER(number_of_neighbors)
-/// Number of neighbors for jet fitting and orientation of normals (default: `number_of_neighbors`).
-CGAL_LCCH_ADD_NAMED_PARAMETER(number_of_normal_neighbors)
-/// @}
-
-/// \name Stage 1: relation classes
-/// @{
-
-/// \f$|c_{ij}|\f$ below this is a planar relation (default 0.05).
-CGAL_LCCH_ADD_NAMED_PARAMETER(planar_threshold)
-/// \f$c_{ij}\f$ at or above this is a convex relation, between planar and this a weak convex one (default 0.15).
-CGAL_LCCH_ADD_NAMED_PARAMETER(convex_threshold)
-/// \f$c_{ij}\f$ at or below this is a concave relation, between this and minus the planar threshold a weak concave one (default -0.15).
-CGAL_LCCH_ADD_NAMED_PARAMETER(concave_threshold)
-/// A `Relation_normalization` (default `Relation_normalization::none`).
-CGAL_LCCH_ADD_NAMED_PARAMETER(relation_normalization)
-/// The \f$n_{ref}\f$ of `Relation_normalization::reference_density` (default 5000).
-CGAL_LCCH_ADD_NAMED_PARAMETER(reference_number_of_points)
+/// The settings of every stage, a `Segmentation_options` (default: `Segmentation_options()`,
+/// the defaults the benchmark chose). Each stage function reads its own part.
+CGAL_LCCH_ADD_NAMED_PARAMETER(segmentation_options)
+/// How fine the parts are, in [0, 1]: 0.5 (the default) gives the defaults, lower values coarser
+/// parts, higher values finer ones (see `segment_point_set()`).
+CGAL_LCCH_ADD_NAMED_PARAMETER(granularity)
+/// Clouds with more distinct points are simplified to this many first (see `segment_point_set()`).
+CGAL_LCCH_ADD_NAMED_PARAMETER(simplification_size)
+/// The last stage `segment_point_set()` runs, 2 to 5 (default 5).
+CGAL_LCCH_ADD_NAMED_PARAMETER(last_stage)
+/// A `Segmentation_report*` that receives what `segment_point_set()` did (default `nullptr`).
+CGAL_LCCH_ADD_NAMED_PARAMETER(segmentation_report)
 /// @}
 
 #undef CGAL_LCCH_ADD_NAMED_PARAMETER
@@ -214,94 +209,33 @@ CGAL_LCCH_ADD_NAMED_PARAMETER(reference_number_of_points)
 } // namespace LCCH_segmentation
 } // namespace CGAL
 
-// =============================================================================================
-// Stage 4: shape diameter function and SDF remerging
-// (shape_diameter_function.h, sdf_merging.h; the enums they take are defined there)
-// =============================================================================================
-
 namespace CGAL {
 namespace LCCH_segmentation {
-namespace internal_np {
+namespace internal {
 
-enum sdf_cone_angle_t { sdf_cone_angle };
-enum sdf_number_of_rays_t { sdf_number_of_rays };
-enum sdf_weighting_t { sdf_weighting };
-enum sdf_order_relation_ratio_t { sdf_order_relation_ratio };
-enum sdf_disc_radius_factor_t { sdf_disc_radius_factor };
-enum sdf_outlier_factor_t { sdf_outlier_factor };
-enum sdf_minimum_valid_ray_share_t { sdf_minimum_valid_ray_share };
-enum sdf_keep_opposite_neighbors_t { sdf_keep_opposite_neighbors };
-enum sdf_sample_stride_t { sdf_sample_stride };
-enum sdf_number_of_bins_t { sdf_number_of_bins };
-enum sdf_histogram_normalization_t { sdf_histogram_normalization };
-enum sdf_range_quantile_t { sdf_range_quantile };
-enum sdf_merging_threshold_t { sdf_merging_threshold };
-enum sdf_maximum_concave_border_share_t { sdf_maximum_concave_border_share };
-enum sdf_minimum_relative_range_t { sdf_minimum_relative_range };
-enum sdf_minimum_convex_border_share_t { sdf_minimum_convex_border_share };
-enum sdf_minimum_neck_t { sdf_minimum_neck };
-enum sdf_maximum_convex_thickness_ratio_t { sdf_maximum_convex_thickness_ratio };
+// A stage's settings: the part that `part` (a generic lambda) takes of the
+// `segmentation_options` named parameter, or `fallback` when there is none. The lambda is only
+// instantiated with the parameter's type, so the stage headers need not see
+// `Segmentation_options`, which is made of their option structs.
+template <typename Part, typename Options>
+Options select_stage_options(const CGAL::internal_np::Param_not_found&, const Part&, const Options& fallback)
+{
+  return fallback;
+}
 
-} // namespace internal_np
+template <typename Found, typename Part, typename Options>
+Options select_stage_options(const Found& found, const Part& part, const Options&)
+{
+  return part(found);
+}
 
-namespace parameters {
+template <typename NamedParameters, typename Part, typename Options>
+Options stage_options(const NamedParameters& np, const Part& part, const Options& fallback)
+{
+  return select_stage_options(CGAL::parameters::get_parameter(np, internal_np::segmentation_options), part, fallback);
+}
 
-#define CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(NAME)                                           \
-  template <typename T>                                                                      \
-  CGAL::Named_function_parameters<T, internal_np::NAME##_t> NAME(const T& value)             \
-  {                                                                                          \
-    return CGAL::Named_function_parameters<T, internal_np::NAME##_t>(value);                 \
-  }
-
-/// \name Stage 4: shape diameter function
-/// @{
-
-/// Full apex angle of the cone of rays, in radians (default \f$2\pi/18\f$).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_cone_angle)
-/// Number of rays per point (default 30).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_number_of_rays)
-/// A `Sdf_weighting` (default `Sdf_weighting::order_relation`).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_weighting)
-/// Order-relation ratio \f$\gamma\f$ between the weights of consecutive ranked rays (default 1.2).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_order_relation_ratio)
-/// Disc (splat) radius in multiples of the point's spacing (default 1).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_disc_radius_factor)
-/// Ray lengths farther than this many MAD from their median are dropped (default 3).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_outlier_factor)
-/// Share of valid rays below which a point gets `no_sdf_value` (default 0.25).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_minimum_valid_ray_share)
-/// Whether rays may hit the discs of opposite-facing neighbors (default `true`).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_keep_opposite_neighbors)
-/// Compute the SDF of every s-th point only (default 1: every point).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_sample_stride)
-/// @}
-
-/// \name Stage 4: SDF remerging
-/// @{
-
-/// Number of bins of the SDF histogram of a region (default 20).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_number_of_bins)
-/// A `Sdf_histogram_normalization` (default `Sdf_histogram_normalization::global`).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_histogram_normalization)
-/// Share of the SDF values ignored at each end when the histogram range is taken (default 0.01).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_range_quantile)
-/// Adjacent regions merge while the earth mover's distance of their histograms is below this (default 0.14).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_merging_threshold)
-/// Concave share of a common border from which two regions never merge by SDF (default 0.5; above 1: off).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_maximum_concave_border_share)
-/// Smallest width of the SDF histogram range, relative to the median SDF (default 1).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_minimum_relative_range)
-/// Convex share of a common border from which two regions merge whatever their SDF (default 0.3; above 1: off).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_minimum_convex_border_share)
-/// Smallest neck of a pair merged by its SDF, border points over the square root of the smaller region's points (default 3; 0: off).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_minimum_neck)
-/// Ratio of median SDFs above which a pair merged along a convex border needs the neck `sdf_minimum_neck` too (default 1.5; infinity: off).
-CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER(sdf_maximum_convex_thickness_ratio)
-/// @}
-
-#undef CGAL_LCCH_ADD_STAGE4_NAMED_PARAMETER
-
-} // namespace parameters
+} // namespace internal
 } // namespace LCCH_segmentation
 } // namespace CGAL
 

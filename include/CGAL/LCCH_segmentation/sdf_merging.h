@@ -8,12 +8,14 @@
 #define CGAL_LCCH_SEGMENTATION_SDF_MERGING_H
 
 #include <CGAL/LCCH_segmentation/concave_convex_features.h>
+#include <CGAL/LCCH_segmentation/internal/enum_names.h>
 #include <CGAL/LCCH_segmentation/internal/point_cloud.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
 #include <CGAL/LCCH_segmentation/parameters.h>
 #include <CGAL/LCCH_segmentation/shape_diameter_function.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <iterator>
@@ -42,6 +44,38 @@ enum class Sdf_histogram_normalization
   /// spread alike look the same, which is why this is not the default.
   per_region
 };
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+inline const std::array<std::pair<Sdf_histogram_normalization, const char*>, 2>& sdf_histogram_normalization_names()
+{
+  static const std::array<std::pair<Sdf_histogram_normalization, const char*>, 2> names = {
+      {{Sdf_histogram_normalization::global, "global"},
+       {Sdf_histogram_normalization::per_region, "per_region"}}};
+  return names;
+}
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationStage4
+  The name of `value`: the enumerator's name.
+  \throws std::invalid_argument if `value` is not one of the enumerators
+*/
+inline std::string to_string(Sdf_histogram_normalization value)
+{
+  return internal::enum_to_name(internal::sdf_histogram_normalization_names(), value, "Sdf_histogram_normalization");
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationStage4
+  The enumerator named `name`, the inverse of `to_string()`.
+  \throws std::invalid_argument if `name` names no enumerator; the message lists the valid names
+*/
+inline Sdf_histogram_normalization sdf_histogram_normalization_from_string(const std::string& name)
+{
+  return internal::enum_from_name(internal::sdf_histogram_normalization_names(), name, "sdf histogram normalization");
+}
 
 /*!
   \ingroup PkgLCCHSegmentationStage4
@@ -155,23 +189,23 @@ namespace internal {
 inline void check_sdf_merging_options(const Sdf_merging_options& o)
 {
   if(!(o.minimum_relative_range >= 0.))
-    throw Invalid_input_error("sdf_minimum_relative_range must be non-negative");
+    throw Invalid_input_error("sdf_merging.minimum_relative_range must be non-negative");
   if(!(o.maximum_concave_border_share >= 0.))
-    throw Invalid_input_error("sdf_maximum_concave_border_share must be non-negative");
+    throw Invalid_input_error("sdf_merging.maximum_concave_border_share must be non-negative");
   if(!(o.minimum_convex_border_share >= 0.))
-    throw Invalid_input_error("sdf_minimum_convex_border_share must be non-negative");
+    throw Invalid_input_error("sdf_merging.minimum_convex_border_share must be non-negative");
   if(!(o.minimum_neck >= 0.))
-    throw Invalid_input_error("sdf_minimum_neck must be non-negative");
+    throw Invalid_input_error("sdf_merging.minimum_neck must be non-negative");
   if(!(o.maximum_convex_thickness_ratio >= 1.))
-    throw Invalid_input_error("sdf_maximum_convex_thickness_ratio must be at least 1 (infinity: off), got " +
+    throw Invalid_input_error("sdf_merging.maximum_convex_thickness_ratio must be at least 1 (infinity: off), got " +
                               std::to_string(o.maximum_convex_thickness_ratio));
   if(o.number_of_bins < 1)
-    throw Invalid_input_error("the SDF histograms need at least one bin");
+    throw Invalid_input_error("sdf_merging.number_of_bins must be at least 1");
   if(!(o.range_quantile >= 0. && o.range_quantile < 0.5))
-    throw Invalid_input_error("the SDF range quantile must lie in [0, 0.5), got " +
+    throw Invalid_input_error("sdf_merging.range_quantile must lie in [0, 0.5), got " +
                               std::to_string(o.range_quantile));
   if(!(o.threshold >= 0. && o.threshold <= 1.))
-    throw Invalid_input_error("the SDF merging threshold must lie in [0, 1], got " + std::to_string(o.threshold));
+    throw Invalid_input_error("sdf_merging.threshold must lie in [0, 1], got " + std::to_string(o.threshold));
 }
 
 // The low and high quantiles of non-empty values (reordered): the values at ranks
@@ -469,28 +503,10 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
 }
 
 template <typename NamedParameters>
-Sdf_merging_options sdf_merging_options_from(const NamedParameters& np,
-                                             Sdf_merging_options o = Sdf_merging_options())
+Sdf_merging_options sdf_merging_options(const NamedParameters& np)
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  namespace lnp = LCCH_segmentation::internal_np;
-  const int bins = choose_parameter(get_parameter(np, lnp::sdf_number_of_bins), int(o.number_of_bins));
-  if(bins < 1)
-    throw Invalid_input_error("sdf_number_of_bins must be at least 1, got " + std::to_string(bins));
-  o.number_of_bins = std::size_t(bins);
-  o.normalization = choose_parameter(get_parameter(np, lnp::sdf_histogram_normalization), o.normalization);
-  o.range_quantile = choose_parameter(get_parameter(np, lnp::sdf_range_quantile), o.range_quantile);
-  o.threshold = choose_parameter(get_parameter(np, lnp::sdf_merging_threshold), o.threshold);
-  o.maximum_concave_border_share =
-    choose_parameter(get_parameter(np, lnp::sdf_maximum_concave_border_share), o.maximum_concave_border_share);
-  o.minimum_relative_range =
-    choose_parameter(get_parameter(np, lnp::sdf_minimum_relative_range), o.minimum_relative_range);
-  o.minimum_convex_border_share =
-    choose_parameter(get_parameter(np, lnp::sdf_minimum_convex_border_share), o.minimum_convex_border_share);
-  o.minimum_neck = choose_parameter(get_parameter(np, lnp::sdf_minimum_neck), o.minimum_neck);
-  o.maximum_convex_thickness_ratio =
-    choose_parameter(get_parameter(np, lnp::sdf_maximum_convex_thickness_ratio), o.maximum_convex_thickness_ratio);
+  const Sdf_merging_options o =
+    stage_options(np, [](const auto& options) { return options.sdf_merging; }, Sdf_merging_options());
   check_sdf_merging_options(o);
   return o;
 }

@@ -11,6 +11,7 @@
 #include <CGAL/LCCH_segmentation/concave_convex_features.h>
 #include <CGAL/LCCH_segmentation/estimate_normals.h>
 #include <CGAL/LCCH_segmentation/internal/named_parameter.h>
+#include <CGAL/LCCH_segmentation/segmentation_options.h>
 #include <CGAL/LCCH_segmentation/internal/point_cloud.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
 #include <CGAL/LCCH_segmentation/sdf_merging.h>
@@ -35,77 +36,12 @@
 #include <utility>
 #include <vector>
 
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(last_stage)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(segmentation_report)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(simplification_size)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(simplification_method)
-
 namespace CGAL {
 namespace LCCH_segmentation {
-
-/// The default `sdf_sample_stride` of `segment_point_set()` (the SDF function's own default is 1).
-constexpr std::size_t pipeline_sdf_sample_stride = 4;
-
-/// The default `sdf_number_of_rays` of `segment_point_set()` (the SDF function's own default is 30).
-constexpr std::size_t pipeline_sdf_number_of_rays = 10;
 
 /// The default `simplification_size` of `segment_point_set()`: clouds with more distinct points
 /// are simplified to this many (`Simplification_method`) before the stages run.
 constexpr std::size_t default_simplification_size = 20000;
-
-/*!
-  \ingroup PkgLCCHSegmentationPipeline
-  How `segment_point_set()` reduces a cloud of more than `simplification_size` distinct points.
-*/
-enum class Simplification_method
-{
-  /// Exactly `simplification_size` of the points, a fixed pseudo-random subset
-  /// (`CGAL::random_simplify_point_set()`): a random subsample keeps the sampling's statistics,
-  /// so an area-uniform cloud stays area-uniform, like the clouds the defaults were tuned on.
-  /// Every other point takes the label of its nearest kept point.
-  random,
-  /// `CGAL::grid_simplify_point_set()` with the smallest cell size of the form diagonal times
-  /// \f$2^{-j/8}\f$ that leaves at most `simplification_size` occupied cells: it evens out the
-  /// density, but the number of cells a surface occupies per unit area depends on its
-  /// orientation to the grid (up to \f$\sqrt 3\f$ times more for a diagonal plane). Every point
-  /// takes the label of the point kept in its cell.
-  grid
-};
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-inline const std::array<std::pair<Simplification_method, const char*>, 2>& simplification_method_names()
-{
-  static const std::array<std::pair<Simplification_method, const char*>, 2> names = {
-      {{Simplification_method::random, "random"}, {Simplification_method::grid, "grid"}}};
-  return names;
-}
-} // namespace internal
-/// \endcond
-
-/*!
-  \ingroup PkgLCCHSegmentationPipeline
-  The name of `method`: the enumerator's name, `"random"` or `"grid"`.
-
-  \throws std::invalid_argument if `method` is not one of the enumerators
-*/
-inline std::string to_string(Simplification_method method)
-{
-  return internal::enum_to_name(internal::simplification_method_names(), method, "Simplification_method");
-}
-
-/*!
-  \ingroup PkgLCCHSegmentationPipeline
-  The method named `name`, the inverse of `to_string()`; for command lines and configuration
-  files.
-
-  \throws std::invalid_argument if `name` names no method; the message quotes `name` and lists
-          the valid names
-*/
-inline Simplification_method simplification_method_from_string(const std::string& name)
-{
-  return internal::enum_from_name(internal::simplification_method_names(), name, "simplification method");
-}
 
 /*!
   \ingroup PkgLCCHSegmentationPipeline
@@ -291,6 +227,187 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
 } // namespace internal
 /// \endcond
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// The points the stages run on: the distinct input points (duplicates collapsed), simplified
+// when there are more than `simplification_size`, normalized in position; `representative[i]`
+// is the working point of input point `i`; `normals` is empty when the input has none.
+struct Working_cloud
+{
+  std::vector<Point> points;
+  std::vector<Vector> normals;
+  std::vector<std::size_t> representative;
+};
+
+template <typename ConcurrencyTag>
+Working_cloud working_cloud(const std::vector<Point>& all_points, const std::vector<Vector>& all_normals,
+                            std::size_t k, std::size_t simplification_size, Simplification_method method,
+                            Segmentation_report& report)
+{
+  Working_cloud cloud;
+  std::vector<std::size_t> kept; // kept[a]: the input point of working point a
+  cloud.representative = representatives(all_points, kept);
+  cloud.points.resize(kept.size());
+  for(std::size_t a = 0; a < kept.size(); ++a)
+    cloud.points[a] = all_points[kept[a]];
+  normalize_positions(cloud.points);
+  report.distinct_points = cloud.points.size();
+  if(cloud.points.size() < all_points.size() && cloud.points.size() < k + 1)
+    throw Invalid_input_error("the input has " + std::to_string(cloud.points.size()) +
+                              " distinct points; at least " + std::to_string(k + 1) +
+                              " are needed for neighborhoods of k = " + std::to_string(k) + " neighbors");
+  // A point's representative becomes its nearest kept point (random) or the kept point of its
+  // cell (grid).
+  if(simplification_size > 0 && cloud.points.size() > simplification_size)
+  {
+    CGAL::Real_timer timer;
+    timer.start();
+    std::vector<std::size_t> kept_cells;
+    const std::vector<std::size_t> cell =
+      method == Simplification_method::grid
+        ? grid_simplify(cloud.points, simplification_size, report.simplification_cell_size, kept_cells)
+        : random_simplify<ConcurrencyTag>(cloud.points, simplification_size, kept_cells);
+    for(std::size_t& r : cloud.representative)
+      r = cell[r];
+    for(std::size_t& c : kept_cells)
+      c = kept[c];
+    kept.swap(kept_cells);
+    report.simplification_seconds = timer.time();
+  }
+  report.working_points = cloud.points.size();
+  if(!all_normals.empty())
+  {
+    cloud.normals.resize(kept.size());
+    for(std::size_t a = 0; a < kept.size(); ++a)
+      cloud.normals[a] = all_normals[kept[a]];
+  }
+  return cloud;
+}
+
+// Stage 4's remerging of `regions` by the shape diameters `sdf`.
+inline void remerge_by_sdf(const Neighborhood_graph& graph, const Concave_convex_features& features,
+                           const std::vector<double>& sdf, const Sdf_merging_options& options, Regions& regions)
+{
+  std::vector<char> mergeable(regions.number_of_regions());
+  for(std::size_t r = 0; r < mergeable.size(); ++r)
+    mergeable[r] = regions.region_kind[r] != Region_kind::boundary;
+  const std::vector<std::size_t> merged =
+    merge_regions_by_sdf(regions.region_of_point, regions.number_of_regions(), mergeable, graph, sdf, options, &features);
+  // Kinds follow: a merged region is a boundary only if all its parts were.
+  std::vector<Region_kind> kinds(number_of_ids(merged), Region_kind::boundary);
+  for(std::size_t i = 0; i < merged.size(); ++i)
+  {
+    const Region_kind old = regions.region_kind[regions.region_of_point[i]];
+    if(kinds[merged[i]] == Region_kind::boundary || old != Region_kind::boundary)
+      kinds[merged[i]] = old;
+  }
+  regions.region_of_point = merged;
+  regions.region_kind = kinds;
+}
+
+// Stage 5: the concave splitting of the part regions, then the rounds of graph cut and merging.
+inline std::vector<std::size_t> graph_cut_boundaries(const std::vector<Point>& points, const Neighborhood_graph& graph,
+                                                     const Concave_convex_features& features,
+                                                     const Segmentation_options& options, Regions regions,
+                                                     const std::vector<double>& sdf)
+{
+  std::vector<char> frozen(regions.number_of_regions());
+  for(std::size_t r = 0; r < frozen.size(); ++r)
+    frozen[r] = regions.region_kind[r] == Region_kind::boundary;
+  std::vector<std::size_t> split =
+    split_at_concave_cuts(points, graph, features, regions.region_of_point, frozen, options.splitting);
+  regions.region_kind.resize((std::max)(regions.number_of_regions(), number_of_ids(split)), Region_kind::unclassified);
+  for(std::size_t i = 0; i < split.size(); ++i)
+    regions.region_kind[split[i]] = regions.region_kind[regions.region_of_point[i]];
+  regions.region_of_point.swap(split);
+  return refine_segments(points, graph, features, std::move(regions), options.graph_cut, options.weak_cut_merging,
+                         sdf.empty() ? nullptr : &sdf, options.splitting);
+}
+
+// What stages 0 to 4 leave for stage 5.
+struct Stages_0_to_4
+{
+  Neighborhood_graph graph;
+  std::vector<Vector> normals;
+  Concave_convex_features features;
+  Regions regions;
+  std::vector<double> sdf; // empty unless stage 4 ran
+};
+
+// Stages 0 to min(4, last_stage) on the working cloud. Throws Cancelled when the callback asks
+// to stop.
+template <typename ConcurrencyTag>
+Stages_0_to_4 run_stages_0_to_4(const Working_cloud& cloud, std::size_t k, const Segmentation_options& options,
+                                int last_stage, const Progress& progress, Segmentation_report& report)
+{
+  const std::vector<Point>& pts = cloud.points;
+  Stages_0_to_4 r;
+  CGAL::Real_timer timer;
+  const auto end_stage = [&](int stage, std::size_t regions, double advancement) {
+    report.seconds[std::size_t(stage)] = timer.time();
+    report.regions[std::size_t(stage)] = regions;
+    if(!progress.report(advancement))
+      throw Cancelled();
+    timer.reset();
+  };
+  timer.start();
+  r.graph = build_neighborhood_graph<ConcurrencyTag>(pts, k, progress.window(0., 0.1));
+  r.normals = cloud.normals;
+  if(r.normals.empty())
+  {
+    const std::size_t k_normals = number_of_normal_neighbors(options.number_of_normal_neighbors, k);
+    check_point_count(pts, k_normals);
+    estimate_normals<ConcurrencyTag>(pts, r.graph, k_normals, r.normals, progress.window(0.1, 0.3));
+    report.normals_estimated = true;
+  }
+  end_stage(0, 0, 0.3);
+  r.features = compute_features<ConcurrencyTag>(pts, r.normals, r.graph, options.features);
+  end_stage(1, 0, 0.35);
+  r.regions = semantic_clustering(r.graph, r.features, options.clustering, &r.normals);
+  end_stage(2, r.regions.number_of_regions(), 0.4);
+  if(last_stage < 3)
+    return r;
+  variational_merging(pts, r.graph, r.regions, options.variational_merging);
+  end_stage(3, r.regions.number_of_regions(), 0.5);
+  if(last_stage < 4)
+    return r;
+  shape_diameter_function<ConcurrencyTag>(pts, r.normals, r.graph, options.sdf, r.sdf, progress.window(0.5, 0.85));
+  remerge_by_sdf(r.graph, r.features, r.sdf, options.sdf_merging, r.regions);
+  end_stage(4, r.regions.number_of_regions(), 0.9);
+  return r;
+}
+
+// Stages 0 to `last_stage` on the working cloud: the segment of every working point. Throws
+// Cancelled when the callback asks to stop.
+template <typename ConcurrencyTag>
+std::vector<std::size_t> run_stages(const Working_cloud& cloud, std::size_t k, const Segmentation_options& options,
+                                    int last_stage, const Progress& progress, Segmentation_report& report)
+{
+  Stages_0_to_4 r = run_stages_0_to_4<ConcurrencyTag>(cloud, k, options, last_stage, progress, report);
+  if(last_stage < 5)
+    return r.regions.region_of_point;
+  CGAL::Real_timer timer;
+  timer.start();
+  std::vector<std::size_t> segment =
+    graph_cut_boundaries(cloud.points, r.graph, r.features, options, std::move(r.regions), r.sdf);
+  report.seconds[5] = timer.time();
+  return segment;
+}
+
+// The options of `np` at its granularity, checked.
+template <typename NamedParameters>
+Segmentation_options segmentation_options(const NamedParameters& np)
+{
+  Segmentation_options options = CGAL_LCCH_GET_PARAMETER(np, segmentation_options, Segmentation_options());
+  apply_granularity(options, CGAL_LCCH_GET_PARAMETER(np, granularity, 0.5));
+  check_segmentation_options(options);
+  return options;
+}
+
+} // namespace internal
+/// \endcond
+
 /*!
   \ingroup PkgLCCHSegmentationPipeline
 
@@ -324,38 +441,7 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
          cannot hold the ids `0..K-1`, is an `Invalid_input_error`, raised before any value is
          written; a map over a plain array or `std::vector` cannot tell its size, so
          \pre a map without `begin()` and `end()` accepts every element of `points` as key.
-  \param np named parameters among the following ones, and those of every stage, with the
-         same meaning and defaults as where they are documented: stage 0 `number_of_neighbors`,
-         `number_of_normal_neighbors` (`build_neighborhood_graph()`, `estimate_normals()`);
-         stage 1 `planar_threshold`, `convex_threshold`, `concave_threshold`,
-         `relation_normalization`, `reference_number_of_points`
-         (`compute_concave_convex_features()`); stage 2 `saddle_concave_share`,
-         `saddle_planar_share`, `minimum_boundary_size`, `planar_share`, `maximum_planar_angle`,
-         `convex_share`, `maximum_growth_concave_share`, `weak_concave_share`,
-         `minimum_region_size` (`semantic_clustering()`); stage 3 `merging_quantile`,
-         `merging_error_floor`, `merging_error_ceiling`, `merging_noise_factor`,
-         `merging_threshold`, `merging_pair_cost` (`variational_merging()`); stage 4 the `sdf_*`
-         parameters of `compute_shape_diameter_function()` and of `Sdf_merging_options`
-         (`sdf_number_of_bins` 20, `sdf_histogram_normalization` global, `sdf_range_quantile`
-         0.01, `sdf_merging_threshold` 0.14, `sdf_maximum_concave_border_share` 0.5,
-         `sdf_minimum_convex_border_share` 0.3, `sdf_minimum_neck` 3,
-         `sdf_maximum_convex_thickness_ratio` 1.5, `sdf_minimum_relative_range` 1); stage 5 `graph_cut_band_rings`,
-         `graph_cut_smoothness`, `graph_cut_concavity_scale`, `graph_cut_data_cap`,
-         `minimum_segment_size`, `graph_cut_sdf_weight`, `graph_cut_sdf_ratio` and
-         `graph_cut_rounds` (2: a graph cut and a merging, then a splitting of the merged segments,
-         a graph cut and a merging; `refine_segments()`), the fields of `Graph_cut_options` (`boundary_graph_cut()`,
-         given the shape diameters of stage 4),
-         preceded by the concave splitting's `split_segments`, `split_between_rounds`,
-         `split_maximum_normalized_cut`,
-         `split_neck_maximum_normalized_cut`, `split_neck_maximum_ratio`,
-         `split_protrusion_maximum_normalized_cut`, `split_protrusion_maximum_part_share`,
-         `split_protrusion_maximum_root_weight`,
-         `split_minimum_part_share` and `split_minimum_convex_share` (`split_at_concave_cuts()`)
-         and followed by the merging's `merge_segments`, `merge_minimum_normalized_cut`,
-         `merge_minimum_part_normalized_cut`, `merge_maximum_sdf_ratio`, `merge_relaxed_minimum_segments`,
-         `merge_relaxed_minimum_normalized_cut`, `merge_like_thickness_ratio`,
-         `merge_like_minimum_part_normalized_cut` and `merge_like_minimum_border_weight` (`merge_across_weak_cuts()`,
-         given the shape diameters of stage 4).
+  \param np named parameters among the following ones:
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map}
       \cgalParamDescription{a property map associating points to the elements of `points`}
@@ -374,6 +460,33 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
                             computation cleanly: the function then returns 0}
       \cgalParamType{`std::function<bool(double)>`} \cgalParamDefault{none}
     \cgalParamNEnd
+    \cgalParamNBegin{number_of_neighbors}
+      \cgalParamDescription{the number k of nearest neighbors of each point in the neighborhood graph}
+      \cgalParamType{`int`, at least 3} \cgalParamDefault{16}
+      \cgalParamExtra{the settings of stage 5 were chosen at 16, and its scores grow about like
+                      \f$\sqrt{k}\f$ (see the manual)}
+    \cgalParamNEnd
+    \cgalParamNBegin{granularity}
+      \cgalParamDescription{how fine the parts are: 0.5 gives `segmentation_options` as they are,
+                            lower values coarser parts, higher values finer ones, by moving the
+                            settings that decide how far regions merge and split together
+                            (`apply_granularity()`)}
+      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.5}
+    \cgalParamNEnd
+    \cgalParamNBegin{segmentation_options}
+      \cgalParamDescription{the settings of every stage (see `Segmentation_options`)}
+      \cgalParamType{`Segmentation_options`}
+      \cgalParamDefault{`Segmentation_options()`: the defaults chosen on the Princeton benchmark}
+    \cgalParamNEnd
+    \cgalParamNBegin{simplification_size}
+      \cgalParamDescription{when the input has more distinct points than this, the stages run on a
+                            simplification to this many points
+                            (`Segmentation_options::simplification_method`), and every input
+                            point takes the label of its kept point; 0 never simplifies}
+      \cgalParamType{`int`, 0 or at least 2(k+1)}
+      \cgalParamDefault{`default_simplification_size` (20000), the density the defaults were
+                        chosen at}
+    \cgalParamNEnd
     \cgalParamNBegin{last_stage}
       \cgalParamDescription{stop after this stage and write its regions, to look at each stage}
       \cgalParamType{`int` in 2..5} \cgalParamDefault{5: the whole method}
@@ -381,40 +494,6 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
     \cgalParamNBegin{segmentation_report}
       \cgalParamDescription{receives the time and the number of regions of every stage}
       \cgalParamType{`Segmentation_report*`} \cgalParamDefault{`nullptr`: no report}
-    \cgalParamNEnd
-    \cgalParamNBegin{sdf_sample_stride}
-      \cgalParamDescription{rays of stage 4 are shot from every s-th distinct point only}
-      \cgalParamType{`int`, at least 1}
-      \cgalParamDefault{`pipeline_sdf_sample_stride` (4): stage 4 needs region histograms only,
-                        not every point's value (the function `compute_shape_diameter_function()`
-                        alone defaults to 1)}
-    \cgalParamNEnd
-    \cgalParamNBegin{sdf_number_of_rays}
-      \cgalParamDescription{rays per point in stage 4}
-      \cgalParamType{`int`, at least 1}
-      \cgalParamDefault{`pipeline_sdf_number_of_rays` (10): the region histograms average many
-                        points, so fewer rays per point lose nothing measurable (the function
-                        `compute_shape_diameter_function()` alone defaults to 30)}
-    \cgalParamNEnd
-    \cgalParamNBegin{simplification_size}
-      \cgalParamDescription{when the input has more distinct points than this, the stages run on a
-                            simplification to this many points (`simplification_method`), and
-                            every input point takes the label of its kept point; 0 never
-                            simplifies}
-      \cgalParamType{`int`, 0 or at least 2(k+1)}
-      \cgalParamDefault{`default_simplification_size` (20000), the density the defaults were
-                        tuned at on the Princeton benchmark}
-    \cgalParamNEnd
-    \cgalParamNBegin{simplification_method}
-      \cgalParamDescription{how the simplification picks its points: a fixed pseudo-random subset of
-                            exactly `simplification_size` points, each other point labelled like
-                            its nearest kept point, or `CGAL::grid_simplify_point_set()` with at
-                            most that many occupied cells, each point labelled like its cell
-                            (see `Simplification_method`)}
-      \cgalParamType{`Simplification_method`}
-      \cgalParamDefault{`Simplification_method::random`: exactly the size, five times faster than
-                        the grid at a million points, and as good on Princeton clouds of 40,000
-                        points (1-RI 0.110 against 0.113 over three seeds, within noise)}
     \cgalParamNEnd
   \cgalNamedParamsEnd
 
@@ -433,197 +512,47 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
 {
   typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
   const internal::Progress progress = internal::progress_from(np);
-  Segmentation_report report;
   const int last_stage = CGAL_LCCH_GET_PARAMETER(np, last_stage, 5);
   if(last_stage < 2 || last_stage > 5)
     throw Invalid_input_error("last_stage must be 2, 3, 4 or 5, got " + std::to_string(last_stage));
   const std::size_t k = internal::number_of_neighbors(np);
-  internal::check_output_map(points, label_map, "label map");
-
-  // Input.
-  std::vector<internal::Point> all_points;
-  internal::copy_points(points, NP_helper::get_const_point_map(points, np), all_points);
-  report.input_points = all_points.size();
-  if(all_points.empty())
-    throw Invalid_input_error("the input point set is empty");
-  std::vector<internal::Vector> all_normals;
-  const bool has_normals =
-    internal::range_has_normals(points, internal::has_parameter<NamedParameters, CGAL::internal_np::normal_t>());
-  if(has_normals)
-    internal::copy_normals(points, NP_helper::get_normal_map(points, np), all_normals);
-
+  const Segmentation_options options = internal::segmentation_options(np);
   const int simplification_size = CGAL_LCCH_GET_PARAMETER(np, simplification_size, int(default_simplification_size));
   if(simplification_size < 0 || (simplification_size > 0 && std::size_t(simplification_size) < 2 * (k + 1)))
     throw Invalid_input_error("simplification_size must be 0 (never) or at least 2(k+1) = " +
                               std::to_string(2 * (k + 1)) + ", got " + std::to_string(simplification_size));
-  const Simplification_method simplification_method =
-    CGAL_LCCH_GET_PARAMETER(np, simplification_method, Simplification_method::random);
-  if(simplification_method != Simplification_method::random && simplification_method != Simplification_method::grid)
-    throw Invalid_input_error("simplification_method must be Simplification_method::random or grid, got " +
-                              std::to_string(int(simplification_method)));
+  internal::check_output_map(points, label_map, "label map");
 
-  std::vector<std::size_t> kept;
-  std::vector<std::size_t> representative = internal::representatives(all_points, kept);
-  std::vector<internal::Point> pts(kept.size());
-  for(std::size_t a = 0; a < kept.size(); ++a)
-    pts[a] = all_points[kept[a]];
-  internal::normalize_positions(pts);
-  report.distinct_points = pts.size();
-  if(pts.size() < all_points.size() && pts.size() < k + 1)
-    throw Invalid_input_error("the input has " + std::to_string(pts.size()) +
-                              " distinct points; at least " + std::to_string(k + 1) +
-                              " are needed for neighborhoods of k = " + std::to_string(k) + " neighbors");
-  // Simplification: a point's representative is its nearest kept point (random) or the kept
-  // point of its cell (grid).
-  if(simplification_size > 0 && pts.size() > std::size_t(simplification_size))
-  {
-    CGAL::Real_timer timer;
-    timer.start();
-    std::vector<std::size_t> kept_cells;
-    const std::vector<std::size_t> cell =
-      simplification_method == Simplification_method::grid
-        ? internal::grid_simplify(pts, std::size_t(simplification_size), report.simplification_cell_size, kept_cells)
-        : internal::random_simplify<ConcurrencyTag>(pts, std::size_t(simplification_size), kept_cells);
-    for(std::size_t& r : representative)
-      r = cell[r];
-    // kept[] maps a working point to an input point (for its normal).
-    for(std::size_t& c : kept_cells)
-      c = kept[c];
-    kept.swap(kept_cells);
-    report.simplification_seconds = timer.time();
-  }
-  report.working_points = pts.size();
+  std::vector<internal::Point> all_points;
+  internal::copy_points(points, NP_helper::get_const_point_map(points, np), all_points);
+  if(all_points.empty())
+    throw Invalid_input_error("the input point set is empty");
+  std::vector<internal::Vector> all_normals;
+  if(internal::range_has_normals(points, internal::has_parameter<NamedParameters, CGAL::internal_np::normal_t>()))
+    internal::copy_normals(points, NP_helper::get_normal_map(points, np), all_normals);
+  Segmentation_report report;
+  report.input_points = all_points.size();
+  const internal::Working_cloud cloud = internal::working_cloud<ConcurrencyTag>(
+    all_points, all_normals, k, std::size_t(simplification_size), options.simplification_method, report);
 
   std::vector<std::size_t> segment;
   try
   {
-    CGAL::Real_timer timer;
-    // Stage 0.
-    timer.start();
-    const Neighborhood_graph graph =
-      internal::build_neighborhood_graph<ConcurrencyTag>(pts, k, progress.window(0., 0.1));
-    std::vector<internal::Vector> normals;
-    if(has_normals)
-    {
-      normals.resize(pts.size());
-      for(std::size_t a = 0; a < kept.size(); ++a)
-        normals[a] = all_normals[kept[a]];
-    }
-    else
-    {
-      const std::size_t k_normals = internal::number_of_normal_neighbors(np);
-      internal::check_point_count(pts, k_normals);
-      internal::estimate_normals<ConcurrencyTag>(pts, graph, k_normals, normals, progress.window(0.1, 0.3));
-      report.normals_estimated = true;
-    }
-    report.seconds[0] = timer.time();
-    if(!progress.report(0.3))
-      throw internal::Cancelled();
-
-    // Stage 1.
-    timer.reset();
-    const Concave_convex_features features = internal::compute_features<ConcurrencyTag>(
-      pts, normals, graph, internal::relation_thresholds(np), internal::relation_normalization(np),
-      internal::reference_number_of_points(np));
-    report.seconds[1] = timer.time();
-    if(!progress.report(0.35))
-      throw internal::Cancelled();
-
-    // Stage 2.
-    timer.reset();
-    Regions regions = semantic_clustering(graph, features, internal::semantic_clustering_options(np), &normals);
-    report.seconds[2] = timer.time();
-    report.regions[2] = regions.number_of_regions();
-    if(!progress.report(0.4))
-      throw internal::Cancelled();
-
-    // Stage 3.
-    if(last_stage >= 3)
-    {
-      timer.reset();
-      variational_merging(pts, graph, regions, internal::variational_merging_options(np));
-      report.seconds[3] = timer.time();
-      report.regions[3] = regions.number_of_regions();
-      if(!progress.report(0.5))
-        throw internal::Cancelled();
-    }
-
-    // Stage 4.
-    std::vector<double> sdf;
-    if(last_stage >= 4)
-    {
-      timer.reset();
-      // The remerging needs region histograms, not every point's SDF: by default rays are shot
-      // from every 4th point (on 16 Princeton models at 20,000 points, 1-RI 0.3416 -> 0.3418
-      // and stage 4 from 7.7 s to 1.2 s per model); sdf_sample_stride overrides it.
-      Sdf_options sdf_defaults;
-      sdf_defaults.sample_stride = pipeline_sdf_sample_stride;
-      // and 10 rays instead of 30 (23 models: 1-RI 0.3516 -> 0.3514, stage 4 about 2.3 times faster).
-      sdf_defaults.number_of_rays = pipeline_sdf_number_of_rays;
-      internal::shape_diameter_function<ConcurrencyTag>(pts, normals, graph, internal::sdf_options_from(np, sdf_defaults),
-                                                        sdf, progress.window(0.5, 0.85));
-      std::vector<char> mergeable(regions.number_of_regions());
-      for(std::size_t r = 0; r < mergeable.size(); ++r)
-        mergeable[r] = regions.region_kind[r] != Region_kind::boundary;
-      const std::vector<std::size_t> merged = internal::merge_regions_by_sdf(
-        regions.region_of_point, regions.number_of_regions(), mergeable, graph, sdf,
-        internal::sdf_merging_options_from(np), &features);
-      // Kinds follow: a merged region is a boundary only if all its parts were.
-      std::vector<Region_kind> kinds(internal::number_of_ids(merged), Region_kind::boundary);
-      for(std::size_t i = 0; i < merged.size(); ++i)
-      {
-        const Region_kind old = regions.region_kind[regions.region_of_point[i]];
-        if(kinds[merged[i]] == Region_kind::boundary || old != Region_kind::boundary)
-          kinds[merged[i]] = old;
-      }
-      regions.region_of_point = merged;
-      regions.region_kind = kinds;
-      report.seconds[4] = timer.time();
-      report.regions[4] = regions.number_of_regions();
-      if(!progress.report(0.9))
-        throw internal::Cancelled();
-    }
-
-    // Stage 5.
-    if(last_stage >= 5)
-    {
-      timer.reset();
-      // Concave splitting: cuts the region growing could not close.
-      const Concave_split_options split_options = internal::concave_split_options(np);
-      {
-        std::vector<char> frozen(regions.number_of_regions());
-        for(std::size_t r = 0; r < frozen.size(); ++r)
-          frozen[r] = regions.region_kind[r] == Region_kind::boundary;
-        std::vector<std::size_t> split = split_at_concave_cuts(pts, graph, features, regions.region_of_point, frozen,
-                                                               split_options);
-        regions.region_kind.resize((std::max)(regions.number_of_regions(), internal::number_of_ids(split)),
-                                   Region_kind::unclassified);
-        for(std::size_t i = 0; i < split.size(); ++i)
-          regions.region_kind[split[i]] = regions.region_kind[regions.region_of_point[i]];
-        regions.region_of_point.swap(split);
-      }
-      const std::vector<double>* shape_diameters = sdf.empty() ? nullptr : &sdf;
-      segment = refine_segments(pts, graph, features, std::move(regions), internal::graph_cut_options(np),
-                                internal::weak_cut_merging_options(np), shape_diameters, split_options);
-      report.seconds[5] = timer.time();
-    }
-    else
-      segment = regions.region_of_point;
-    if(!progress.report(1.))
-      throw internal::Cancelled();
+    segment = internal::run_stages<ConcurrencyTag>(cloud, k, options, last_stage, progress, report);
   }
   catch(const internal::Cancelled&)
   {
     return 0;
   }
-
+  if(!progress.report(1.))
+    return 0;
   const std::size_t K = internal::number_of_ids(segment);
   report.regions[std::size_t(last_stage)] = K;
   report.number_of_segments = K;
   typedef typename boost::property_traits<LabelMap>::value_type Label;
   internal::check_label_range<Label>(K, "label map");
   internal::write_per_point(points, label_map,
-                            [&](std::size_t i) { return static_cast<Label>(segment[representative[i]]); });
+                            [&](std::size_t i) { return static_cast<Label>(segment[cloud.representative[i]]); });
   Segmentation_report* out = CGAL_LCCH_GET_PARAMETER(np, segmentation_report, static_cast<Segmentation_report*>(nullptr));
   if(out != nullptr)
     *out = report;

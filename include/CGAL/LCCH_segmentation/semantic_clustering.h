@@ -8,25 +8,17 @@
 #define CGAL_LCCH_SEGMENTATION_SEMANTIC_CLUSTERING_H
 
 #include <CGAL/LCCH_segmentation/concave_convex_features.h>
-#include <CGAL/LCCH_segmentation/internal/named_parameter.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
+#include <CGAL/LCCH_segmentation/parameters.h>
 #include <CGAL/LCCH_segmentation/region_growing.h>
 
 #include <algorithm>
 #include <cstddef>
 #include <cmath>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
-
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(saddle_concave_share)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(saddle_planar_share)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(minimum_boundary_size)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(planar_share)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(maximum_planar_angle)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(convex_share)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(maximum_growth_concave_share)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(weak_concave_share)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(minimum_region_size)
 
 namespace CGAL {
 namespace LCCH_segmentation {
@@ -73,13 +65,13 @@ struct Semantic_clustering_options
   /// A point meets the weak-concave attribute when its weak concave share is at least this.
   double weak_concave_share = 0.3;
   /// Planar, convex and weak-concave regions with fewer points are dissolved and their points
-  /// left to the competition; 0 means the default rule max(10, n / 1000).
-  std::size_t minimum_region_size = 0;
+  /// left to the competition. Default: none given, max(10, n / 1000) for n points.
+  std::optional<std::size_t> minimum_region_size;
 
   /// The minimum region size for `n` points.
   std::size_t minimum_region_size_for(std::size_t n) const
   {
-    return minimum_region_size > 0 ? minimum_region_size : (std::max)(std::size_t(10), n / 1000);
+    return minimum_region_size ? *minimum_region_size : (std::max)(std::size_t(10), n / 1000);
   }
 };
 
@@ -259,24 +251,27 @@ private:
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
+inline void check_semantic_clustering_options(const Semantic_clustering_options& o)
+{
+  const std::pair<const char*, double> shares[] = {
+    {"saddle_concave_share", o.saddle_concave_share}, {"saddle_planar_share", o.saddle_planar_share},
+    {"planar_share", o.planar_share}, {"convex_share", o.convex_share},
+    {"weak_concave_share", o.weak_concave_share}, {"maximum_growth_concave_share", o.maximum_growth_concave_share}};
+  for(const auto& share : shares)
+    if(!(share.second >= 0. && share.second <= 1.))
+      throw Invalid_input_error(std::string("clustering.") + share.first + " must lie in [0, 1], got " +
+                                std::to_string(share.second));
+  if(!(o.maximum_planar_angle >= 0.) || !(o.maximum_planar_angle <= 180.))
+    throw Invalid_input_error("clustering.maximum_planar_angle must lie in [0, 180] degrees, got " +
+                              std::to_string(o.maximum_planar_angle));
+}
+
 template <typename NamedParameters>
 Semantic_clustering_options semantic_clustering_options(const NamedParameters& np)
 {
-  Semantic_clustering_options o;
-  o.saddle_concave_share = CGAL_LCCH_GET_PARAMETER(np, saddle_concave_share, o.saddle_concave_share);
-  o.saddle_planar_share = CGAL_LCCH_GET_PARAMETER(np, saddle_planar_share, o.saddle_planar_share);
-  o.minimum_boundary_size = std::size_t(CGAL_LCCH_GET_PARAMETER(np, minimum_boundary_size, int(o.minimum_boundary_size)));
-  o.planar_share = CGAL_LCCH_GET_PARAMETER(np, planar_share, o.planar_share);
-  o.maximum_planar_angle = CGAL_LCCH_GET_PARAMETER(np, maximum_planar_angle, o.maximum_planar_angle);
-  o.convex_share = CGAL_LCCH_GET_PARAMETER(np, convex_share, o.convex_share);
-  o.maximum_growth_concave_share =
-    CGAL_LCCH_GET_PARAMETER(np, maximum_growth_concave_share, o.maximum_growth_concave_share);
-  o.weak_concave_share = CGAL_LCCH_GET_PARAMETER(np, weak_concave_share, o.weak_concave_share);
-  o.minimum_region_size = std::size_t(CGAL_LCCH_GET_PARAMETER(np, minimum_region_size, int(o.minimum_region_size)));
-  for(double share : {o.saddle_concave_share, o.saddle_planar_share, o.planar_share, o.convex_share,
-                      o.weak_concave_share, o.maximum_growth_concave_share})
-    if(!(share >= 0. && share <= 1.))
-      throw Invalid_input_error("semantic clustering shares must lie in [0, 1], got " + std::to_string(share));
+  const Semantic_clustering_options o =
+    stage_options(np, [](const auto& options) { return options.clustering; }, Semantic_clustering_options());
+  check_semantic_clustering_options(o);
   return o;
 }
 
@@ -302,12 +297,14 @@ Semantic_clustering_options semantic_clustering_options(const NamedParameters& n
   \param normals the unit normals, indexed like the points, for the planar angle (optional:
          without them planar regions are not bounded by the angle to their seed's normal).
   \return the regions: every point's region and every region's kind.
-  \throws Invalid_input_error if the features do not have as many points as the graph.
+  \throws Invalid_input_error if the features do not have as many points as the graph, or a
+          setting is out of its range.
 */
 inline Regions semantic_clustering(const Neighborhood_graph& graph, const Concave_convex_features& features,
                                    const Semantic_clustering_options& options = Semantic_clustering_options(),
                                    const std::vector<internal::Vector>* normals = nullptr)
 {
+  internal::check_semantic_clustering_options(options);
   const std::size_t n = graph.number_of_points();
   if(features.number_of_points() != n)
     throw Invalid_input_error("the features have " + std::to_string(features.number_of_points()) +
@@ -326,51 +323,17 @@ inline Regions semantic_clustering(const Neighborhood_graph& graph, const Concav
 
 /*!
   \ingroup PkgLCCHSegmentationStage2
-  The same, with the thresholds given as named parameters, built with the functions of
-  `CGAL::LCCH_segmentation::parameters`, and without normals (planar regions are then not
-  bounded by the angle to their seed's normal; `segment_point_set()` passes its normals).
+  The same, with the settings given as named parameters, and without normals (planar regions
+  are then not bounded by the angle to their seed's normal; `segment_point_set()` passes its
+  normals).
   \tparam NamedParameters a sequence of named parameters.
   \param graph the neighborhood graph (stage 0).
   \param features the concave-convex features over `graph` (stage 1).
-  \param np named parameters among the following ones (the members of
-         `Semantic_clustering_options` of the same names):
+  \param np named parameters among the following ones:
   \cgalNamedParamsBegin
-    \cgalParamNBegin{saddle_concave_share}
-      \cgalParamDescription{a saddle feature point has at least this share of concave and weak concave relations}
-      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.54 (the paper's is 0.48)}
-    \cgalParamNEnd
-    \cgalParamNBegin{saddle_planar_share}
-      \cgalParamDescription{... and less than this share of planar relations}
-      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.15 (the paper's)}
-    \cgalParamNEnd
-    \cgalParamNBegin{minimum_boundary_size}
-      \cgalParamDescription{boundary components with fewer points are dropped}
-      \cgalParamType{`int`} \cgalParamDefault{8}
-    \cgalParamNEnd
-    \cgalParamNBegin{planar_share}
-      \cgalParamDescription{the planar share from which a point meets the planar attribute}
-      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.7}
-    \cgalParamNEnd
-    \cgalParamNBegin{maximum_planar_angle}
-      \cgalParamDescription{largest angle, in degrees, between the normal of a planar region's point and its seed's}
-      \cgalParamType{`double`} \cgalParamDefault{20}
-      \cgalParamExtra{not used here, as there are no normals; see the other overload}
-    \cgalParamNEnd
-    \cgalParamNBegin{convex_share}
-      \cgalParamDescription{the convex and weak convex share from which a point meets the convex attribute}
-      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.65}
-    \cgalParamNEnd
-    \cgalParamNBegin{maximum_growth_concave_share}
-      \cgalParamDescription{planar and convex regions take no point whose concave share exceeds this}
-      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0 (1 is the paper's growth)}
-    \cgalParamNEnd
-    \cgalParamNBegin{weak_concave_share}
-      \cgalParamDescription{the weak concave share from which a point meets the weak-concave attribute}
-      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.3}
-    \cgalParamNEnd
-    \cgalParamNBegin{minimum_region_size}
-      \cgalParamDescription{planar, convex and weak-concave regions with fewer points are dissolved}
-      \cgalParamType{`int`} \cgalParamDefault{0: max(10, n / 1000) for n points}
+    \cgalParamNBegin{segmentation_options}
+      \cgalParamDescription{the settings of the stages; this function reads `Segmentation_options::clustering`}
+      \cgalParamType{`Segmentation_options`} \cgalParamDefault{`Segmentation_options()`}
     \cgalParamNEnd
   \cgalNamedParamsEnd
   \return the regions: every point's region and every region's kind.

@@ -8,6 +8,7 @@
 #ifndef CGAL_LCCH_SEGMENTATION_SHAPE_DIAMETER_FUNCTION_H
 #define CGAL_LCCH_SEGMENTATION_SHAPE_DIAMETER_FUNCTION_H
 
+#include <CGAL/LCCH_segmentation/internal/enum_names.h>
 #include <CGAL/LCCH_segmentation/internal/point_cloud.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
 #include <CGAL/LCCH_segmentation/parameters.h>
@@ -62,6 +63,38 @@ enum class Sdf_weighting
   /// Eq. (12): the mean of \f$\cos\theta_k \, d_k\f$ over the kept rays.
   classic
 };
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+inline const std::array<std::pair<Sdf_weighting, const char*>, 2>& sdf_weighting_names()
+{
+  static const std::array<std::pair<Sdf_weighting, const char*>, 2> names = {
+      {{Sdf_weighting::order_relation, "order_relation"},
+       {Sdf_weighting::classic, "classic"}}};
+  return names;
+}
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationStage4
+  The name of `value`: the enumerator's name.
+  \throws std::invalid_argument if `value` is not one of the enumerators
+*/
+inline std::string to_string(Sdf_weighting value)
+{
+  return internal::enum_to_name(internal::sdf_weighting_names(), value, "Sdf_weighting");
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationStage4
+  The enumerator named `name`, the inverse of `to_string()`.
+  \throws std::invalid_argument if `name` names no enumerator; the message lists the valid names
+*/
+inline Sdf_weighting sdf_weighting_from_string(const std::string& name)
+{
+  return internal::enum_from_name(internal::sdf_weighting_names(), name, "sdf weighting");
+}
 
 /*!
   \ingroup PkgLCCHSegmentationStage4
@@ -136,22 +169,22 @@ inline void check_sdf_options(const Sdf_options& o)
 {
   const double pi = 3.14159265358979323846;
   if(!(o.cone_angle > 0. && o.cone_angle < pi))
-    throw Invalid_input_error("the SDF cone angle must lie in (0, pi), got " + std::to_string(o.cone_angle));
+    throw Invalid_input_error("sdf.cone_angle must lie in (0, pi), got " + std::to_string(o.cone_angle));
   if(o.number_of_rays < 1)
-    throw Invalid_input_error("the SDF needs at least one ray per point");
+    throw Invalid_input_error("sdf.number_of_rays must be at least 1");
   if(!(o.gamma >= 1.) || !std::isfinite(o.gamma))
-    throw Invalid_input_error("the SDF order-relation ratio gamma must be finite and at least 1, got " +
+    throw Invalid_input_error("sdf.gamma, the order-relation ratio, must be finite and at least 1, got " +
                               std::to_string(o.gamma));
   if(!(o.disc_radius_factor > 0.) || !std::isfinite(o.disc_radius_factor))
-    throw Invalid_input_error("the SDF disc radius factor must be finite and positive, got " +
+    throw Invalid_input_error("sdf.disc_radius_factor must be finite and positive, got " +
                               std::to_string(o.disc_radius_factor));
   if(!(o.outlier_factor > 0.))
-    throw Invalid_input_error("the SDF outlier factor must be positive, got " + std::to_string(o.outlier_factor));
+    throw Invalid_input_error("sdf.outlier_factor must be positive, got " + std::to_string(o.outlier_factor));
   if(!(o.minimum_valid_ray_share >= 0. && o.minimum_valid_ray_share <= 1.))
-    throw Invalid_input_error("the SDF minimum valid ray share must lie in [0, 1], got " +
+    throw Invalid_input_error("sdf.minimum_valid_ray_share must lie in [0, 1], got " +
                               std::to_string(o.minimum_valid_ray_share));
   if(o.sample_stride < 1)
-    throw Invalid_input_error("the SDF sample stride must be at least 1");
+    throw Invalid_input_error("sdf.sample_stride must be at least 1");
 }
 
 // The order-relation weights of eqs. (10) and (11) for m indexes ranked by importance
@@ -462,28 +495,9 @@ void shape_diameter_function(const std::vector<Point>& points, const std::vector
 }
 
 template <typename NamedParameters>
-Sdf_options sdf_options_from(const NamedParameters& np, Sdf_options o = Sdf_options())
+Sdf_options sdf_options(const NamedParameters& np)
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  namespace lnp = LCCH_segmentation::internal_np;
-  o.cone_angle = choose_parameter(get_parameter(np, lnp::sdf_cone_angle), o.cone_angle);
-  const int rays = choose_parameter(get_parameter(np, lnp::sdf_number_of_rays), int(o.number_of_rays));
-  if(rays < 1)
-    throw Invalid_input_error("sdf_number_of_rays must be at least 1, got " + std::to_string(rays));
-  o.number_of_rays = std::size_t(rays);
-  o.weighting = choose_parameter(get_parameter(np, lnp::sdf_weighting), o.weighting);
-  o.gamma = choose_parameter(get_parameter(np, lnp::sdf_order_relation_ratio), o.gamma);
-  o.disc_radius_factor = choose_parameter(get_parameter(np, lnp::sdf_disc_radius_factor), o.disc_radius_factor);
-  o.outlier_factor = choose_parameter(get_parameter(np, lnp::sdf_outlier_factor), o.outlier_factor);
-  o.minimum_valid_ray_share =
-    choose_parameter(get_parameter(np, lnp::sdf_minimum_valid_ray_share), o.minimum_valid_ray_share);
-  o.keep_opposite_neighbors =
-    choose_parameter(get_parameter(np, lnp::sdf_keep_opposite_neighbors), o.keep_opposite_neighbors);
-  const int stride = choose_parameter(get_parameter(np, lnp::sdf_sample_stride), int(o.sample_stride));
-  if(stride < 1)
-    throw Invalid_input_error("sdf_sample_stride must be at least 1, got " + std::to_string(stride));
-  o.sample_stride = std::size_t(stride);
+  const Sdf_options o = stage_options(np, [](const auto& options) { return options.sdf; }, Sdf_options());
   check_sdf_options(o);
   return o;
 }
@@ -499,14 +513,14 @@ Sdf_options sdf_options_from(const NamedParameters& np, Sdf_options o = Sdf_opti
 
   The surface is the point cloud itself: each point \f$q\f$ stands for a small disc (a
   hexagon, six triangles) centred at \f$q\f$, orthogonal to its normal \f$n_q\f$, of radius
-  `sdf_disc_radius_factor` times its spacing `Neighborhood_graph::spacing()`, and all discs
-  go into a `CGAL::AABB_tree`. From every point \f$p\f$, `sdf_number_of_rays` rays leave in a
-  fixed pattern (a Fibonacci spiral over the cone of apex angle `sdf_cone_angle` around the
+  `Sdf_options::disc_radius_factor` times its spacing `Neighborhood_graph::spacing()`, and all discs
+  go into a `CGAL::AABB_tree`. From every point \f$p\f$, `Sdf_options::number_of_rays` rays leave in a
+  fixed pattern (a Fibonacci spiral over the cone of apex angle `Sdf_options::cone_angle` around the
   inward normal \f$-n_p\f$, turned by a frame derived from \f$n_p\f$ alone), and each takes its
   first hit, ignoring the discs of \f$p\f$ and of its neighbors in the k-nearest-neighbor graph,
   on which it starts. A ray is valid when it meets a disc whose normal makes an acute angle
   with it (\f$\vec{pq} \cdot n_q > 0\f$: the ray leaves the solid through its far side) and,
-  being a first hit, sees nothing in between. Ray lengths farther than `sdf_outlier_factor`
+  being a first hit, sees nothing in between. Ray lengths farther than `Sdf_options::outlier_factor`
   median absolute deviations from their median are dropped; the remaining lengths \f$d_k\f$,
   at angles \f$\theta_k\f$ from \f$-n_p\f$, give
   \f$\mathrm{SDF}_p = \sum_k \omega_k \cos\theta_k \, d_k\f$, with the paper's order-relation
@@ -516,8 +530,8 @@ Sdf_options sdf_options_from(const NamedParameters& np, Sdf_options o = Sdf_opti
   normal: a slab of thickness \f$t\f$ gives exactly \f$t\f$, a sphere of radius \f$R\f$ gives
   \f$2R\cos^2\theta\f$, within 3% of \f$2R\f$ for the default cone.
 
-  A point whose valid rays are fewer than `sdf_minimum_valid_ray_share` of its rays (rays that
-  escape through an open surface are not valid), or that is skipped by `sdf_sample_stride`,
+  A point whose valid rays are fewer than `Sdf_options::minimum_valid_ray_share` of its rays (rays that
+  escape through an open surface are not valid), or that is skipped by `Sdf_options::sample_stride`,
   gets `no_sdf_value`. Parts thinner than the radius of the neighborhoods (the k nearest
   neighbors reach the opposite side) are measured only because opposite-facing neighbors are
   kept as targets (see `Sdf_options::keep_opposite_neighbors`); the neighborhood graph, and
@@ -554,45 +568,13 @@ Sdf_options sdf_options_from(const NamedParameters& np, Sdf_options o = Sdf_opti
                             radii) and the neighbors whose discs rays ignore}
       \cgalParamType{`int`, at least 3} \cgalParamDefault{16}
     \cgalParamNEnd
-    \cgalParamNBegin{sdf_cone_angle}
-      \cgalParamDescription{full apex angle of the cone of rays, in radians, in \f$(0, \pi)\f$}
-      \cgalParamType{`double`} \cgalParamDefault{\f$2\pi/18\f$ (the paper's)}
-    \cgalParamNEnd
-    \cgalParamNBegin{sdf_number_of_rays}
-      \cgalParamDescription{number of rays per point}
-      \cgalParamType{`int`, at least 1} \cgalParamDefault{30}
-    \cgalParamNEnd
-    \cgalParamNBegin{sdf_weighting}
-      \cgalParamDescription{order-relation weights (eq. 13) or the classic mean (eq. 12)}
-      \cgalParamType{`Sdf_weighting`} \cgalParamDefault{`Sdf_weighting::order_relation`}
-    \cgalParamNEnd
-    \cgalParamNBegin{sdf_order_relation_ratio}
-      \cgalParamDescription{the ratio \f$\gamma\f$ between the weights of consecutive ranked rays}
-      \cgalParamType{`double`, at least 1} \cgalParamDefault{1.2 (the paper's)}
-    \cgalParamNEnd
-    \cgalParamNBegin{sdf_disc_radius_factor}
-      \cgalParamDescription{radius of the disc of a point in multiples of its spacing}
-      \cgalParamType{`double`, positive} \cgalParamDefault{1}
-      \cgalParamExtra{see `Sdf_options::disc_radius_factor` for the choice}
-    \cgalParamNEnd
-    \cgalParamNBegin{sdf_outlier_factor}
-      \cgalParamDescription{rays whose length is farther from the median than this many median
-                            absolute deviations are dropped; infinity keeps all}
-      \cgalParamType{`double`, positive} \cgalParamDefault{3}
-    \cgalParamNEnd
-    \cgalParamNBegin{sdf_minimum_valid_ray_share}
-      \cgalParamDescription{the share of valid rays below which a point gets `no_sdf_value`}
-      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.25}
-    \cgalParamNEnd
-    \cgalParamNBegin{sdf_keep_opposite_neighbors}
-      \cgalParamDescription{whether rays may hit the discs of neighbors whose normal makes more
-                            than 120 degrees with the point's}
-      \cgalParamType{`bool`} \cgalParamDefault{`true`}
-    \cgalParamNEnd
-    \cgalParamNBegin{sdf_sample_stride}
-      \cgalParamDescription{compute every s-th point only (indices 0, s, 2s, ...), the others
-                            get `no_sdf_value`}
-      \cgalParamType{`int`, at least 1} \cgalParamDefault{1: every point}
+    \cgalParamNBegin{segmentation_options}
+      \cgalParamDescription{the settings of the stages; this function reads `Segmentation_options::sdf`
+                            (an `Sdf_options`: the cone, the rays, their weighting, the discs)}
+      \cgalParamType{`Segmentation_options`}
+      \cgalParamDefault{`Segmentation_options()`, but with `Sdf_options()`: 30 rays from every
+                        point (the pipeline's 10 rays from every 4th point are enough for region
+                        histograms, not for the values of single points)}
     \cgalParamNEnd
     \cgalParamNBegin{callback}
       \cgalParamDescription{receives the advancement in [0,1]; returning `false` stops the
@@ -601,9 +583,6 @@ Sdf_options sdf_options_from(const NamedParameters& np, Sdf_options o = Sdf_opti
       \cgalParamType{`std::function<bool(double)>`} \cgalParamDefault{none}
     \cgalParamNEnd
   \cgalNamedParamsEnd
-
-  The package's own parameters are built with the functions of
-  `CGAL::LCCH_segmentation::parameters` and joined with CGAL's by `parameters::combine()`.
 
   \return the number of points that got a value.
   \throws Invalid_input_error if the range is empty or has at most k points, a coordinate is
@@ -618,7 +597,7 @@ std::size_t compute_shape_diameter_function(const PointRange& points, SdfMap sdf
   typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
   CGAL_static_assertion_msg(NP_helper::has_normal_map(),
                             "compute_shape_diameter_function() needs a normal_map");
-  const Sdf_options options = internal::sdf_options_from(np);
+  const Sdf_options options = internal::sdf_options(np);
   std::vector<internal::Point> point_copy;
   std::vector<internal::Vector> normal_copy;
   internal::copy_points(points, NP_helper::get_const_point_map(points, np), point_copy);

@@ -7,26 +7,24 @@
 #ifndef CGAL_LCCH_SEGMENTATION_VARIATIONAL_MERGING_H
 #define CGAL_LCCH_SEGMENTATION_VARIATIONAL_MERGING_H
 
-#include <CGAL/LCCH_segmentation/internal/named_parameter.h>
+#include <CGAL/LCCH_segmentation/internal/enum_names.h>
 #include <CGAL/LCCH_segmentation/internal/point_cloud.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
+#include <CGAL/LCCH_segmentation/parameters.h>
 #include <CGAL/LCCH_segmentation/quadric_proxy.h>
 #include <CGAL/LCCH_segmentation/region_growing.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <queue>
 #include <tuple>
+#include <string>
+#include <utility>
 #include <vector>
-
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(merging_quantile)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(merging_error_floor)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(merging_error_ceiling)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(merging_noise_factor)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(merging_threshold)
-CGAL_LCCH_DEFINE_NAMED_PARAMETER(merging_pair_cost)
 
 namespace CGAL {
 namespace LCCH_segmentation {
@@ -42,6 +40,38 @@ enum class Merging_pair_cost
   /// \f$\max(E(R_j, Q_i), E(R_i, Q_j))\f$: the error of each region's points to the other's proxy.
   cross_error
 };
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+inline const std::array<std::pair<Merging_pair_cost, const char*>, 2>& merging_pair_cost_names()
+{
+  static const std::array<std::pair<Merging_pair_cost, const char*>, 2> names = {
+      {{Merging_pair_cost::union_fit, "union_fit"},
+       {Merging_pair_cost::cross_error, "cross_error"}}};
+  return names;
+}
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationStage3
+  The name of `value`: the enumerator's name.
+  \throws std::invalid_argument if `value` is not one of the enumerators
+*/
+inline std::string to_string(Merging_pair_cost value)
+{
+  return internal::enum_to_name(internal::merging_pair_cost_names(), value, "Merging_pair_cost");
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationStage3
+  The enumerator named `name`, the inverse of `to_string()`.
+  \throws std::invalid_argument if `name` names no enumerator; the message lists the valid names
+*/
+inline Merging_pair_cost merging_pair_cost_from_string(const std::string& name)
+{
+  return internal::enum_from_name(internal::merging_pair_cost_names(), name, "merging pair cost");
+}
 
 /*!
   \ingroup PkgLCCHSegmentationStage3
@@ -66,9 +96,9 @@ struct Variational_merging_options
   /// times the squared noise level of the samples (the median squared distance of points to
   /// the plane of their neighborhood), which is absolute, not relative to size.
   double noise_factor = 4.;
-  /// A fixed threshold on the relative RMS error instead of the adaptive one; negative means
-  /// adaptive (default).
-  double threshold = -1.;
+  /// A fixed threshold on the relative RMS error instead of the adaptive one. Default: none, the
+  /// adaptive threshold.
+  std::optional<double> threshold;
   /// How pairs are priced.
   Merging_pair_cost pair_cost = Merging_pair_cost::union_fit;
 };
@@ -89,22 +119,26 @@ struct Variational_merging_report
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
+inline void check_variational_merging_options(const Variational_merging_options& o)
+{
+  if(!(o.quantile >= 0. && o.quantile <= 1.))
+    throw Invalid_input_error("variational_merging.quantile must lie in [0, 1], got " + std::to_string(o.quantile));
+  if(!(o.error_floor >= 0.) || !(o.error_ceiling >= o.error_floor))
+    throw Invalid_input_error("variational_merging.error_floor and error_ceiling must satisfy 0 <= floor <= ceiling, got " +
+                              std::to_string(o.error_floor) + " and " + std::to_string(o.error_ceiling));
+  if(!(o.noise_factor >= 0.))
+    throw Invalid_input_error("variational_merging.noise_factor must be non-negative, got " +
+                              std::to_string(o.noise_factor));
+  if(o.threshold && !(*o.threshold >= 0.))
+    throw Invalid_input_error("variational_merging.threshold must be non-negative, got " + std::to_string(*o.threshold));
+}
+
 template <typename NamedParameters>
 Variational_merging_options variational_merging_options(const NamedParameters& np)
 {
-  Variational_merging_options o;
-  o.quantile = CGAL_LCCH_GET_PARAMETER(np, merging_quantile, o.quantile);
-  o.error_floor = CGAL_LCCH_GET_PARAMETER(np, merging_error_floor, o.error_floor);
-  o.error_ceiling = CGAL_LCCH_GET_PARAMETER(np, merging_error_ceiling, o.error_ceiling);
-  o.noise_factor = CGAL_LCCH_GET_PARAMETER(np, merging_noise_factor, o.noise_factor);
-  o.threshold = CGAL_LCCH_GET_PARAMETER(np, merging_threshold, o.threshold);
-  o.pair_cost = CGAL_LCCH_GET_PARAMETER(np, merging_pair_cost, o.pair_cost);
-  if(!(o.quantile >= 0. && o.quantile <= 1.))
-    throw Invalid_input_error("merging_quantile must lie in [0, 1]");
-  if(!(o.error_floor >= 0.) || !(o.error_ceiling >= o.error_floor))
-    throw Invalid_input_error("merging error floor and ceiling must satisfy 0 <= floor <= ceiling");
-  if(!(o.noise_factor >= 0.))
-    throw Invalid_input_error("merging_noise_factor must be non-negative");
+  const Variational_merging_options o = stage_options(
+    np, [](const auto& options) { return options.variational_merging; }, Variational_merging_options());
+  check_variational_merging_options(o);
   return o;
 }
 
@@ -168,12 +202,14 @@ inline double squared_noise_level(const std::vector<Point>& points, const Neighb
   \param regions the regions of stage 2, merged in place; ids stay contiguous.
   \param options the parameters.
   \return what was done.
+  \throws Invalid_input_error if a setting is out of its range.
 */
 inline Variational_merging_report variational_merging(const std::vector<internal::Point>& points,
                                                       const Neighborhood_graph& graph, Regions& regions,
                                                       const Variational_merging_options& options =
                                                         Variational_merging_options())
 {
+  internal::check_variational_merging_options(options);
   Variational_merging_report report;
   const std::size_t R = regions.number_of_regions();
   if(R < 2)
@@ -257,8 +293,8 @@ inline Variational_merging_report variational_merging(const std::vector<internal
       }
   report.initial_pairs = initial_costs.size();
   double threshold2 = 0.;
-  if(options.threshold >= 0.)
-    threshold2 = options.threshold * options.threshold;
+  if(options.threshold)
+    threshold2 = *options.threshold * *options.threshold;
   else
     threshold2 = (std::min)((std::max)(internal::adaptive_threshold(initial_costs, options.quantile),
                                        options.error_floor * options.error_floor),
@@ -321,41 +357,20 @@ inline Variational_merging_report variational_merging(const std::vector<internal
 
 /*!
   \ingroup PkgLCCHSegmentationStage3
-  The same with the parameters as named parameters (the members of
-  `Variational_merging_options`), built with the functions of `CGAL::LCCH_segmentation::parameters`.
+  The same with the settings as named parameters.
   \tparam NamedParameters a sequence of named parameters.
   \param points the positions (indexed like the graph), as `CGAL::Simple_cartesian<double>::Point_3`.
   \param graph the neighborhood graph.
   \param regions the regions of stage 2, merged in place; ids stay contiguous.
   \param np named parameters among the following ones:
   \cgalNamedParamsBegin
-    \cgalParamNBegin{merging_quantile}
-      \cgalParamDescription{the adaptive threshold is the value at this quantile of the non-zero initial pair costs}
-      \cgalParamType{`double` in [0, 1]} \cgalParamDefault{0.2 (the paper's "lowest 20 %")}
-    \cgalParamNEnd
-    \cgalParamNBegin{merging_error_floor}
-      \cgalParamDescription{floor under the adaptive threshold, as a relative RMS error}
-      \cgalParamType{`double`} \cgalParamDefault{0.003}
-    \cgalParamNEnd
-    \cgalParamNBegin{merging_error_ceiling}
-      \cgalParamDescription{ceiling over the adaptive threshold, as a relative RMS error}
-      \cgalParamType{`double`, at least the floor} \cgalParamDefault{0.015}
-    \cgalParamNEnd
-    \cgalParamNBegin{merging_noise_factor}
-      \cgalParamDescription{a union also merges when its mean squared error is at most this times the squared noise level}
-      \cgalParamType{`double`, non-negative} \cgalParamDefault{4}
-    \cgalParamNEnd
-    \cgalParamNBegin{merging_threshold}
-      \cgalParamDescription{a fixed threshold on the relative RMS error instead of the adaptive one; negative: adaptive}
-      \cgalParamType{`double`} \cgalParamDefault{-1}
-    \cgalParamNEnd
-    \cgalParamNBegin{merging_pair_cost}
-      \cgalParamDescription{how pairs are priced}
-      \cgalParamType{`Merging_pair_cost`} \cgalParamDefault{`Merging_pair_cost::union_fit`}
+    \cgalParamNBegin{segmentation_options}
+      \cgalParamDescription{the settings of the stages; this function reads `Segmentation_options::variational_merging`}
+      \cgalParamType{`Segmentation_options`} \cgalParamDefault{`Segmentation_options()`}
     \cgalParamNEnd
   \cgalNamedParamsEnd
   \return what was done.
-  \throws Invalid_input_error if a parameter is out of its range.
+  \throws Invalid_input_error if a setting is out of its range.
 */
 template <typename NamedParameters>
 Variational_merging_report variational_merging(const std::vector<internal::Point>& points,
