@@ -239,6 +239,46 @@ TEST_CASE("Every stage can be the last one; each later stage has at most as many
   }
 }
 
+TEST_CASE("Every setting has a name: values print and parse back, bad names and values are errors naming them",
+          "[pipeline][options]")
+{
+  const std::vector<std::string> names = LS::option_names();
+  REQUIRE(!names.empty());
+  CHECK(std::set<std::string>(names.begin(), names.end()).size() == names.size());
+  const LS::Segmentation_options defaults;
+  LS::Segmentation_options o;
+  for(const std::string& name : names)
+  {
+    INFO(name);
+    const std::string text = LS::option_value(defaults, name);
+    LS::set_option(o, name, text);
+    CHECK(LS::option_value(o, name) == text);
+  }
+  // A setting set by name is the member of that name.
+  LS::set_option(o, "graph_cut.smoothness", "2.5");
+  CHECK(o.graph_cut.smoothness == 2.5);
+  LS::set_option(o, "splitting.enabled", "false");
+  CHECK_FALSE(o.splitting.enabled);
+  LS::set_option(o, "graph_cut.minimum_segment_size", "40");
+  CHECK(o.graph_cut.minimum_segment_size == std::size_t(40));
+  LS::set_option(o, "graph_cut.minimum_segment_size", "none");
+  CHECK_FALSE(o.graph_cut.minimum_segment_size.has_value());
+  LS::set_option(o, "features.normalization", "mean_spacing");
+  CHECK(o.features.normalization == LS::Relation_normalization::mean_spacing);
+  LS::set_option(o, "weak_cut_merging.minimum_normalized_cut", "inf");
+  CHECK(std::isinf(o.weak_cut_merging.minimum_normalized_cut));
+  // Errors name the setting, or say the name is unknown.
+  CHECK_THROWS_WITH(LS::set_option(o, "graph_cut.smoothnes", "2"), Catch::Contains("unknown option 'graph_cut.smoothnes'"));
+  CHECK_THROWS_WITH(LS::option_value(o, "no_such_setting"), Catch::Contains("unknown option"));
+  for(const char* bad : {"", "two", "2x", "nan"})
+    CHECK_THROWS_WITH(LS::set_option(o, "graph_cut.smoothness", bad), Catch::Contains("graph_cut.smoothness"));
+  for(const char* bad : {"-1", "1.5", "+2", "many"})
+    CHECK_THROWS_WITH(LS::set_option(o, "graph_cut.rounds", bad), Catch::Contains("graph_cut.rounds"));
+  CHECK_THROWS_WITH(LS::set_option(o, "splitting.enabled", "yes"), Catch::Contains("splitting.enabled"));
+  CHECK_THROWS_WITH(LS::set_option(o, "features.normalization", "by_density"),
+                    Catch::Contains("features.normalization") && Catch::Contains("mean_spacing"));
+}
+
 TEST_CASE("Granularity: lower values give fewer segments, higher values more; 0.5 is the defaults",
           "[pipeline][granularity]")
 {
