@@ -562,7 +562,8 @@ TEST_CASE("The convex share keeps a cavity's floor with its walls", "[pipeline][
   const std::vector<std::size_t> split = LS::split_at_concave_cuts(cup.points, cup.graph, cup.features, one, {}, options);
   CHECK(std::set<std::size_t>(split.begin(), split.end()).size() == 2);
   CHECK(LS::rand_index(split, cup.truth) >= 0.95);
-  // Without the guard the floor is cut off too.
+  // Without the guard the floor is cut off too. The end-to-end test on the cup (2 segments)
+  // needs this rule.
   options.minimum_convex_share = 0.;
   const std::vector<std::size_t> floorless =
     LS::split_at_concave_cuts(cup.points, cup.graph, cup.features, one, {}, options);
@@ -591,7 +592,7 @@ TEST_CASE("The splitting's options reach it; bad values name the option", "[pipe
   const auto message_of = [&](Settings settings) { return error_message(run, settings); };
   for(const char* name : {"splitting.maximum_normalized_cut", "splitting.neck_maximum_normalized_cut",
                           "splitting.neck_maximum_ratio", "splitting.protrusion_maximum_normalized_cut",
-                          "splitting.protrusion_maximum_part_share", "splitting.protrusion_maximum_root_weight"})
+                          "splitting.protrusion_maximum_part_share"})
     for(const char* bad : {"-0.5", "nan", "inf"})
       CHECK_THAT(message_of({{name, bad}}), Catch::Contains(name));
   CHECK_THAT(message_of({{"splitting.minimum_part_share", "0"}}), Catch::Contains("splitting.minimum_part_share"));
@@ -620,20 +621,13 @@ TEST_CASE("The protrusion rule cuts limbs off at their roots, measured against t
   CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
   strict.protrusion_maximum_normalized_cut = 0.01;
   CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
-  // Below a leg's share (8 %), the part share refuses the legs; they are still cut off along
-  // their concave rims by the root weight, unless it is off too.
+  // Below a leg's share (8 %), the part share refuses the legs.
   strict = limbs_only;
   strict.protrusion_maximum_part_share = 0.04;
-  const std::vector<std::size_t> by_roots =
-    LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict);
-  CHECK(std::set<std::size_t>(by_roots.begin(), by_roots.end()).size() == 5);
-  CHECK(LS::rand_index(by_roots, table.truth) >= 0.95);
-  strict.protrusion_maximum_root_weight = 0.;
   CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
   // Halving a bent tube of uniform thickness, a torus or a sphere cuts off no limb: kept whole at
   // the default 0.35. With a bound of 3 they are kept whole too: their best cuts halve them (more
-  // than the part share of 0.15 on the smaller side) across smooth surface (mean edge weight
-  // near 1, above the root weight of 0.5); without the part share they are cut.
+  // than the part share of 0.15 on the smaller side); without the part share they are cut.
   for(LS::Sample_shape shape : {LS::Sample_shape::c_shape, LS::Sample_shape::torus, LS::Sample_shape::sphere})
   {
     INFO(LS::to_string(shape));
@@ -643,26 +637,10 @@ TEST_CASE("The protrusion rule cuts limbs off at their roots, measured against t
     CHECK(options.protrusion_maximum_normalized_cut == 0.35);
     CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) == whole);
     options.protrusion_maximum_normalized_cut = 3.;
-    CHECK(options.protrusion_maximum_root_weight == 0.5);
     CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) == whole);
     options.protrusion_maximum_part_share = 0.5;
     CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) != whole);
   }
-  // The snowman's spheres meet along concave creases, and its parts are larger than the part share
-  // of 0.15 allows (the middle and bottom spheres, about a quarter and three fifths of the
-  // points): with the rule alone the root weight finds the three spheres; with it off they are
-  // not found.
-  const Stages_01 snowman = stages_01(LS::Sample_shape::snowman, 6000);
-  const std::vector<std::size_t> body(snowman.points.size(), 0);
-  const std::vector<std::size_t> spheres =
-    LS::split_at_concave_cuts(snowman.points, snowman.graph, snowman.features, body, {}, limbs_only);
-  CHECK(std::set<std::size_t>(spheres.begin(), spheres.end()).size() == 3);
-  CHECK(LS::rand_index(spheres, snowman.truth) >= 0.95);
-  LS::Concave_split_options no_root = limbs_only;
-  no_root.protrusion_maximum_root_weight = 0.;
-  const std::vector<std::size_t> without_root =
-    LS::split_at_concave_cuts(snowman.points, snowman.graph, snowman.features, body, {}, no_root);
-  CHECK(LS::rand_index(without_root, snowman.truth) < 0.9);
 }
 
 TEST_CASE("The neck rule takes longer cuts only at clear necks: the table's legs, not a tube's middle",
@@ -737,27 +715,6 @@ TEST_CASE("Merging across weak cuts joins patches cut off along smooth lines, an
     CHECK(in_patch > 150);
     CHECK(in_patch < 600);
     CHECK(LS::merge_across_weak_cuts(s.graph, s.features, patch) == std::vector<std::size_t>(s.points.size(), 0));
-    // The thickness guard: given shape diameters (on every other point, the others without one),
-    // the patch stays apart when its median is more than 3 times the rest's, in either direction,
-    // and joins when the factor is 2.5 or when the patch has no value at all.
-    const std::vector<std::size_t> joined(s.points.size(), 0);
-    const auto with_sdf = [&](double patch_sdf, double rest_sdf,
-                              const LS::Weak_cut_merging_options& options = LS::Weak_cut_merging_options()) {
-      std::vector<double> sdf(s.points.size());
-      for(std::size_t i = 0; i < sdf.size(); ++i)
-        sdf[i] = i % 2 == 1 ? LS::no_sdf_value : patch[i] ? patch_sdf : rest_sdf;
-      return LS::merge_across_weak_cuts(s.graph, s.features, patch, options, &sdf);
-    };
-    const auto kept_apart = [&](const std::vector<std::size_t>& merged) {
-      return std::set<std::size_t>(merged.begin(), merged.end()).size() == 2 && LS::rand_index(merged, patch) == 1.;
-    };
-    CHECK(kept_apart(with_sdf(0.35, 0.1)));
-    CHECK(kept_apart(with_sdf(0.1, 0.35)));
-    CHECK(with_sdf(0.25, 0.1) == joined);
-    CHECK(with_sdf(LS::no_sdf_value, 0.1) == joined);
-    LS::Weak_cut_merging_options unguarded;
-    unguarded.maximum_sdf_ratio = std::numeric_limits<double>::infinity();
-    CHECK(with_sdf(1., 0.1, unguarded) == joined);
     // A shape diameter per point or none: another size is an error that says so.
     std::vector<double> short_sdf(s.points.size() - 1, 0.1);
     CHECK_THROWS_WITH(LS::merge_across_weak_cuts(s.graph, s.features, patch, LS::Weak_cut_merging_options(), &short_sdf),
@@ -846,28 +803,18 @@ TEST_CASE("The merging's options reach it; bad values name the option", "[pipeli
   run(with({{"weak_cut_merging.minimum_normalized_cut", "inf"}, {"weak_cut_merging.minimum_part_normalized_cut", "inf"}}),
       never);
   CHECK(never == without);
-  // A part score bound of 0 alone, with the thickness guard off, merges everything too.
+  // A part score bound of 0 alone merges everything.
   std::vector<int> by_part;
-  CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "inf"},
-                  {"weak_cut_merging.minimum_part_normalized_cut", "0"},
-                  {"weak_cut_merging.maximum_sdf_ratio", "inf"}}),
+  CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "inf"}, {"weak_cut_merging.minimum_part_normalized_cut", "0"}}),
             by_part) == 1);
-  // A threshold of 0 with the thickness guard off merges every pair of adjacent segments: one
-  // segment (the table is connected).
-  CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "0"}, {"weak_cut_merging.maximum_sdf_ratio", "inf"}}),
-            everything) == 1);
+  // A threshold of 0 merges every pair of adjacent segments: one segment (the table is connected).
+  CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "0"}}), everything) == 1);
   CHECK(std::set<int>(everything.begin(), everything.end()) == std::set<int>{0});
-  // With the strictest guard (medians equal) nothing merges even at threshold 0: the guard reaches
-  // the merging, given stage 4's shape diameters.
-  std::vector<int> strict;
-  CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "0"}, {"weak_cut_merging.maximum_sdf_ratio", "1"}}),
-            strict) > 1);
-  // The relaxed pass: with no segment count too small for it and a bound of 0 (the guard off),
-  // every pair merges although the first pass merges nothing.
+  // The relaxed pass: with no segment count too small for it and a bound of 0, every pair merges
+  // although the first pass merges nothing.
   std::vector<int> relaxed_all;
   CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "inf"},
                   {"weak_cut_merging.minimum_part_normalized_cut", "inf"},
-                  {"weak_cut_merging.maximum_sdf_ratio", "inf"},
                   {"weak_cut_merging.relaxed_minimum_segments", "0"},
                   {"weak_cut_merging.relaxed_minimum_normalized_cut", "0"}}),
             relaxed_all) == 1);
@@ -878,19 +825,14 @@ TEST_CASE("The merging's options reach it; bad values name the option", "[pipeli
                           "weak_cut_merging.like_minimum_part_normalized_cut"})
     for(const char* bad : {"-1", "nan"})
       CHECK_THAT(message_of({{name, bad}}), Catch::Contains(name));
-  CHECK_THAT(message_of({{"weak_cut_merging.maximum_sdf_ratio", "0.5"}}), Catch::Contains("weak_cut_merging.maximum_sdf_ratio"));
-  CHECK_THAT(message_of({{"weak_cut_merging.maximum_sdf_ratio", "nan"}}), Catch::Contains("weak_cut_merging.maximum_sdf_ratio"));
   CHECK_THAT(message_of({{"weak_cut_merging.relaxed_minimum_segments", "-1"}}),
              Catch::Contains("weak_cut_merging.relaxed_minimum_segments"));
   for(const char* bad : {"-1", "inf", "nan"})
     CHECK_THAT(message_of({{"weak_cut_merging.like_thickness_ratio", bad}}),
                Catch::Contains("weak_cut_merging.like_thickness_ratio"));
-  for(const char* bad : {"-0.5", "inf"})
-    CHECK_THAT(message_of({{"weak_cut_merging.like_minimum_border_weight", bad}}),
-               Catch::Contains("weak_cut_merging.like_minimum_border_weight"));
 }
 
-TEST_CASE("Pieces of like thickness along a border that is not concave merge at the lower part bound",
+TEST_CASE("Pieces of like thickness merge at the lower part bound",
           "[pipeline][merge]")
 {
   const double inf = std::numeric_limits<double>::infinity();
@@ -900,8 +842,7 @@ TEST_CASE("Pieces of like thickness along a border that is not concave merge at 
   // The C shape (a bent tube of one thickness) cut in its middle: two large pieces of one part
   // meeting across the tube, along a border that is not concave. Their part score lies between
   // 0.5 and 1 (they merge at a part bound of 0.5, not at 1, with the like-thickness rule and the
-  // score against the whole shape off); the guard's default lets shape diameters up to a ratio
-  // of 3 pass.
+  // score against the whole shape off).
   std::vector<std::size_t> halves(n);
   for(std::size_t i = 0; i < n; ++i)
     halves[i] = c_shape.points[i].y() > 0. ? 1 : 0;
@@ -915,17 +856,15 @@ TEST_CASE("Pieces of like thickness along a border that is not concave merge at 
   plain.minimum_part_normalized_cut = 0.5;
   REQUIRE(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, plain, &equal)) == 1);
 
-  // The defaults of the rule: ratio 1.2, part bound 0.5, mean border weight 0.5.
+  // The defaults of the rule: ratio 1.2, part bound 0.5.
   LS::Weak_cut_merging_options options;
   CHECK(options.like_thickness_ratio == 1.2);
   CHECK(options.like_minimum_part_normalized_cut == 0.5);
-  CHECK(options.like_minimum_border_weight == 0.5);
   options.minimum_normalized_cut = inf;
   options.relaxed_minimum_normalized_cut = inf;
   // Like thickness: merged, although the part score is below `minimum_part_normalized_cut`.
   CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options, &equal)) == 1);
-  // Thicknesses a factor 1.5 apart, no shape diameters, the rule off, or a border required to
-  // be more convex than any (weights are at most 1): the halves stay apart.
+  // Thicknesses a factor 1.5 apart, no shape diameters, or the rule off: the halves stay apart.
   CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options, &unlike)) == 2);
   CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options)) == 2);
   {
@@ -935,18 +874,11 @@ TEST_CASE("Pieces of like thickness along a border that is not concave merge at 
     off = options;
     off.like_minimum_part_normalized_cut = inf;
     CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
-    off = options;
-    off.like_minimum_border_weight = 1.01;
-    CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
   }
-  // A ratio of 1.6 admits the unlike halves (1.5 apart); the rule is independent of the guard's bound.
-  {
-    LS::Weak_cut_merging_options wide = options;
-    wide.like_thickness_ratio = 1.6;
-    CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, wide, &unlike)) == 1);
-    wide.maximum_sdf_ratio = inf;
-    CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, wide, &unlike)) == 1);
-  }
+  // A ratio of 1.6 admits the unlike halves (1.5 apart).
+  LS::Weak_cut_merging_options wide = options;
+  wide.like_thickness_ratio = 1.6;
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, wide, &unlike)) == 1);
 }
 
 TEST_CASE("When many segments remain, the merging goes on with the relaxed bound until fewer remain",
@@ -1007,16 +939,6 @@ TEST_CASE("When many segments remain, the merging goes on with the relaxed bound
     for(const auto& kv : segments_of_lune)
       CHECK(kv.second.size() == 1);
   }
-  // The thickness guard holds in the relaxed pass: halves whose shape diameters differ by a
-  // factor 4 stay apart, at a factor 2 they merge.
-  LS::Weak_cut_merging_options guarded = lune_options;
-  guarded.relaxed_minimum_segments = 0;
-  const auto with_ratio = [&](double ratio) {
-    const std::vector<double> sdf = two_thickness_sdf(halves, ratio);
-    return count(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, guarded, &sdf));
-  };
-  CHECK(with_ratio(4.) == 2);
-  CHECK(with_ratio(2.) == 1);
 }
 
 TEST_CASE("Simplification_method: names round-trip and a bad name is reported with the valid names",

@@ -400,9 +400,17 @@ TEST_CASE("An over-segmented ellipsoid ends as one region after variational merg
   LI::compact_regions(regions);
   const std::size_t before = regions.number_of_regions();
   REQUIRE(before >= 30);
+  const LS::Regions before_merging = regions;
   const auto report = LS::variational_merging(p.points, p.graph, regions);
   CHECK(regions.number_of_regions() == 1);
   CHECK(report.merges == before - 1);
+  // The error floor does it: the pieces fit their quadrics so well that the adaptive quantile
+  // alone stops the merging early.
+  LS::Regions unfloored = before_merging;
+  LS::Variational_merging_options no_floor;
+  no_floor.error_floor = 0.;
+  LS::variational_merging(p.points, p.graph, unfloored, no_floor);
+  CHECK(unfloored.number_of_regions() > 1);
 }
 
 TEST_CASE("Stage 3 reduces the region count without merging across part boundaries", "[stage3]")

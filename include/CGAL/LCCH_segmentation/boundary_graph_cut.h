@@ -35,18 +35,17 @@ namespace LCCH_segmentation {
 struct Graph_cut_options
 {
   /// Points within this many graph rings of a border between part regions (and every point
-  /// of a boundary region) are relabelled; the others keep their region.
+  /// of a boundary region) are relabelled; the others keep their region. Default 3.
   std::size_t band_rings = 3;
-  /// Weight of the smoothness term against the data term. Default 3: on the 95 Princeton
-  /// models (20,000 points) 1-RI was 0.1109 at 1, 0.1088 at 1.5, 0.1082 at 2, 0.1070 at 3 and
-  /// at 5, the borders following the concave creases more closely (Mech 0.085 to 0.059).
+  /// Weight of the smoothness term against the data term. Default 3.
   double smoothness = 3.;
   /// Concavity scale: an edge with relation value c costs
   /// smoothness * exp(-(max(0, -c) / concavity_scale)^2) when cut, so cuts along concave
   /// creases are cheap and cuts across convex or planar surface dear (the minima rule).
+  /// Default 0.05.
   double concavity_scale = 0.05;
   /// The data term of a point for a label is its squared Sampson distance to the label's
-  /// quadric proxy in units of the squared mean spacing, capped at this value.
+  /// quadric proxy in units of the squared mean spacing, capped at this value. Default 4.
   double data_cap = 4.;
   /// Connected pieces of a segment smaller than this many points are given to the neighboring
   /// segment they share most edges with; larger pieces become segments of their own. Default:
@@ -59,23 +58,16 @@ struct Graph_cut_options
   /// `sdf_ratio` times the label's, or more, or less, pays `sdf_weight`. Where a limb meets a
   /// body without a concave crease (a shoulder, a hip, a finger's back), the quadric proxies
   /// and the smoothness hold the border nowhere in particular; the thickness holds it where
-  /// the limb ends. 0: off. Default 3: on the 95 Princeton models (20,000 points; mean 1-RI
-  /// over sampling seeds 1, 2 and 3) the term off gave 0.1004, weights 1, 2, 3, 4 and 8 gave
-  /// 0.0995, 0.0990, 0.0990, 0.0989 and 0.1006 (8 erases small segments: 7.8 segments per model
-  /// instead of 8.0); 3 is the middle of the flat range, with the lowest GCE of it (0.0967).
+  /// the limb ends. 0: no thickness term. Default 3.
   double sdf_weight = 3.;
   /// The thickness ratio at which a point pays the whole `sdf_weight`; greater than 1.
-  /// Default 2: a limb is usually at least half as thick as what it grows from. Ratio 1.5 (weight
-  /// 2) gave 0.0993, ratio 3 (weight 4) 0.0990, on the runs above.
+  /// Default 2: a limb is usually at least half as thick as what it grows from.
   double sdf_ratio = 2.;
   /// Rounds of graph cut and merging in `refine_segments()` (stage 5 of `segment_point_set()`;
   /// `boundary_graph_cut()` itself cuts once), at least 1. After the first round's merging, a
   /// second round cuts again with the merged segments as labels, so the borders are placed with
   /// the proxies and median thicknesses of the final parts, and merges again across the borders
-  /// it finds. Default 2: on the 95 Princeton models (20,000 points; mean 1-RI over sampling
-  /// seeds 1, 2 and 3) one round gave 0.0990, two 0.0984 (better at each seed), three 0.0989;
-  /// a second cut without a second merging 0.0987. With the splitting between rounds
-  /// (`Concave_split_options::between_rounds`), two rounds 0.0976.
+  /// it finds. Default 2.
   std::size_t rounds = 2;
 };
 

@@ -47,18 +47,11 @@ namespace LCCH_segmentation {
 */
 struct Concave_split_options
 {
-  /// Split at all (the pipeline's named parameter `split_segments`).
+  /// Split at all. Default true.
   bool enabled = true;
-  /// In `refine_segments()`, split the segments that each round's merging made (those holding
-  /// more than one label of that round's graph cut) again before the next round's graph cut
-  /// (the named parameter `split_between_rounds`; only when `enabled`). The merging may join a
-  /// segment that holds a limb together with a patch of the body round its root, because their
-  /// border runs across smooth surface: a thumb cut off with a piece of the palm, then merged
-  /// into the palm. The merged segment now has the limb's concave root inside it, which the
-  /// splitting cuts. Default true: on the 95 Princeton models (20,000 points; 1-RI at sampling
-  /// seeds 1, 2 and 3) 0.0974, 0.0972 and 0.1006 (off, mean 0.0984) to 0.0960, 0.0969 and
-  /// 0.1000 (mean 0.0976; Hand 0.1462 to 0.1375); splitting every segment again, merged or not,
-  /// 0.0978 (a tentacle cut again where it thins).
+  /// In `refine_segments()`, split again, before the next round's graph cut, the segments that
+  /// a round's merging made (only when `enabled`): a limb merged with a patch of the body round
+  /// its root now has that concave root inside it. Default true.
   bool between_rounds = true;
   /// A cut is taken if `sqrt(n)` times its normalized cut is at most this, `n` the number of
   /// points, whatever its shape along the sweep. Default 0.6.
@@ -69,59 +62,31 @@ struct Concave_split_options
   /// A cut is a clear neck when its weight `W` is at most this share of the weights of the cuts
   /// further along the sweep on either side: on each side, the median weight of the cuts a
   /// quarter to a half of the smaller part's points away; the smaller of the two medians
-  /// counts. Across the middle of the generator's C shape, a bent tube of uniform thickness, it
-  /// is 0.76 to 0.89 from 6,000 points on (0.61 to 0.74 at 2,000: the sweep's level sets are more
-  /// ragged away from the best cut); at the legs of its table 0.16 to 0.20. Default 0.7.
+  /// counts. A bent tube of uniform thickness has no neck (0.6 to 0.9), a table's legs have
+  /// (about 0.2). Default 0.7.
   double neck_maximum_ratio = 0.7;
   /// A cut is also taken if `sqrt(m)` times its normalized cut is at most this, `m` the number
   /// of points of its smaller part: the cut measured against the part it cuts off instead of
   /// the whole shape. For a limb of length `L` and girth `P` cut off at its root it is about
-  /// `sqrt(P / L)` whatever the size of the rest, so a chair's legs, short against the chair
-  /// (`sqrt(n)` times their normalized cut 1.25 to 1.32 on Princeton model 101), are cut off
-  /// (0.27 to 0.30), while halving a body (a fuselage, 0.52 to 0.66) or a bent tube of uniform
-  /// thickness (the C shape: `sqrt(1/2)` times its 0.7 to 1.0 against the whole) is not.
-  /// 0: off. Default 0.35: on the 95 Princeton models, without `protrusion_maximum_part_share`,
-  /// 1-RI 0.1039 (off) to 0.1022; 0.25: 0.1043, 0.3: 0.1026, 0.4: 0.1031. With the part share of
-  /// 0.15 the bound matters less: 0.3: 0.1019, and 0.35, 0.4, 0.45, 0.5, 0.6 and 1.0 all 0.1015
-  /// (at most three models differ).
+  /// `sqrt(P / L)` whatever the size of the rest, so short limbs of a large shape are cut off,
+  /// while halving a body or a bent tube is not. 0 turns the rule off. Default 0.35.
   double protrusion_maximum_normalized_cut = 0.35;
   /// The protrusion rule applies only to a cut whose smaller part holds at most this share of
   /// the segment's points: a limb is clearly smaller than what it is cut from, while a cut near
-  /// the middle of a long tube (a curled tentacle of Princeton octopus 125, cut in half by the
-  /// rule alone) halves the tube instead of cutting a limb off. 0.5 or more: no restriction.
-  /// Default 0.15: on the 95 Princeton models 1-RI 0.1022 (no restriction) to 0.1015, Cut
-  /// Discrepancy 0.165 to 0.154; 0.05: 0.1039 (the chairs' legs are refused again), 0.1: 0.1015,
-  /// 0.2: 0.1016, 0.3: 0.1019. On two other samplings of the models (seeds 2 and 3) 1-RI moved by
-  /// -0.0003 and +0.0018, within the sampling's noise (hand 183 at seed 3 keeps two fingers in one
-  /// segment: cutting one off halves the segment), while Cut Discrepancy and Hamming distance went
-  /// down at every seed.
+  /// the middle of a long tube halves it. 0.5 or more: no restriction. Default 0.15.
   double protrusion_maximum_part_share = 0.15;
-  /// A cut whose smaller part holds more than `protrusion_maximum_part_share` of the segment is
-  /// still taken by the protrusion rule when it runs along a concave root: the mean weight of the
-  /// kNN edges it crosses (1 on convex and planar relations, near 0 on concave ones) is at most
-  /// this. Two fingers left in one segment are split along the concave crease between them
-  /// (Princeton hand 183 at sampling seed 3: 0.40), while a cut across a smooth tube (the curled
-  /// tentacles of octopus 125: 0.84 to 0.95) is not taken; the legs of chair 101 score 0.55 to
-  /// 0.68. 0: off. Default 0.5: on the 95 Princeton models at sampling seeds 1, 2 and 3, 1-RI
-  /// 0.1015, 0.1070 and 0.1151 (off) to 0.1014, 0.1070 and 0.1128.
-  double protrusion_maximum_root_weight = 0.5;
   /// A cut is taken only if it runs round a neck: the points along it (those with a neighbor
   /// across it) have on average at least this share of convex and weak-convex relations. It
   /// keeps the floor of a cavity (a cup's bottom, bounded by a concave ring inside a concave
-  /// wall) in one piece with the walls: the generator's cup at 6,000 points, 0.065; Princeton
-  /// cup 24, 0.000. Default 0.1: on the 95 Princeton models at sampling seeds 1, 2 and 3 the
-  /// refused cuts scored 0 to 0.063 and 0.114 to 0.147, the taken ones 0.150 and more; among
-  /// the second group are the wing roots of airplanes 61 and 65 and of bird 244, where the
-  /// cut runs along a concave fillet with convex relations only at its leading and trailing
-  /// edges. 1-RI 0.1014, 0.1070 and 0.1128 (0.15) to 0.1007, 0.1067 and 0.1110.
+  /// wall) in one piece with the walls. Default 0.1.
   double minimum_convex_share = 0.1;
   /// Both parts of a cut hold at least this share of all the points. Default 0.02.
   double minimum_part_share = 0.02;
   /// Scale of the concavity in the edge weight, as in stage 5. Default 0.05.
   double concavity_scale = 0.05;
-  /// Weight floor of the eigenproblem (keeps the Laplacian's diagonal away from 0).
+  /// Weight floor of the eigenproblem (keeps the Laplacian's diagonal away from 0). Default 0.001.
   double weight_floor = 1e-3;
-  /// Inverse iterations for the Fiedler vector of a segment.
+  /// Inverse iterations for the Fiedler vector of a segment. Default 30.
   std::size_t iterations = 30;
 };
 
@@ -143,7 +108,6 @@ inline void check_concave_split_options(const Concave_split_options& o)
   check_bound(o.neck_maximum_ratio, "splitting.neck_maximum_ratio", "");
   check_bound(o.protrusion_maximum_normalized_cut, "splitting.protrusion_maximum_normalized_cut", " (0: off)");
   check_bound(o.protrusion_maximum_part_share, "splitting.protrusion_maximum_part_share", " (0.5 or more: no restriction)");
-  check_bound(o.protrusion_maximum_root_weight, "splitting.protrusion_maximum_root_weight", " (0: off)");
   if(!(o.minimum_part_share > 0.) || !(o.minimum_part_share < 0.5))
     throw Invalid_input_error("splitting.minimum_part_share must lie in (0, 0.5), got " + std::to_string(o.minimum_part_share));
   if(!(o.minimum_convex_share >= 0.) || !(o.minimum_convex_share <= 1.))
@@ -261,9 +225,9 @@ inline double neck_ratio(const std::vector<double>& cut_at, std::size_t prefix)
   `maximum_normalized_cut`, or at most `neck_maximum_normalized_cut` where the cut is a clear
   neck along the sweep (`neck_maximum_ratio`), or when `sqrt(m)` times it is at most
   `protrusion_maximum_normalized_cut`, `m` the points of the smaller part, itself at most
-  `protrusion_maximum_part_share` of the segment or cut off along a concave root
-  (`protrusion_maximum_root_weight`: a limb cut off at its root), and the points along it have at least
-  `minimum_convex_share` convex relations; both parts are then looked at again, until no cut is taken. The cells only make
+  `protrusion_maximum_part_share` of the segment, and the points along it have at least
+  `minimum_convex_share` convex relations; both parts are then looked at again, until no cut is
+  taken. The cells only make
   the eigenproblem smaller: a union of cells has the normalized cut of its points.
 
   Deterministic: the segments are taken in label order, the first iterate is each segment's
@@ -432,7 +396,6 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
     double best = std::numeric_limits<double>::infinity();
     std::size_t best_prefix = 0;
     std::vector<double> cut_at(m, 0.); // cut_at[p]: W of the first p points against the rest
-    std::ptrdiff_t edges = 0, best_edges = 0; // the number of edge entries the cut crosses
     for(std::size_t p = 0; p + 1 < m; ++p)
     {
       const std::size_t v = order[p];
@@ -440,7 +403,6 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
       mass_a += degree[v];
       for_each_edge(v, [&](std::size_t b, double w) {
         cut += side[b] ? -w : w;
-        edges += side[b] ? -1 : 1;
       });
       cut_at[p + 1] = cut;
       if(p + 1 < minimum_part || m - p - 1 < minimum_part)
@@ -450,7 +412,6 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
       {
         best = ncut;
         best_prefix = p + 1;
-        best_edges = edges;
       }
     }
     if(best_prefix == 0)
@@ -461,8 +422,7 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
        !(score <= options.neck_maximum_normalized_cut &&
          internal::neck_ratio(cut_at, best_prefix) <= options.neck_maximum_ratio) &&
        !(limb_score <= options.protrusion_maximum_normalized_cut &&
-         (double((std::min)(best_prefix, m - best_prefix)) <= options.protrusion_maximum_part_share * double(m) ||
-          cut_at[best_prefix] <= options.protrusion_maximum_root_weight * double(best_edges))))
+         double((std::min)(best_prefix, m - best_prefix)) <= options.protrusion_maximum_part_share * double(m)))
       continue;
     std::fill(side.begin(), side.end(), 0);
     for(std::size_t p = 0; p < best_prefix; ++p)
@@ -497,7 +457,7 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
 */
 struct Weak_cut_merging_options
 {
-  /// Merge at all (the pipeline's named parameter `merge_segments`).
+  /// Merge at all. Default true.
   bool enabled = true;
   /// Two adjacent segments `A` and `B` merge when `sqrt(n)` times the normalized cut between
   /// them (in the graph of `A` and `B` alone, weighted as in `Concave_split_options`) is at
@@ -506,59 +466,30 @@ struct Weak_cut_merging_options
   double minimum_normalized_cut = 5.;
   /// They also merge when `sqrt(m)` times that normalized cut is at least this, `m` the number of
   /// points of the smaller one: the border measured against the segment it would cut off, as the
-  /// splitting's protrusion rule measures limbs (`Concave_split_options`). A part cut off along a
-  /// concave crease scores low whatever its size (the legs of the generator's table 0.11 to 0.14,
-  /// its snowman's balls 0.14 and 0.36), a patch of a smooth surface whose border is about as long
-  /// as the patch is wide scores high (a cap of 5 % of its sphere 1.7, a wedge of its torus 2.3; a
-  /// disc on a plane about `4 sqrt(k) / (3 pi)`, 1.7 for `k` = 16 neighbors, whatever its size),
-  /// so a large patch left by the region growing on a smooth surface joins its neighbor even
-  /// when it is too large for `minimum_normalized_cut`. Infinity: off. Default 1: on the 95
-  /// Princeton models at sampling seeds 1, 2 and 3, 1-RI 0.1007, 0.1067 and 0.1110 (off) to
-  /// 0.1005, 0.1058 and 0.1084; 0.7: 0.1017, 0.1040, 0.1081; 0.85: 0.1015, 0.1039, 0.1077; 1.3:
-  /// 0.1005, 0.1067, 0.1100.
+  /// splitting's protrusion rule measures limbs. A part cut off along a concave crease scores low
+  /// whatever its size, a patch of a smooth surface whose border is about as long as the patch is
+  /// wide scores high (a disc on a plane about `4 sqrt(k) / (3 pi)`, 1.7 for `k` = 16 neighbors,
+  /// whatever its size). Infinity: never. Default 1.
   double minimum_part_normalized_cut = 1.;
   /// Scale of the concavity in the edge weight, as in stage 5. Default 0.05.
   double concavity_scale = 0.05;
-  /// Weight floor, as in `Concave_split_options`.
+  /// Weight floor, as in `Concave_split_options`. Default 0.001.
   double weight_floor = 1e-3;
-  /// When shape diameters are given, two segments whose median shape diameters differ by more
-  /// than this factor never merge: parts of clearly different thickness stay apart, such as a
-  /// fish's fin and its body, whose border is smooth. Infinity: off. Default 3.
-  double maximum_sdf_ratio = 3.;
-  /// A shape seldom has many parts: when the merging stops with at least
-  /// `relaxed_minimum_segments` segments, it goes on with `relaxed_minimum_normalized_cut` in
-  /// place of `minimum_normalized_cut` (the part score and the thickness guard unchanged), as
-  /// long as that many segments remain. It joins the weakest of many borders, such as the
-  /// patches of a bust's face or the pieces of a vase's body, and leaves a shape with fewer
-  /// segments as it is. 0: the lower bound applies to every shape. Default 10, with the bound
-  /// 3: on the 95 Princeton models at sampling seeds 1, 2 and 3, 1-RI 0.1005, 0.1058 and 0.1084
-  /// (no second pass) to 0.0991, 0.1049 and 0.1078; 8: 0.0991, 0.1044, 0.1078; 12: 0.0992,
-  /// 0.1050, 0.1079; 6: 0.1002, 0.1050, 0.1079.
+  /// When the merging stops with at least this many segments, it goes on with
+  /// `relaxed_minimum_normalized_cut` in place of `minimum_normalized_cut`, as long as that many
+  /// segments remain: a shape seldom has many parts. Default 10.
   std::size_t relaxed_minimum_segments = 10;
-  /// The bound on `sqrt(n)` times the normalized cut of that second pass (see
-  /// `relaxed_minimum_segments`); at least `minimum_normalized_cut`: off. Default 3 (with 10
-  /// segments; 2: 1-RI 0.0990, 0.1054, 0.1068; 4: 0.1000, 0.1058, 0.1080; 0.01, which merges
-  /// nearly any adjacent pair down to 9 segments: 0.1041, 0.1096, 0.1106).
+  /// The bound of that second pass; a value not below `minimum_normalized_cut` leaves nothing
+  /// for it to do. Default 3.
   double relaxed_minimum_normalized_cut = 3.;
   /// When shape diameters are given, two segments whose median shape diameters differ by at
-  /// most this factor, and whose border is not concave on average (its mean edge weight at least
-  /// `like_minimum_border_weight`), merge at the part score `like_minimum_part_normalized_cut`
-  /// instead of `minimum_part_normalized_cut`. Two parts usually differ in thickness, or meet
-  /// along a concave crease or a narrow neck; large pieces of one smooth body of one thickness
-  /// (the halves of an octopus's head, a side of a bust's head, the pieces of a vase's body)
-  /// meet along a long border that is hardly concave, whose part score is still below 1
-  /// because the pieces are large against it. 0 (or less than 1): off. Default 1.2: on the 95 Princeton models at
-  /// sampling seeds 1, 2 and 3, 1-RI 0.0995, 0.1012 and 0.1045 (off) to 0.0988, 0.0986 and
-  /// 0.1039; 1.3: 0.0995, 0.0988, 0.1030 (the same mean, more models changed).
+  /// most this factor merge at the part score `like_minimum_part_normalized_cut` instead of
+  /// `minimum_part_normalized_cut`: large pieces of one smooth body of one thickness meet along
+  /// a long border that is hardly concave, whose part score is still low because the pieces
+  /// are large against it. A ratio below 1 holds for no pair. Default 1.2.
   double like_thickness_ratio = 1.2;
-  /// The part-score bound of pairs of like thickness (see `like_thickness_ratio`); infinity:
-  /// off. Default 0.5 (0.4: 1-RI 0.0985, 0.0993, 0.1034, the same mean; 0.6: 0.0996, 0.1010,
-  /// 0.1041, hardly a change from off).
+  /// The part-score bound of pairs of like thickness (see `like_thickness_ratio`). Default 0.5.
   double like_minimum_part_normalized_cut = 0.5;
-  /// The smallest mean weight of the edges across the border of a pair of like thickness (1 on
-  /// convex and planar relations, near 0 on concave ones; see `like_thickness_ratio`). 0: any
-  /// border. Default 0.5 (0: 1-RI 0.0993, 0.0998, 0.1035).
-  double like_minimum_border_weight = 0.5;
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -568,15 +499,11 @@ inline void check_weak_cut_merging_options(const Weak_cut_merging_options& o)
 {
   check_bound(o.minimum_normalized_cut, "weak_cut_merging.minimum_normalized_cut", "", false);
   check_bound(o.minimum_part_normalized_cut, "weak_cut_merging.minimum_part_normalized_cut", " (infinity: off)", false);
-  if(!(o.maximum_sdf_ratio >= 1.))
-    throw Invalid_input_error("weak_cut_merging.maximum_sdf_ratio must be at least 1 (infinity: off), got " +
-                              std::to_string(o.maximum_sdf_ratio));
   check_bound(o.relaxed_minimum_normalized_cut, "weak_cut_merging.relaxed_minimum_normalized_cut", " (infinity: off)", false);
   if(!(o.like_thickness_ratio >= 0.) || !std::isfinite(o.like_thickness_ratio))
     throw Invalid_input_error("weak_cut_merging.like_thickness_ratio must be finite and non-negative (below 1: off), got " +
                               std::to_string(o.like_thickness_ratio));
   check_bound(o.like_minimum_part_normalized_cut, "weak_cut_merging.like_minimum_part_normalized_cut", " (infinity: off)", false);
-  check_bound(o.like_minimum_border_weight, "weak_cut_merging.like_minimum_border_weight", "");
   if(!(o.concavity_scale > 0.) || !std::isfinite(o.concavity_scale))
     throw Invalid_input_error("weak_cut_merging.concavity_scale must be finite and positive, got " +
                               std::to_string(o.concavity_scale));
@@ -597,15 +524,12 @@ inline void check_weak_cut_merging_options(const Weak_cut_merging_options& o)
   `minimum_part_normalized_cut`; the pair that exceeds its threshold by the largest factor merges,
   the scores of the merged segment are updated, and so on, until no pair qualifies: a small
   patch, or a patch of a smooth body cut off along a line that is hardly concave, joins its
-  neighbor; parts separated by a concave crease or a neck stay apart. When `sdf` is
-  given, a pair whose median shape diameters (over the points with a value) differ by more than
-  `maximum_sdf_ratio` is never merged; the medians of merged segments are taken again. When no
-  pair qualifies and at least `relaxed_minimum_segments` segments remain, the merging goes on
-  with `relaxed_minimum_normalized_cut` in place of `minimum_normalized_cut` until fewer remain
-  or no pair qualifies. When `sdf` is given, a pair whose medians differ by at most
-  `like_thickness_ratio` and whose border has a mean edge weight of at least
-  `like_minimum_border_weight` also qualifies at the part score
-  `like_minimum_part_normalized_cut`.
+  neighbor; parts separated by a concave crease or a neck stay apart. When no pair qualifies and
+  at least `relaxed_minimum_segments` segments remain, the merging goes on with
+  `relaxed_minimum_normalized_cut` in place of `minimum_normalized_cut` until fewer remain or no
+  pair qualifies. When `sdf` is given, a pair whose median shape diameters (over the points with
+  a value; the medians of merged segments are taken again) differ by at most
+  `like_thickness_ratio` also qualifies at the part score `like_minimum_part_normalized_cut`.
 
   Deterministic: ties are broken by the smaller labels.
 
@@ -633,12 +557,11 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
   if(options.enabled && n > 0 && K > 1)
   {
     // inside[a]: weight of the entries within a (both directions); cut[a]: per neighbor b, the
-    // weight and the number of the entries from a to b.
+    // weight of the entries from a to b.
     struct Border
     {
       std::size_t neighbor;
       double weight;
-      double entries;
     };
     std::vector<double> inside(K, 0.);
     std::vector<std::vector<Border> > cut(K);
@@ -653,19 +576,16 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
         if(a == b)
           inside[a] += w;
         else
-          cut[a].push_back(Border{b, w, 1.});
+          cut[a].push_back(Border{b, w});
       }
-    // Rows sorted by neighbor with summed weights and entries.
+    // Rows sorted by neighbor with summed weights.
     const auto normalize = [](std::vector<Border>& row) {
       std::sort(row.begin(), row.end(), [](const Border& x, const Border& y) { return x.neighbor < y.neighbor; });
       std::size_t out = 0;
       for(std::size_t t = 0; t < row.size(); ++t)
       {
         if(out > 0 && row[out - 1].neighbor == row[t].neighbor)
-        {
           row[out - 1].weight += row[t].weight;
-          row[out - 1].entries += row[t].entries;
-        }
         else
           row[out++] = row[t];
       }
@@ -673,25 +593,18 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
     };
     for(auto& row : cut)
       normalize(row);
-    // The weight and the number of the entries between a and b. The graph is symmetric, so the
-    // two directions agree up to rounding: average them.
-    const auto border_between = [&](std::size_t a, std::size_t b) {
-      Border between{b, 0., 0.};
+    // The weight of the entries between a and b. The graph is symmetric, so the two directions
+    // agree up to rounding: average them.
+    const auto weight_between = [&](std::size_t a, std::size_t b) {
+      double between = 0.;
       for(const auto& e : cut[a])
         if(e.neighbor == b)
-        {
-          between.weight += 0.5 * e.weight;
-          between.entries += 0.5 * e.entries;
-        }
+          between += 0.5 * e.weight;
       for(const auto& e : cut[b])
         if(e.neighbor == a)
-        {
-          between.weight += 0.5 * e.weight;
-          between.entries += 0.5 * e.entries;
-        }
+          between += 0.5 * e.weight;
       return between;
     };
-    const auto weight_between = [&](std::size_t a, std::size_t b) { return border_between(a, b).weight; };
     const double root_n = std::sqrt(double(n));
     const auto normalized_cut = [&](std::size_t a, std::size_t b) {
       const double w = weight_between(a, b);
@@ -724,9 +637,9 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
     std::vector<std::size_t> parent(K);
     std::iota(parent.begin(), parent.end(), std::size_t(0));
     std::vector<char> alive(K, 1);
-    // Thickness guard and like-thickness rule: the valid SDF values of each segment and their median.
+    // The like-thickness rule: the valid SDF values of each segment and their median.
     const bool like_rule = options.like_thickness_ratio >= 1. && std::isfinite(options.like_minimum_part_normalized_cut);
-    const bool use_sdf = sdf != nullptr && (std::isfinite(options.maximum_sdf_ratio) || like_rule);
+    const bool use_sdf = sdf != nullptr && like_rule;
     std::vector<std::vector<double> > sdf_values(use_sdf ? K : 0);
     std::vector<double> sdf_median(K, 0.);
     const auto thickness_ratio = [&](std::size_t a, std::size_t b) {
@@ -741,19 +654,10 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
       for(std::size_t a = 0; a < K; ++a)
         update_median(a);
     }
-    const auto thickness_compatible = [&](std::size_t a, std::size_t b) {
-      if(!use_sdf || !(sdf_median[a] > 0.) || !(sdf_median[b] > 0.))
-        return true;
-      return thickness_ratio(a, b) <= options.maximum_sdf_ratio;
-    };
-    // Pieces of like thickness along a border that is not concave on average qualify at the
-    // lower part bound.
+    // Pieces of like thickness qualify at the lower part bound.
     const auto like_priority = [&](std::size_t a, std::size_t b) {
-      if(!use_sdf || !like_rule || !(sdf_median[a] > 0.) || !(sdf_median[b] > 0.) ||
+      if(!use_sdf || !(sdf_median[a] > 0.) || !(sdf_median[b] > 0.) ||
          thickness_ratio(a, b) > options.like_thickness_ratio)
-        return 0.;
-      const Border between = border_between(a, b);
-      if(!(between.entries > 0.) || between.weight < options.like_minimum_border_weight * between.entries)
         return 0.;
       return exceeds(std::sqrt((std::min)(size[a], size[b])) * normalized_cut(a, b), options.like_minimum_part_normalized_cut);
     };
@@ -764,7 +668,7 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
       for(std::size_t a = 0; a < K; ++a)
         if(alive[a])
           for(const auto& e : cut[a])
-            if(e.neighbor > a && thickness_compatible(a, e.neighbor))
+            if(e.neighbor > a)
             {
               const double s = (std::max)(priority(a, e.neighbor), like_priority(a, e.neighbor));
               if(s > best)

@@ -111,19 +111,8 @@ struct Sdf_merging_options
   /// shape's thinnest to its thickest part: two parts of distinct thickness are a large part
   /// of the range apart, while two pieces of one part differ only by sampling noise and, on a
   /// part that thickens smoothly (a cone, a limb), by the difference of their mean thickness.
-  /// 0.08 keeps apart parts whose thicknesses differ by more than 8% of the shape's
-  /// thickness range, and merges pieces of one part, whose distributions mostly overlap.
-  /// Measured on the generator's shapes (`generate_sample_shape()`, 10,000 points, exact
-  /// normals, or estimated ones with noise 0.002): halves of one part are 0.000-0.015 apart;
-  /// the snowman's head and middle spheres (radii 0.25 and 0.35) 0.18-0.19, its middle and
-  /// bottom spheres 0.28-0.30; the dumbbell's bar and spheres 0.91-0.95. On the 95 Princeton
-  /// models (20,000 points, with the convex-border rule and the neck below) mean 1 - RI was
-  /// 0.2005 at 0.15, 0.1983 at 0.08 and 0.2052 at 0.04; without the neck 0.2626 at 0.15,
-  /// 0.2144 at 0.08: once the convex creases join the faces of one part, merging by
-  /// thickness only needs to join pieces of equal thickness. With the whole pipeline of
-  /// today (concave splitting, merging across weak cuts, graph-cut smoothness 3), 0.10, 0.12,
-  /// 0.14 and 0.16 gave 0.1070, 0.1053, 0.1039 and 0.1086 against 0.1070 at 0.08 (five-fold
-  /// check: 0.14 chosen in every fold); 0.14 still keeps the snowman's spheres apart (0.18).
+  /// On the generator's shapes halves of one part are at most 0.015 apart, the snowman's head
+  /// and middle spheres 0.18.
   double threshold = 0.14;
 
   /// Pairs whose common border has at least this share of concave relations (values at or
@@ -177,10 +166,6 @@ struct Sdf_merging_options
   /// at 2, 0.1983 at 3, 0.2020 at 4 and 0.2103 at 6. 0 turns this off (the paper's stage 4).
   /// Used only when the features are given to merge_regions_by_sdf().
   double minimum_neck = 3.;
-
-  /// The global range of the histograms spans at least this times the median SDF (see
-  /// `merge_regions_by_sdf()`); 0 is the plain trimmed min-max.
-  double minimum_relative_range = 1.;
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -188,8 +173,6 @@ namespace internal {
 
 inline void check_sdf_merging_options(const Sdf_merging_options& o)
 {
-  if(!(o.minimum_relative_range >= 0.))
-    throw Invalid_input_error("sdf_merging.minimum_relative_range must be non-negative");
   if(!(o.maximum_concave_border_share >= 0.))
     throw Invalid_input_error("sdf_merging.maximum_concave_border_share must be non-negative");
   if(!(o.minimum_convex_border_share >= 0.))
@@ -292,21 +275,7 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
     }
   if(all.empty())
     return relabel_by_first_appearance(region_of_point, R);
-  std::pair<double, double> global_range = quantile_range(all, options.range_quantile);
-  // A shape of one thickness (a torus, a tube) has a narrow range, in which the noise of the
-  // SDF fills the whole histogram and splits regions of equal thickness. Thickness differences
-  // are meaningful relative to the thickness: the range spans at least
-  // `minimum_relative_range` times the median SDF, widened about its middle.
-  {
-    std::nth_element(all.begin(), all.begin() + std::ptrdiff_t(all.size() / 2), all.end());
-    const double floor_width = options.minimum_relative_range * all[all.size() / 2];
-    const double width = global_range.second - global_range.first;
-    if(width < floor_width)
-    {
-      const double middle = 0.5 * (global_range.first + global_range.second);
-      global_range = std::make_pair(middle - 0.5 * floor_width, middle + 0.5 * floor_width);
-    }
-  }
+  const std::pair<double, double> global_range = quantile_range(all, options.range_quantile);
 
   const std::size_t bins = options.number_of_bins;
   std::vector<std::vector<double>> cumulative(R);

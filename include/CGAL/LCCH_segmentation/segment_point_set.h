@@ -415,11 +415,9 @@ Segmentation_options segmentation_options(const NamedParameters& np)
   concave-convex features (1), semantic clustering (2), variational merging (3), shape
   diameter function and SDF remerging (4), graph-cut boundaries (5), which begins with the
   concave splitting of `split_at_concave_cuts()` and goes on with `refine_segments()`: the graph
-  cut of `boundary_graph_cut()` and the merging of `merge_across_weak_cuts()`, in two rounds by
-  default (`graph_cut_rounds`), the segments each merging but the last made split again before
-  the next round (`split_between_rounds`).
-  Every stage is also
-  callable alone (see their headers).
+  cut of `boundary_graph_cut()` and the merging of `merge_across_weak_cuts()`, in
+  `Graph_cut_options::rounds` rounds (two by default). Every stage is also callable alone (see
+  their headers).
 
   Every input point gets a label `0..K-1`, written to `label_map` in the order of the range;
   exact duplicates get the label of their first occurrence, and above `simplification_size`

@@ -30,13 +30,8 @@ namespace LCCH_segmentation {
 struct Semantic_clustering_options
 {
   /// A saddle feature point has at least this share of concave and weak concave relations.
-  /// The paper's value is 0.48; the default is 0.54. Boundary regions never merge in stages 3
-  /// and 4, so a saddle region on a crease inside a part (a wrinkle, the fold of a plier's
-  /// joint) cuts that part for good; a slightly stricter share keeps to the deeper creases. On
-  /// the 95 Princeton models (20,000 points, `convex_share` 0.65) mean 1 - RI was 0.1785 at
-  /// 0.48, 0.1743 at 0.51, 0.1698 at 0.54 and 0.1711 at 0.6 (at `convex_share` 0.5: 0.1982 at
-  /// 0.48, 0.2034 at 0.42, 0.1959 at 0.54).
-  double saddle_concave_share = 0.54;
+  /// Default 0.48, the paper's.
+  double saddle_concave_share = 0.48;
   /// ... and less than this share of planar relations (the paper's 0.15).
   double saddle_planar_share = 0.15;
   /// Boundary components with fewer points are dropped (the paper's step 4 of Algorithm 1).
@@ -44,13 +39,13 @@ struct Semantic_clustering_options
   /// A point meets the planar attribute when its planar share is at least this.
   double planar_share = 0.7;
   /// Largest angle, in degrees, between the normal of a planar region's point and its seed's.
+  /// Default 20.
   double maximum_planar_angle = 20.;
   /// Planar and convex regions take no point whose concave share (concave and weak concave)
   /// exceeds this: points next to a concave crease stay out of them (for weak-concave
   /// clustering and the competition), so that a crease blocks growth even where too few of its
-  /// relations are concave to make saddle points. Default 0: a convex region holds no concave
-  /// relation. 1 is the paper's growth, which on 16 Princeton models at 20,000 points gave
-  /// 1 - RI 0.423 against 0.342 for 0 (0.385 for 0.1, 0.400 for 0.15).
+  /// relations are concave to make saddle points. 1 is the paper's growth. Default 0: a convex
+  /// region holds no concave relation.
   double maximum_growth_concave_share = 0.;
   /// A point meets the convex attribute when its convex and weak convex share is at least this.
   /// On a tube, relations are convex around the axis and planar along it, so about half of a
@@ -58,11 +53,10 @@ struct Semantic_clustering_options
   /// runs along the tubes and over their joints (fingers into the palm, a leg into the seat, the
   /// temples round the hinges of glasses), which no later stage can split. Above it convex
   /// regions keep to the doubly curved spots and the tubes go to the other kinds and the
-  /// competition, to be joined by stages 3 and 4 where that fits. Default 0.65. On the 95
-  /// Princeton models (20,000 points, defaults otherwise) mean 1 - RI was 0.2182 at 0.4, 0.1982
-  /// at 0.5, 0.1890 at 0.6, 0.1785 at 0.65, 0.1815 at 0.7, 0.1837 at 0.8, 0.2118 at 0.9.
+  /// competition, to be joined by stages 3 and 4 where that fits. Default 0.65.
   double convex_share = 0.65;
   /// A point meets the weak-concave attribute when its weak concave share is at least this.
+  /// Default 0.3.
   double weak_concave_share = 0.3;
   /// Planar, convex and weak-concave regions with fewer points are dissolved and their points
   /// left to the competition. Default: none given, max(10, n / 1000) for n points.

@@ -85,17 +85,13 @@ struct Variational_merging_options
   /// A floor under the adaptive threshold, as a relative RMS error: a union that one quadric
   /// fits within this fraction of its size is one surface, whatever the cost distribution.
   /// Without it, a shape made only of well-fitting pieces (an over-segmented ellipsoid) would
-  /// stop merging at its 20 % quantile.
+  /// stop merging at its quantile. Default 0.003.
   double error_floor = 0.003;
   /// A ceiling over the adaptive threshold, as a relative RMS error: a union that no quadric
   /// fits within this fraction of its size is not one surface. With few regions the quantile
   /// of a handful of pair costs is one of those costs, and the cheapest pair would always
-  /// merge, even two spheres of a snowman; the ceiling stops that.
+  /// merge, even two spheres of a snowman; the ceiling stops that. Default 0.015.
   double error_ceiling = 0.015;
-  /// Noise allowance: a union also merges when its mean squared error is at most this factor
-  /// times the squared noise level of the samples (the median squared distance of points to
-  /// the plane of their neighborhood), which is absolute, not relative to size.
-  double noise_factor = 4.;
   /// A fixed threshold on the relative RMS error instead of the adaptive one. Default: none, the
   /// adaptive threshold.
   std::optional<double> threshold;
@@ -126,9 +122,6 @@ inline void check_variational_merging_options(const Variational_merging_options&
   if(!(o.error_floor >= 0.) || !(o.error_ceiling >= o.error_floor))
     throw Invalid_input_error("variational_merging.error_floor and error_ceiling must satisfy 0 <= floor <= ceiling, got " +
                               std::to_string(o.error_floor) + " and " + std::to_string(o.error_ceiling));
-  if(!(o.noise_factor >= 0.))
-    throw Invalid_input_error("variational_merging.noise_factor must be non-negative, got " +
-                              std::to_string(o.noise_factor));
   if(o.threshold && !(*o.threshold >= 0.))
     throw Invalid_input_error("variational_merging.threshold must be non-negative, got " + std::to_string(*o.threshold));
 }
@@ -189,8 +182,8 @@ inline double squared_noise_level(const std::vector<Point>& points, const Neighb
   `Merging_pair_cost`; the cost is the mean squared Sampson distance divided by the squared
   size of the union, a relative error, so it does not depend on the scale of the input) and
   pushed on a global priority queue. The cheapest pair is popped; if its cost is below the
-  threshold (the adaptive quantile clamped to [floor, ceiling]), or below what the noise of
-  the samples explains, the two merge, the merged region's proxy is refitted, and
+  threshold (the adaptive quantile clamped to [`error_floor`, `error_ceiling`]), the two merge, the merged
+  region's proxy is refitted, and
   only the pairs of the merged region are priced again; entries of regions that changed are
   invalidated lazily (a version number per region). This repeats until no pair is below the
   threshold. A pass costs O(r_num * r_neigh) fits, not O(r_num^2).
@@ -244,8 +237,7 @@ inline Variational_merging_report variational_merging(const std::vector<internal
       proxy[r].fit(points, fit_points(r));
       ++report.proxy_fits;
     }
-  const double noise2 = internal::squared_noise_level(points, graph);
-  report.noise = std::sqrt(noise2);
+  report.noise = std::sqrt(internal::squared_noise_level(points, graph));
 
   // Region adjacency as sorted lists that follow the merges.
   const Region_adjacency_graph adjacency(graph, regions.region_of_point, R);
@@ -254,10 +246,9 @@ inline Variational_merging_report variational_merging(const std::vector<internal
     for(const auto& nb : adjacency.neighbors(r))
       neighbors[r].push_back(nb.first);
 
-  // The cost of a pair is its mean squared error relative to the squared size of the union;
-  // `allowance` is the relative cost the noise alone explains.
+  // The cost of a pair is its mean squared error relative to the squared size of the union.
   std::vector<std::size_t> merged_members;
-  const auto price = [&](std::size_t a, std::size_t b, double& allowance) -> double {
+  const auto price = [&](std::size_t a, std::size_t b) -> double {
     merged_members.assign(fitted[a].begin(), fitted[a].end());
     merged_members.insert(merged_members.end(), fitted[b].begin(), fitted[b].end());
     if(merged_members.empty())
@@ -269,15 +260,14 @@ inline Variational_merging_report variational_merging(const std::vector<internal
     q.fit(points, merged_members);
     ++report.proxy_fits;
     const double size2 = q.scale() * q.scale();
-    allowance = options.noise_factor * noise2 / size2;
     if(options.pair_cost == Merging_pair_cost::cross_error)
       return (std::max)(proxy[a].mean_squared_distance(points, fit_points(b)),
                         proxy[b].mean_squared_distance(points, fit_points(a))) / size2;
     return q.mean_squared_distance(points, merged_members) / size2;
   };
 
-  // cost, allowance, a, b, version of a, version of b
-  typedef std::tuple<double, double, std::size_t, std::size_t, std::size_t, std::size_t> Entry;
+  // cost, a, b, version of a, version of b
+  typedef std::tuple<double, std::size_t, std::size_t, std::size_t, std::size_t> Entry;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
   std::vector<std::size_t> version(R, 0);
   std::vector<char> alive(R, 1);
@@ -286,10 +276,9 @@ inline Variational_merging_report variational_merging(const std::vector<internal
     for(std::size_t b : neighbors[a])
       if(a < b && mergeable(a) && mergeable(b))
       {
-        double allowance = 0.;
-        const double c = price(a, b, allowance);
+        const double c = price(a, b);
         initial_costs.push_back(c);
-        queue.emplace(c, allowance, a, b, 0, 0);
+        queue.emplace(c, a, b, 0, 0);
       }
   report.initial_pairs = initial_costs.size();
   double threshold2 = 0.;
@@ -306,10 +295,10 @@ inline Variational_merging_report variational_merging(const std::vector<internal
     const Entry top = queue.top();
     queue.pop();
     const double cost = std::get<0>(top);
-    const std::size_t a = std::get<2>(top), b = std::get<3>(top);
-    if(!alive[a] || !alive[b] || version[a] != std::get<4>(top) || version[b] != std::get<5>(top))
+    const std::size_t a = std::get<1>(top), b = std::get<2>(top);
+    if(!alive[a] || !alive[b] || version[a] != std::get<3>(top) || version[b] != std::get<4>(top))
       continue;
-    if(cost > (std::max)(threshold2, std::get<1>(top)))
+    if(cost > threshold2)
       continue;
     // Merge b into a; the larger region gives its kind.
     if(members[b].size() > members[a].size())
@@ -341,9 +330,7 @@ inline Variational_merging_report variational_merging(const std::vector<internal
       if(mergeable(r))
       {
         const std::size_t lo = (std::min)(a, r), hi = (std::max)(a, r);
-        double allowance = 0.;
-        const double c = price(lo, hi, allowance);
-        queue.emplace(c, allowance, lo, hi, version[lo], version[hi]);
+        queue.emplace(price(lo, hi), lo, hi, version[lo], version[hi]);
       }
     }
   }
