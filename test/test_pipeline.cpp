@@ -273,7 +273,7 @@ TEST_CASE("Every setting has a name: values print and parse back, bad names and 
   for(const char* bad : {"", "two", "2x", "nan"})
     CHECK_THROWS_WITH(LS::set_option(o, "graph_cut.smoothness", bad), Catch::Contains("graph_cut.smoothness"));
   for(const char* bad : {"-1", "1.5", "+2", "many"})
-    CHECK_THROWS_WITH(LS::set_option(o, "graph_cut.band_rings", bad), Catch::Contains("graph_cut.band_rings"));
+    CHECK_THROWS_WITH(LS::set_option(o, "graph_cut.rounds", bad), Catch::Contains("graph_cut.rounds"));
   CHECK_THROWS_WITH(LS::set_option(o, "splitting.enabled", "yes"), Catch::Contains("splitting.enabled"));
   CHECK_THROWS_WITH(LS::set_option(o, "features.normalization", "by_density"),
                     Catch::Contains("features.normalization") && Catch::Contains("mean_spacing"));
@@ -445,6 +445,10 @@ TEST_CASE("The graph cut's options reach it; bad values name the option", "[pipe
   CHECK_THAT(message_of({{"graph_cut.concavity_scale", "0"}}), Catch::Contains("graph_cut.concavity_scale"));
   CHECK_THAT(message_of({{"graph_cut.data_cap", "nan"}}), Catch::Contains("graph_cut.data_cap"));
   CHECK_THAT(message_of({{"graph_cut.minimum_segment_size", "-5"}}), Catch::Contains("graph_cut.minimum_segment_size"));
+  CHECK_THAT(message_of({{"graph_cut.sdf_weight", "-1"}}), Catch::Contains("graph_cut.sdf_weight"));
+  CHECK_THAT(message_of({{"graph_cut.sdf_ratio", "1"}}), Catch::Contains("graph_cut.sdf_ratio"));
+  CHECK_THAT(message_of({{"graph_cut.sdf_ratio", "inf"}}), Catch::Contains("graph_cut.sdf_ratio"));
+  CHECK_THAT(message_of({{"graph_cut.rounds", "0"}}), Catch::Contains("graph_cut.rounds"));
 }
 
 namespace {
@@ -486,6 +490,15 @@ LS::Regions part_regions(std::vector<std::size_t> labels)
   regions.region_kind.assign(LS::internal::number_of_ids(labels), LS::Region_kind::unclassified);
   regions.region_of_point = std::move(labels);
   return regions;
+}
+
+// The C shape in two part regions split across the tube at y = 0 (label 1 where y > 0).
+LS::Regions halves_at_y0(const Stages_01& c)
+{
+  std::vector<std::size_t> labels(c.points.size());
+  for(std::size_t i = 0; i < labels.size(); ++i)
+    labels[i] = c.points[i].y() > 0. ? 1 : 0;
+  return part_regions(std::move(labels));
 }
 
 // Shape diameters of two thicknesses: 0.1 on the points of part 0, `ratio` times that on the others.
@@ -568,28 +581,77 @@ TEST_CASE("The splitting's options reach it; bad values name the option", "[pipe
   run(with({{"splitting.enabled", "false"}}), without);
   CHECK(LS::rand_index(with_splitting, cloud.labels) >= 0.97);
   CHECK(LS::rand_index(without, cloud.labels) >= 0.97);
-  // Thresholds of 0 (of both rules) take no cut with a positive normalized cut: as if
+  // Thresholds of 0 (of the three rules) take no cut with a positive normalized cut: as if
   // splitting were off.
-  run(with({{"splitting.maximum_normalized_cut", "0"}, {"splitting.neck_maximum_normalized_cut", "0"}}), zero);
+  run(with({{"splitting.maximum_normalized_cut", "0"},
+            {"splitting.neck_maximum_normalized_cut", "0"},
+            {"splitting.protrusion_maximum_normalized_cut", "0"}}),
+      zero);
   CHECK(zero == without);
 
   const auto message_of = [&](Settings settings) { return error_message(run, settings); };
   for(const char* name : {"splitting.maximum_normalized_cut", "splitting.neck_maximum_normalized_cut",
-                          "splitting.neck_maximum_ratio"})
+                          "splitting.neck_maximum_ratio", "splitting.protrusion_maximum_normalized_cut",
+                          "splitting.protrusion_maximum_part_share"})
     for(const char* bad : {"-0.5", "nan", "inf"})
       CHECK_THAT(message_of({{name, bad}}), Catch::Contains(name));
   CHECK_THAT(message_of({{"splitting.minimum_part_share", "0"}}), Catch::Contains("splitting.minimum_part_share"));
   CHECK_THAT(message_of({{"splitting.minimum_part_share", "0.5"}}), Catch::Contains("splitting.minimum_part_share"));
 }
 
+TEST_CASE("The protrusion rule cuts limbs off at their roots, measured against the limb: not a tube's "
+          "or a sphere's halves", "[pipeline][split]")
+{
+  // Only the protrusion rule may cut.
+  LS::Concave_split_options limbs_only;
+  limbs_only.maximum_normalized_cut = 0.;
+  limbs_only.neck_maximum_normalized_cut = 0.;
+  const Stages_01 table = stages_01(LS::Sample_shape::table, 6000);
+  const std::vector<std::size_t> one(table.points.size(), 0);
+  // The table's legs (about 8 % of the points each, under the part share of 0.15) are cut off:
+  // against the whole table their cuts score about 0.25, against a leg sqrt(0.08) of that.
+  CHECK(limbs_only.protrusion_maximum_part_share == 0.15);
+  const std::vector<std::size_t> split =
+    LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, limbs_only);
+  CHECK(std::set<std::size_t>(split.begin(), split.end()).size() == 5);
+  CHECK(LS::rand_index(split, table.truth) >= 0.95);
+  // Off (0), and at 0.01, well below a leg's score, nothing is cut.
+  LS::Concave_split_options strict = limbs_only;
+  strict.protrusion_maximum_normalized_cut = 0.;
+  CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
+  strict.protrusion_maximum_normalized_cut = 0.01;
+  CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
+  // Below a leg's share (8 %), the part share refuses the legs.
+  strict = limbs_only;
+  strict.protrusion_maximum_part_share = 0.04;
+  CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
+  // Halving a bent tube of uniform thickness, a torus or a sphere cuts off no limb: kept whole at
+  // the default 0.35. With a bound of 3 they are kept whole too: their best cuts halve them (more
+  // than the part share of 0.15 on the smaller side); without the part share they are cut.
+  for(LS::Sample_shape shape : {LS::Sample_shape::c_shape, LS::Sample_shape::torus, LS::Sample_shape::sphere})
+  {
+    INFO(LS::to_string(shape));
+    const Stages_01 s = stages_01(shape, 6000);
+    const std::vector<std::size_t> whole(s.points.size(), 0);
+    LS::Concave_split_options options = limbs_only;
+    CHECK(options.protrusion_maximum_normalized_cut == 0.35);
+    CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) == whole);
+    options.protrusion_maximum_normalized_cut = 3.;
+    CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) == whole);
+    options.protrusion_maximum_part_share = 0.5;
+    CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) != whole);
+  }
+}
+
 TEST_CASE("The neck rule takes longer cuts only at clear necks: the table's legs, not a tube's middle",
           "[pipeline][split]")
 {
-  // Only the neck rule may cut: the plain threshold is 0. The table's legs are cut off at
+  // Only the neck rule may cut: the plain and limb thresholds are 0. The table's legs are cut off at
   // normalized cuts of about 0.25, the legs' own best cuts lie at 2.9 and more.
   LS::Concave_split_options neck_only;
   neck_only.maximum_normalized_cut = 0.;
   neck_only.neck_maximum_normalized_cut = 2.;
+  neck_only.protrusion_maximum_normalized_cut = 0.;
   // The legs meet the top at concave rims: each cut there weighs well under 0.7 of the cuts
   // further into the leg and into the top.
   const Stages_01 table = stages_01(LS::Sample_shape::table, 6000);
@@ -632,7 +694,9 @@ TEST_CASE("Merging across weak cuts joins patches cut off along smooth lines, an
     CHECK(LS::rand_index(merged, truth) == 1.);
   }
   // A small patch cut off along a smooth line joins its neighbor: the sphere's cap above 0.9 of
-  // its height and a wedge of 0.3 rad of the torus (each about 5 % of the points).
+  // its height and a wedge of 0.3 rad of the torus (each about 5 % of the points). Two large
+  // halves would not by the score against the whole shape (a sphere's halves score about 3.6);
+  // the part score joins them (next test case).
   const auto wedge = [](const LS::internal::Point& p) {
     const double angle = std::atan2(p.y(), p.x());
     return angle >= 0. && angle < 0.3;
@@ -651,6 +715,10 @@ TEST_CASE("Merging across weak cuts joins patches cut off along smooth lines, an
     CHECK(in_patch > 150);
     CHECK(in_patch < 600);
     CHECK(LS::merge_across_weak_cuts(s.graph, s.features, patch) == std::vector<std::size_t>(s.points.size(), 0));
+    // A shape diameter per point or none: another size is an error that says so.
+    std::vector<double> short_sdf(s.points.size() - 1, 0.1);
+    CHECK_THROWS_WITH(LS::merge_across_weak_cuts(s.graph, s.features, patch, LS::Weak_cut_merging_options(), &short_sdf),
+                      Catch::Contains("shape diameters"));
   }
   // The same wedge of the table's top joins the top again; the legs stay apart. The labels come
   // out contiguous in order of first appearance.
@@ -680,9 +748,46 @@ TEST_CASE("Merging across weak cuts joins patches cut off along smooth lines, an
   CHECK(LS::rand_index(LS::merge_across_weak_cuts(table.graph, table.features, labels, off), labels) == 1.);
   LS::Weak_cut_merging_options never;
   never.minimum_normalized_cut = std::numeric_limits<double>::infinity();
+  never.minimum_part_normalized_cut = std::numeric_limits<double>::infinity();
   CHECK(LS::merge_across_weak_cuts(table.graph, table.features, labels, never) ==
         LS::merge_across_weak_cuts(table.graph, table.features, labels, off));
+  // The wedge (about 5 % of the top) is joined by either score alone.
+  LS::Weak_cut_merging_options whole_only = never, part_only = never;
+  whole_only.minimum_normalized_cut = LS::Weak_cut_merging_options().minimum_normalized_cut;
+  part_only.minimum_part_normalized_cut = LS::Weak_cut_merging_options().minimum_part_normalized_cut;
+  CHECK(LS::rand_index(LS::merge_across_weak_cuts(table.graph, table.features, labels, whole_only), truth) == 1.);
+  CHECK(LS::rand_index(LS::merge_across_weak_cuts(table.graph, table.features, labels, part_only), truth) == 1.);
   CHECK(std::set<std::size_t>(labels.begin(), labels.end()).size() == 6);
+}
+
+TEST_CASE("The part score joins large patches of a smooth surface, not parts behind concave creases",
+          "[pipeline][merge]")
+{
+  // The sphere's halves score about 3.6 against the whole sphere, under the bound of 5, but their
+  // border is long against each half: the part score (about 2.5) joins them; without it they stay.
+  const Stages_01 sphere = stages_01(LS::Sample_shape::sphere, 6000);
+  std::vector<std::size_t> halves(sphere.points.size());
+  for(std::size_t i = 0; i < halves.size(); ++i)
+    halves[i] = sphere.points[i].z() > 0. ? 1 : 0;
+  LS::Weak_cut_merging_options options;
+  CHECK(options.minimum_part_normalized_cut == 1.);
+  CHECK(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options) ==
+        std::vector<std::size_t>(halves.size(), 0));
+  options.minimum_part_normalized_cut = std::numeric_limits<double>::infinity();
+  const std::vector<std::size_t> apart = LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options);
+  CHECK(std::set<std::size_t>(apart.begin(), apart.end()).size() == 2);
+  CHECK(LS::rand_index(apart, halves) == 1.);
+  // Parts behind concave creases stay apart with the part score alone, even at half the default:
+  // the table's legs and the snowman's balls (true parts score 0.11 to 0.36).
+  options.minimum_normalized_cut = std::numeric_limits<double>::infinity();
+  options.minimum_part_normalized_cut = 0.5;
+  for(LS::Sample_shape shape : {LS::Sample_shape::table, LS::Sample_shape::snowman})
+  {
+    INFO(LS::to_string(shape));
+    const Stages_01 s = stages_01(shape, 6000);
+    const std::vector<std::size_t> truth(s.truth.begin(), s.truth.end());
+    CHECK(LS::rand_index(LS::merge_across_weak_cuts(s.graph, s.features, truth, options), truth) == 1.);
+  }
 }
 
 TEST_CASE("The merging's options reach it; bad values name the option", "[pipeline][merge]")
@@ -694,23 +799,40 @@ TEST_CASE("The merging's options reach it; bad values name the option", "[pipeli
   run(with({{"weak_cut_merging.enabled", "false"}}), without);
   CHECK(LS::rand_index(with_merging, cloud.labels) >= 0.97);
   CHECK(LS::rand_index(without, cloud.labels) >= 0.97);
-  // An infinite threshold merges nothing: as if merging were off.
-  run(with({{"weak_cut_merging.minimum_normalized_cut", "inf"}}), never);
+  // Infinite thresholds merge nothing: as if merging were off.
+  run(with({{"weak_cut_merging.minimum_normalized_cut", "inf"}, {"weak_cut_merging.minimum_part_normalized_cut", "inf"}}),
+      never);
   CHECK(never == without);
+  // A part score bound of 0 alone merges everything.
+  std::vector<int> by_part;
+  CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "inf"}, {"weak_cut_merging.minimum_part_normalized_cut", "0"}}),
+            by_part) == 1);
   // A threshold of 0 merges every pair of adjacent segments: one segment (the table is connected).
   CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "0"}}), everything) == 1);
   CHECK(std::set<int>(everything.begin(), everything.end()) == std::set<int>{0});
+  // The relaxed pass: with no segment count too small for it and a bound of 0, every pair merges
+  // although the first pass merges nothing.
+  std::vector<int> relaxed_all;
+  CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "inf"},
+                  {"weak_cut_merging.minimum_part_normalized_cut", "inf"},
+                  {"weak_cut_merging.relaxed_minimum_segments", "0"},
+                  {"weak_cut_merging.relaxed_minimum_normalized_cut", "0"}}),
+            relaxed_all) == 1);
+
   const auto message_of = [&](Settings settings) { return error_message(run, settings); };
-  for(const char* name : {"weak_cut_merging.minimum_normalized_cut", "weak_cut_merging.like_minimum_part_normalized_cut"})
+  for(const char* name : {"weak_cut_merging.minimum_normalized_cut", "weak_cut_merging.minimum_part_normalized_cut",
+                          "weak_cut_merging.relaxed_minimum_normalized_cut",
+                          "weak_cut_merging.like_minimum_part_normalized_cut"})
     for(const char* bad : {"-1", "nan"})
       CHECK_THAT(message_of({{name, bad}}), Catch::Contains(name));
+  CHECK_THAT(message_of({{"weak_cut_merging.relaxed_minimum_segments", "-1"}}),
+             Catch::Contains("weak_cut_merging.relaxed_minimum_segments"));
   for(const char* bad : {"-1", "inf", "nan"})
     CHECK_THAT(message_of({{"weak_cut_merging.like_thickness_ratio", bad}}),
                Catch::Contains("weak_cut_merging.like_thickness_ratio"));
-  CHECK_THAT(message_of({{"weak_cut_merging.concavity_scale", "0"}}), Catch::Contains("weak_cut_merging.concavity_scale"));
 }
 
-TEST_CASE("Pieces of like thickness merge when their border is long against the smaller one",
+TEST_CASE("Pieces of like thickness merge at the lower part bound",
           "[pipeline][merge]")
 {
   const double inf = std::numeric_limits<double>::infinity();
@@ -718,47 +840,105 @@ TEST_CASE("Pieces of like thickness merge when their border is long against the 
   const std::size_t n = c_shape.points.size();
   const auto count = segment_count;
   // The C shape (a bent tube of one thickness) cut in its middle: two large pieces of one part
-  // meeting across the tube, along a border that is not concave, too short against the whole
-  // shape for the first bound.
+  // meeting across the tube, along a border that is not concave. Their part score lies between
+  // 0.5 and 1 (they merge at a part bound of 0.5, not at 1, with the like-thickness rule and the
+  // score against the whole shape off).
   std::vector<std::size_t> halves(n);
   for(std::size_t i = 0; i < n; ++i)
     halves[i] = c_shape.points[i].y() > 0. ? 1 : 0;
   const std::vector<double> equal = two_thickness_sdf(halves, 1.), unlike = two_thickness_sdf(halves, 1.5);
+  LS::Weak_cut_merging_options plain;
+  plain.minimum_normalized_cut = inf;
+  plain.relaxed_minimum_normalized_cut = inf;
+  plain.like_thickness_ratio = 0.;
+  plain.minimum_part_normalized_cut = 1.;
+  REQUIRE(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, plain, &equal)) == 2);
+  plain.minimum_part_normalized_cut = 0.5;
+  REQUIRE(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, plain, &equal)) == 1);
+
+  // The defaults of the rule: ratio 1.2, part bound 0.5.
   LS::Weak_cut_merging_options options;
   CHECK(options.like_thickness_ratio == 1.2);
   CHECK(options.like_minimum_part_normalized_cut == 0.5);
+  options.minimum_normalized_cut = inf;
+  options.relaxed_minimum_normalized_cut = inf;
+  // Like thickness: merged, although the part score is below `minimum_part_normalized_cut`.
   CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options, &equal)) == 1);
-  // Thicknesses a factor 1.5 apart, no shape diameters, the rule off, or a part bound of 1: the
-  // halves stay apart.
+  // Thicknesses a factor 1.5 apart, no shape diameters, or the rule off: the halves stay apart.
   CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options, &unlike)) == 2);
   CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options)) == 2);
-  LS::Weak_cut_merging_options off = options;
-  off.like_thickness_ratio = 0.;
-  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
-  off = options;
-  off.like_minimum_part_normalized_cut = inf;
-  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
-  off = options;
-  off.like_minimum_part_normalized_cut = 1.;
-  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
+  {
+    LS::Weak_cut_merging_options off = options;
+    off.like_thickness_ratio = 0.;
+    CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
+    off = options;
+    off.like_minimum_part_normalized_cut = inf;
+    CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
+  }
   // A ratio of 1.6 admits the unlike halves (1.5 apart).
   LS::Weak_cut_merging_options wide = options;
   wide.like_thickness_ratio = 1.6;
   CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, wide, &unlike)) == 1);
-  // Parts behind concave creases stay apart: the table's legs and the snowman's balls, with
-  // one thickness everywhere.
-  for(LS::Sample_shape shape : {LS::Sample_shape::table, LS::Sample_shape::snowman})
+}
+
+TEST_CASE("When many segments remain, the merging goes on with the relaxed bound until fewer remain",
+          "[pipeline][merge]")
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  const Stages_01 sphere = stages_01(LS::Sample_shape::sphere, 6000);
+  const std::size_t n = sphere.points.size();
+  const auto count = segment_count;
+  // The sphere's halves score about 3.6 against the whole sphere: under the first bound of 5, over
+  // a relaxed bound of 3, under one of 4 (the part score off, so that only that score decides).
+  std::vector<std::size_t> halves(n);
+  for(std::size_t i = 0; i < n; ++i)
+    halves[i] = sphere.points[i].z() > 0. ? 1 : 0;
+  LS::Weak_cut_merging_options options;
+  CHECK(options.relaxed_minimum_segments == 10);
+  CHECK(options.relaxed_minimum_normalized_cut == 3.);
+  options.minimum_part_normalized_cut = inf;
+  CHECK(count(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options)) == 2); // 2 < 10 segments
+  options.relaxed_minimum_segments = 2;
+  CHECK(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options) == std::vector<std::size_t>(n, 0));
+  options.relaxed_minimum_segments = 3;
+  CHECK(count(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options)) == 2);
+  options.relaxed_minimum_segments = 2;
+  options.relaxed_minimum_normalized_cut = 4.;
+  CHECK(count(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options)) == 2);
+  // A relaxed bound not below the first one is no second pass.
+  options.relaxed_minimum_normalized_cut = 5.;
+  options.minimum_normalized_cut = 3.;
+  CHECK(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options) == std::vector<std::size_t>(n, 0));
+  options.minimum_normalized_cut = 5.;
+  CHECK(count(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options)) == 2);
+
+  // Eight lunes, the first pass off and a relaxed bound of 0 (every pair qualifies): the pass
+  // merges while at least `relaxed_minimum_segments` remain, so it stops at one fewer; at 0 it
+  // merges everything. The labels of absent ids do not count (the lunes take the even ids).
+  std::vector<std::size_t> lunes(n);
+  for(std::size_t i = 0; i < n; ++i)
   {
-    INFO(LS::to_string(shape));
-    const Stages_01 s = stages_01(shape, 6000);
-    const std::vector<std::size_t> truth(s.truth.begin(), s.truth.end());
-    const std::vector<double> one_thickness(truth.size(), 0.1);
-    CHECK(LS::rand_index(LS::merge_across_weak_cuts(s.graph, s.features, truth, options, &one_thickness), truth) == 1.);
+    const double azimuth = std::atan2(sphere.points[i].y(), sphere.points[i].x()) + CGAL_PI;
+    lunes[i] = 2 * (std::min)(std::size_t(7), std::size_t(azimuth / (CGAL_PI / 4.)));
   }
-  // A shape diameter per point or none: another size is an error that says so.
-  std::vector<double> short_sdf(n - 1, 0.1);
-  CHECK_THROWS_WITH(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options, &short_sdf),
-                    Catch::Contains("shape diameters"));
+  REQUIRE(count(lunes) == 8);
+  LS::Weak_cut_merging_options lune_options;
+  lune_options.minimum_normalized_cut = inf;
+  lune_options.minimum_part_normalized_cut = inf;
+  lune_options.relaxed_minimum_normalized_cut = 0.;
+  for(std::size_t t : {std::size_t(9), std::size_t(8), std::size_t(5), std::size_t(2), std::size_t(1), std::size_t(0)})
+  {
+    INFO("relaxed_minimum_segments " << t);
+    lune_options.relaxed_minimum_segments = t;
+    const std::vector<std::size_t> merged = LS::merge_across_weak_cuts(sphere.graph, sphere.features, lunes, lune_options);
+    CHECK(count(merged) == (t > 8 ? std::size_t(8) : t <= 1 ? std::size_t(1) : t - 1));
+    // Merging only joins lunes: every lune stays in one segment.
+    std::map<std::size_t, std::set<std::size_t> > segments_of_lune;
+    for(std::size_t i = 0; i < n; ++i)
+      segments_of_lune[lunes[i]].insert(merged[i]);
+    for(const auto& kv : segments_of_lune)
+      CHECK(kv.second.size() == 1);
+  }
 }
 
 TEST_CASE("Simplification_method: names round-trip and a bad name is reported with the valid names",
@@ -947,31 +1127,268 @@ TEST_CASE("By default, above simplification_size points the stages run on a rand
                     Catch::Contains("simplification_method"));
 }
 
-TEST_CASE("Stage 5 after the splitting is the graph cut, then the merging across weak cuts", "[stage5]")
+TEST_CASE("The graph cut's thickness term moves a border that no crease holds to where the thickness changes",
+          "[stage5][sdf]")
 {
-  // The table in one region per true part, with a wedge of 0.3 rad of its top cut off as a
-  // sixth: the graph cut keeps the parts, and the merging joins the wedge to the top again.
+  // The C shape (a bent tube) in two regions split across the tube at y = 0, where nothing
+  // holds the border: the tube is smooth and of one cross-section, and the halves mirror each
+  // other. The shape diameters say the thin side ends at y = 0.12 instead (about 4 spacings
+  // on, inside the band of 3 rings of about 0.065 each). A point's shape diameter is a mean
+  // over its neighbors, so the points within a neighbor radius (0.065) of the step are of
+  // mixed thickness; the slab looked at is 0 < y < step / 2, clearly on the thin side.
+  const Stages_01 c = stages_01(LS::Sample_shape::c_shape, 6000);
+  const std::size_t n = c.points.size();
+  const double step = 0.12;
+  const LS::Regions regions = halves_at_y0(c);
+  std::vector<std::size_t> thin_side(n);
+  std::size_t south = n, north = n;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const double y = c.points[i].y();
+    thin_side[i] = y < step ? 0 : 1;
+    if(y < -0.3)
+      south = i;
+    if(y > 0.3)
+      north = i;
+  }
+  REQUIRE(south < n);
+  REQUIRE(north < n);
+  const std::vector<double> sdf = two_thickness_sdf(thin_side, 3.), even = two_thickness_sdf(thin_side, 1.);
+  const LS::Graph_cut_options defaults;
+  CHECK(defaults.sdf_weight == 3.);
+  CHECK(defaults.sdf_ratio == 2.);
+  const auto cut = [&](const LS::Graph_cut_options& options, const std::vector<double>* diameters) {
+    return LS::boundary_graph_cut(c.points, c.graph, c.features, regions, options, diameters);
+  };
+  // The share of the points with 0 < y < step / 2 that end with the thin side's label, and
+  // whether the points far from both borders kept their side's label.
+  const auto slab_share_thin = [&](const std::vector<std::size_t>& labels) {
+    std::size_t slab = 0, thin = 0;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const double y = c.points[i].y();
+      if(y > 0. && y < step / 2)
+      {
+        ++slab;
+        thin += labels[i] == labels[south] ? 1 : 0;
+      }
+    }
+    REQUIRE(slab > 50);
+    UNSCOPED_INFO("slab of " << slab << " points, " << thin << " with the thin side's label");
+    return double(thin) / double(slab);
+  };
+  const auto far_points_kept = [&](const std::vector<std::size_t>& labels) {
+    if(labels[south] == labels[north])
+      return false;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const double y = c.points[i].y();
+      if((y < -0.3 && labels[i] != labels[south]) || (y > 0.3 && labels[i] != labels[north]))
+        return false;
+    }
+    return true;
+  };
+
+  // Without shape diameters the border stays where it was (the slab keeps the y > 0 label).
+  const std::vector<std::size_t> plain = cut(defaults, nullptr);
+  CHECK(far_points_kept(plain));
+  CHECK(slab_share_thin(plain) < 0.2);
+  // With them, it moves to the thickness step.
+  const std::vector<std::size_t> moved = cut(defaults, &sdf);
+  CHECK(far_points_kept(moved));
+  CHECK(slab_share_thin(moved) > 0.8);
+  // The term weighs thickness ratios, not thicknesses: one thickness everywhere changes
+  // nothing; nor does a weight of 0.
+  CHECK(cut(defaults, &even) == plain);
+  LS::Graph_cut_options off = defaults;
+  off.sdf_weight = 0.;
+  CHECK(cut(off, &sdf) == plain);
+  // Shape diameters must come one per point.
+  const std::vector<double> short_sdf(n - 1, 0.1);
+  CHECK_THROWS_AS(cut(defaults, &short_sdf), LS::Invalid_input_error);
+}
+
+TEST_CASE("A second round of stage 5 moves a border farther than one graph cut can", "[stage5][rounds]")
+{
+  // The C shape in two regions split across the tube at y = 0, as above, but the thin side
+  // really ends farther on than one graph cut can move the border: a point may take only a label
+  // present in its 2-ring, so one cut moves it by at most 2 rings; the second round starts from
+  // the border the first one left, and reaches the thickness step.
+  const Stages_01 c = stages_01(LS::Sample_shape::c_shape, 6000);
+  const std::size_t n = c.points.size();
+  const LS::Regions regions = halves_at_y0(c);
+  const LS::Graph_cut_options defaults;
+  CHECK(defaults.rounds == 2);
+  // How far one round moves the border: a point may take only a label present in its 2-ring,
+  // so one cut moves the border by at most 2 rings. ring[i]: the rings of point i from the
+  // y <= 0 side (n beyond 5); reach[k]: the largest y of the points at ring k.
+  std::vector<std::size_t> ring(n, n);
+  std::vector<std::size_t> front;
+  for(std::size_t i = 0; i < n; ++i)
+    if(regions.region_of_point[i] == 0)
+    {
+      ring[i] = 0;
+      front.push_back(i);
+    }
+  std::vector<double> reach(6, 0.);
+  for(std::size_t r = 1; r < reach.size(); ++r)
+  {
+    std::vector<std::size_t> next;
+    for(std::size_t i : front)
+      for(auto j : c.graph.neighbors(i))
+        if(ring[j] == n)
+        {
+          ring[j] = r;
+          next.push_back(j);
+          reach[r] = (std::max)(reach[r], c.points[j].y());
+        }
+    front.swap(next);
+  }
+  // The thin side ends 5 rings on. The slab looked at is ring 3: beyond the reach of one round
+  // (2 rings), within that of two (4), and 2 rings from the step, so its shape diameters,
+  // averaged over the neighbors, are all of the thin side.
+  const double step = reach[5];
+  INFO("reach of 2 rings " << reach[2] << ", of 5 rings " << step);
+  std::vector<std::size_t> thin_side(n);
+  std::size_t south = n, north = n;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const double y = c.points[i].y();
+    thin_side[i] = y < step ? 0 : 1;
+    if(y < -0.3)
+      south = i;
+    if(y > 2. * step)
+      north = i;
+  }
+  REQUIRE(south < n);
+  REQUIRE(north < n);
+  const std::vector<double> sdf = two_thickness_sdf(thin_side, 3.);
+  const auto slab_share_thin = [&](const std::vector<std::size_t>& labels) {
+    REQUIRE(labels[south] != labels[north]);
+    std::size_t slab = 0, thin = 0;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      if(ring[i] == 3)
+      {
+        ++slab;
+        thin += labels[i] == labels[south] ? 1 : 0;
+      }
+    }
+    REQUIRE(slab > 30);
+    UNSCOPED_INFO("slab of " << slab << " points, " << thin << " with the thin side's label");
+    return double(thin) / double(slab);
+  };
+  LS::Graph_cut_options one = defaults, two = defaults;
+  one.rounds = 1;
+  two.rounds = 2;
+  const LS::Weak_cut_merging_options merging;
+  const std::vector<std::size_t> after_one = LS::refine_segments(c.points, c.graph, c.features, regions, one, merging, &sdf);
+  // Rounds of cut and merging alone: the splitting between rounds is the next test's.
+  LS::Concave_split_options no_split;
+  no_split.between_rounds = false;
+  const std::vector<std::size_t> after_two =
+    LS::refine_segments(c.points, c.graph, c.features, regions, two, merging, &sdf, no_split);
+  // The first check confirms the setup (ring 3 is out of one round's reach); the second is the
+  // one at stake: the second round must go on from where the first left the border.
+  CHECK(slab_share_thin(after_one) < 0.2);
+  CHECK(slab_share_thin(after_two) > 0.8);
+  // One round is the graph cut, then the merging; the second round starts from its segments.
+  const std::vector<std::size_t> composed = LS::merge_across_weak_cuts(
+      c.graph, c.features, LS::boundary_graph_cut(c.points, c.graph, c.features, regions, one, &sdf), merging, &sdf);
+  CHECK(after_one == composed);
+  CHECK(after_two == LS::refine_segments(c.points, c.graph, c.features, part_regions(composed), one, merging, &sdf));
+  // Neither segment of the first round was made by its merging, so the default splitting between
+  // rounds leaves them alone.
+  CHECK(LS::refine_segments(c.points, c.graph, c.features, regions, two, merging, &sdf) == after_two);
+  LS::Graph_cut_options none = defaults;
+  none.rounds = 0;
+  CHECK_THROWS_AS(LS::refine_segments(c.points, c.graph, c.features, regions, none, merging, &sdf), LS::Invalid_input_error);
+}
+
+TEST_CASE("Between rounds, the splitting cuts off a limb that the merging joined to its body", "[stage5][rounds]")
+{
+  // The table with leg 1 (axis at (-0.5, -0.3)) in one region with the quarter of the top round
+  // it (x < -0.2, y < 0), the rest of the top in another, legs 2 to 4 in theirs. The border of
+  // the quarter runs across the flat top, far from the leg's concave root and farther than a
+  // graph cut can move it, so the first round's merging joins the quarter, and the leg with it,
+  // to the top. The splitting of the merged top cuts the leg off at its root again.
   const Stages_01 table = stages_01(LS::Sample_shape::table, 6000);
-  const std::vector<std::size_t> truth(table.truth.begin(), table.truth.end());
-  const std::size_t top = truth[std::size_t(std::max_element(table.points.begin(), table.points.end(),
-                                                              [](const auto& a, const auto& b) { return a.z() < b.z(); }) -
-                                            table.points.begin())];
-  std::vector<std::size_t> labels = truth;
-  for(std::size_t i = 0; i < labels.size(); ++i)
-    if(truth[i] == top && std::atan2(table.points[i].y(), table.points[i].x()) >= 0. &&
-       std::atan2(table.points[i].y(), table.points[i].x()) < 0.3)
-      labels[i] = 5;
-  const LS::Regions regions = part_regions(labels);
+  const std::size_t n = table.points.size();
+  std::vector<std::size_t> labels(n);
+  std::size_t centre = n;  // a point of the top far from every leg
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const auto& p = table.points[i];
+    const int part = table.truth[i];
+    const bool quarter = part == 0 && p.x() < -0.2 && p.y() < 0.;
+    labels[i] = part == 0 ? (quarter ? 1 : 0) : (part == 1 ? 1 : std::size_t(part));
+    if(part == 0 && std::abs(p.x()) < 0.1 && std::abs(p.y()) < 0.1)
+      centre = i;
+  }
+  REQUIRE(centre < n);
+  const LS::Regions regions = part_regions(std::move(labels));
+  REQUIRE(regions.number_of_regions() == 5);
+  // The share of leg 1's points in the segment of the top's centre.
+  const auto leg_share_in_top = [&](const std::vector<std::size_t>& labels) {
+    std::size_t leg = 0, with_top = 0;
+    for(std::size_t i = 0; i < n; ++i)
+      if(table.truth[i] == 1)
+      {
+        ++leg;
+        with_top += labels[i] == labels[centre] ? 1 : 0;
+      }
+    return double(with_top) / double(leg);
+  };
   const LS::Graph_cut_options cut;
   const LS::Weak_cut_merging_options merging;
-  const std::vector<double> sdf(labels.size(), 0.1);
-  const std::vector<std::size_t> refined =
-    LS::refine_segments(table.points, table.graph, table.features, regions, cut, merging, &sdf);
-  CHECK(refined == LS::merge_across_weak_cuts(table.graph, table.features,
-                                              LS::boundary_graph_cut(table.points, table.graph, table.features, regions, cut),
-                                              merging, &sdf));
-  CHECK(segment_count(refined) == 5);
-  CHECK(LS::rand_index(refined, truth) >= 0.97);
+  LS::Concave_split_options split, no_split = split;
+  CHECK(split.between_rounds);
+  no_split.between_rounds = false;
+  LS::Graph_cut_options one = cut;
+  one.rounds = 1;
+  // The setup: after one round, the leg is in the top's segment.
+  const std::vector<std::size_t> after_one = LS::refine_segments(table.points, table.graph, table.features, regions, one, merging);
+  REQUIRE(leg_share_in_top(after_one) > 0.9);
+  // Two rounds without the splitting between them keep it there; with it (the default), the
+  // leg is a segment of its own again, and the table is its top and legs.
+  const std::vector<std::size_t> kept =
+    LS::refine_segments(table.points, table.graph, table.features, regions, cut, merging, nullptr, no_split);
+  CHECK(leg_share_in_top(kept) > 0.9);
+  const std::vector<std::size_t> split_again =
+    LS::refine_segments(table.points, table.graph, table.features, regions, cut, merging, nullptr, split);
+  CHECK(leg_share_in_top(split_again) < 0.1);
+  CHECK(segment_count(split_again) == 5);
+  CHECK(LS::rand_index(split_again, table.truth) >= 0.95);
+  CHECK(LS::refine_segments(table.points, table.graph, table.features, regions, cut, merging) == split_again);
+  // The second round is the splitting of the segments the first round's merging made (those
+  // that hold more than one label of its cut; the others are frozen), then one round.
+  const std::vector<std::size_t> cut_one = LS::boundary_graph_cut(table.points, table.graph, table.features, regions, one);
+  REQUIRE(LS::merge_across_weak_cuts(table.graph, table.features, cut_one, merging) == after_one);
+  std::set<std::pair<std::size_t, std::size_t> > pieces;  // (segment, label of the cut)
+  for(std::size_t i = 0; i < n; ++i)
+    pieces.insert({after_one[i], cut_one[i]});
+  std::vector<char> frozen(segment_count(after_one), 1);
+  std::size_t previous = n;
+  for(const auto& piece : pieces)
+  {
+    if(piece.first == previous)
+      frozen[piece.first] = 0;
+    previous = piece.first;
+  }
+  CHECK(!frozen[after_one[centre]]);
+  CHECK(std::count(frozen.begin(), frozen.end(), char(1)) == 3);  // legs 2 to 4
+  const LS::Regions resplit =
+    part_regions(LS::split_at_concave_cuts(table.points, table.graph, table.features, after_one, frozen, split));
+  CHECK(split_again == LS::refine_segments(table.points, table.graph, table.features, resplit, one, merging));
+  // A segment the merging did not make is not split again: the whole table as one region stays
+  // whole, though the splitting alone cuts it into its top and legs.
+  const LS::Regions whole = part_regions(std::vector<std::size_t>(n, 0));
+  REQUIRE(segment_count(LS::split_at_concave_cuts(table.points, table.graph, table.features, whole.region_of_point, {}, split)) == 5);
+  CHECK(segment_count(LS::refine_segments(table.points, table.graph, table.features, whole, cut, merging)) == 1);
+  // Splitting off (`enabled` false) is no splitting between rounds either.
+  LS::Concave_split_options off = split;
+  off.enabled = false;
+  CHECK(LS::refine_segments(table.points, table.graph, table.features, regions, cut, merging, nullptr, off) == kept);
 }
 
 TEST_CASE("stage 5: the restricted alpha expansion finds CGAL's labels", "[stage5]")

@@ -749,21 +749,24 @@ TEST_CASE("SDF merging: boundary regions, regions without values, non-adjacent r
   }
 }
 
-TEST_CASE("SDF merging keeps the table's legs apart from its top at equal thickness: they meet through necks",
-          "[stage4][merging]")
+TEST_CASE("SDF merging does not merge across a concave border, even at equal thickness", "[stage4][merging]")
 {
-  // The table's legs are as thick (0.1) as its top: by SDF alone they are one part. Each meets
-  // the top along its cross-section, short beside its own extent.
+  // The table's legs are as thick (0.1) as its top: by SDF alone they are one part. Their
+  // border with the top is a concave crease, which the features see.
   Merging_fixture f(LS::Sample_shape::table, 6000);
   const LS::Concave_convex_features features = f.features();
   const std::vector<char> mergeable(5, 1);
   LS::Sdf_merging_options options;
-  options.threshold = 1.; // merge whatever may merge
-  const auto with_neck = LI::merge_regions_by_sdf(f.labels, 5, mergeable, f.graph, f.sdf, options, &features);
-  CHECK(check_contiguous(with_neck) == 5);
-  CHECK(same_partition(with_neck, f.labels));
-  options.minimum_neck = 0.;
-  CHECK(check_contiguous(LI::merge_regions_by_sdf(f.labels, 5, mergeable, f.graph, f.sdf, options, &features)) < 5);
+  options.threshold = 1.;      // merge whatever may merge
+  options.minimum_neck = 0.;   // the legs also meet the top through narrow necks: only the veto here
+  const auto without_veto = LI::merge_regions_by_sdf(f.labels, 5, mergeable, f.graph, f.sdf, options);
+  CHECK(check_contiguous(without_veto) < 5);
+  const auto with_veto = LI::merge_regions_by_sdf(f.labels, 5, mergeable, f.graph, f.sdf, options, &features);
+  CHECK(check_contiguous(with_veto) == 5);
+  CHECK(same_partition(with_veto, f.labels));
+  // Above 1 the veto is off.
+  options.maximum_concave_border_share = 1.5;
+  CHECK(LI::merge_regions_by_sdf(f.labels, 5, mergeable, f.graph, f.sdf, options, &features) == without_veto);
 }
 
 TEST_CASE("SDF merging joins regions across a convex crease, whatever their thickness", "[stage4][merging]")
@@ -794,7 +797,7 @@ TEST_CASE("SDF merging joins regions across a convex crease, whatever their thic
   CHECK(same_partition(joined, f.labels));
   // Without the features, or with the rule off, the faces stay apart.
   CHECK(check_contiguous(LI::merge_regions_by_sdf(faces, 11, mergeable, f.graph, f.sdf, options)) == 10);
-  options.minimum_convex_border_share.reset();
+  options.minimum_convex_border_share = 1.5;
   CHECK(check_contiguous(LI::merge_regions_by_sdf(faces, 11, mergeable, f.graph, f.sdf, options, &features)) == 10);
   // A boundary region never merges, not even across a convex crease.
   std::vector<char> frozen = mergeable;
@@ -808,14 +811,15 @@ TEST_CASE("SDF merging: a narrow neck keeps two parts of equal thickness apart",
 {
   // The dumbbell with one SDF value everywhere: by thickness everything is one part. The bar
   // meets each sphere along its cross-section, a short border beside the bar's extent; the
-  // halves of every part (cut at y = 0) share a long one. With the convex border rule off, only
-  // the neck tells them apart.
+  // halves of every part (cut at y = 0) share a long one. With the concave and convex border
+  // rules off, only the neck tells them apart.
   const Merging_fixture f(LS::Sample_shape::dumbbell);
   const LS::Concave_convex_features features = f.features();
   const std::vector<double> flat(f.sdf.size(), 1.);
   const std::vector<char> mergeable(f.number_of_regions(), 1);
   LS::Sdf_merging_options options;
-  options.minimum_convex_border_share.reset();
+  options.maximum_concave_border_share = 1.5;
+  options.minimum_convex_border_share = 1.5;
   options.minimum_neck = 0.;
   const auto without = LI::merge_regions_by_sdf(f.regions, f.number_of_regions(), mergeable, f.graph, flat, options,
                                                 &features);
@@ -831,34 +835,50 @@ TEST_CASE("SDF merging: a narrow neck keeps two parts of equal thickness apart",
                                                   options)) == 1);
 }
 
-TEST_CASE("SDF merging: a convex border joins parts whatever their thickness and their neck", "[stage4][merging]")
+TEST_CASE("SDF merging: a convex border through a narrow neck does not join parts of unlike thickness",
+          "[stage4][merging]")
 {
   // The dumbbell's features from its normals turned inward: the bar (SDF 0.24) now meets each
-  // sphere (SDF 0.7) along a convex crease, through the bar's cross-section, a narrow neck. With
-  // any pair allowed to merge by thickness, the halves of each part
-  // merge (their border is long); by the minima rule a convex crease lies inside a part, so the
-  // convex borders join the bar and the spheres too, whatever their thickness and neck.
+  // sphere (SDF 0.7) along a convex crease, as a fin's rim meets a fish's body, through the
+  // bar's cross-section, a narrow neck (the narrow-neck test). The SDF is the true one. With
+  // the concave veto off and any pair allowed to merge by thickness, the halves of each part
+  // merge (their border is long), the bar and the spheres only on their convex borders.
   const Merging_fixture f(LS::Sample_shape::dumbbell);
   const LS::Concave_convex_features features = f.features(true);
   const std::vector<char> mergeable(f.number_of_regions(), 1);
   LS::Sdf_merging_options options;
+  options.maximum_concave_border_share = 1.5;
   options.threshold = 1.;
   const auto merge = [&](const LS::Sdf_merging_options& o) {
     return LI::merge_regions_by_sdf(f.regions, f.number_of_regions(), mergeable, f.graph, f.sdf, o, &features);
   };
-  CHECK(check_contiguous(merge(options)) == 1);
-  // With the convex rule off, the bar stays apart: the neck alone holds it.
+  // The defaults: the bar stays apart from the spheres.
+  REQUIRE(options.maximum_convex_thickness_ratio < 0.7 / 0.24);
+  const auto with = merge(options);
+  CHECK(check_contiguous(with) == 3);
+  CHECK(same_partition(with, f.labels));
+  // A ratio above the parts' own, or infinite (the rule as it was), or no neck at all: the
+  // convex borders join everything.
   LS::Sdf_merging_options o = options;
-  o.minimum_convex_border_share.reset();
-  CHECK(same_partition(merge(o), f.labels));
-  // Shares outside [0, 1] name the setting; `none` reaches the options by name.
+  o.maximum_convex_thickness_ratio = 4.;
+  CHECK(check_contiguous(merge(o)) == 1);
+  o.maximum_convex_thickness_ratio = std::numeric_limits<double>::infinity();
+  CHECK(check_contiguous(merge(o)) == 1);
+  o = options;
+  o.minimum_neck = 0.;
+  CHECK(check_contiguous(merge(o)) == 1);
+  // With the convex rule off, the bar stays apart too: the neck alone holds it.
   o = options;
   o.minimum_convex_border_share = 1.5;
-  CHECK_THROWS_WITH(merge(o), Catch::Matchers::Contains("sdf_merging.minimum_convex_border_share"));
+  CHECK(same_partition(merge(o), f.labels));
+  // A bad ratio names the parameter.
   o = options;
-  o.minimum_convex_border_share = -0.1;
-  CHECK_THROWS_WITH(merge(o), Catch::Matchers::Contains("sdf_merging.minimum_convex_border_share"));
+  o.maximum_convex_thickness_ratio = 0.5;
+  CHECK_THROWS_WITH(merge(o), Catch::Matchers::Contains("sdf_merging.maximum_convex_thickness_ratio"));
+  o.maximum_convex_thickness_ratio = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(merge(o), Catch::Matchers::Contains("sdf_merging.maximum_convex_thickness_ratio"));
+  // The option's name reaches the options.
   LS::Segmentation_options all;
-  LS::set_option(all, "sdf_merging.minimum_convex_border_share", "none");
-  CHECK_FALSE(LI::sdf_merging_options(LP::segmentation_options(all)).minimum_convex_border_share.has_value());
+  LS::set_option(all, "sdf_merging.maximum_convex_thickness_ratio", "3");
+  CHECK(LI::sdf_merging_options(LP::segmentation_options(all)).maximum_convex_thickness_ratio == 3.);
 }

@@ -51,6 +51,24 @@ struct Graph_cut_options
   /// segment they share most edges with; larger pieces become segments of their own. Default:
   /// none given, max(10, n / 1000) for n points.
   std::optional<std::size_t> minimum_segment_size;
+  /// When shape diameters are given, the data term of a point for a label also holds
+  /// `sdf_weight * min(1, (ln(s / m) / ln(sdf_ratio))^2)`, where s is the point's shape
+  /// diameter (the geometric mean over the point and its graph neighbors that have one) and m
+  /// the label's (the median over its points outside the band): a point whose thickness is
+  /// `sdf_ratio` times the label's, or more, or less, pays `sdf_weight`. Where a limb meets a
+  /// body without a concave crease (a shoulder, a hip, a finger's back), the quadric proxies
+  /// and the smoothness hold the border nowhere in particular; the thickness holds it where
+  /// the limb ends. 0: no thickness term. Default 3.
+  double sdf_weight = 3.;
+  /// The thickness ratio at which a point pays the whole `sdf_weight`; greater than 1.
+  /// Default 2: a limb is usually at least half as thick as what it grows from.
+  double sdf_ratio = 2.;
+  /// Rounds of graph cut and merging in `refine_segments()` (stage 5 of `segment_point_set()`;
+  /// `boundary_graph_cut()` itself cuts once), at least 1. After the first round's merging, a
+  /// second round cuts again with the merged segments as labels, so the borders are placed with
+  /// the proxies and median thicknesses of the final parts, and merges again across the borders
+  /// it finds. Default 2.
+  std::size_t rounds = 2;
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -65,6 +83,12 @@ inline void check_graph_cut_options(const Graph_cut_options& o)
                               std::to_string(o.concavity_scale));
   if(!(o.data_cap > 0.) || !std::isfinite(o.data_cap))
     throw Invalid_input_error("graph_cut.data_cap must be finite and positive, got " + std::to_string(o.data_cap));
+  if(!(o.sdf_weight >= 0.) || !std::isfinite(o.sdf_weight))
+    throw Invalid_input_error("graph_cut.sdf_weight must be finite and non-negative, got " + std::to_string(o.sdf_weight));
+  if(!(o.sdf_ratio > 1.) || !std::isfinite(o.sdf_ratio))
+    throw Invalid_input_error("graph_cut.sdf_ratio must be finite and greater than 1, got " + std::to_string(o.sdf_ratio));
+  if(o.rounds < 1)
+    throw Invalid_input_error("graph_cut.rounds must be at least 1");
 }
 
 // Alpha expansion (Boykov, Veksler and Zabih) of the Potts energy
@@ -318,8 +342,9 @@ inline std::vector<std::size_t> split_disconnected_segments(const Neighborhood_g
   Boost backend, each expansion a max-flow) over the symmetric kNN graph restricted to the
   band, with
   - a data term: the squared Sampson distance of the point to the label's `Quadric_proxy`,
-    in squared mean spacings, capped at `data_cap`; labels absent from the point's 2-ring are
-    forbidden;
+    in squared mean spacings, capped at `data_cap`, plus, when `sdf` is given, a thickness term
+    (`Graph_cut_options::sdf_weight`) that grows with the ratio of the point's shape diameter to
+    the label's; labels absent from the point's 2-ring are forbidden;
   - a smoothness term on each cut edge: `smoothness * exp(-(max(0, -c_ij)/concavity_scale)^2)`,
     cheap across concave edges and dear across convex or planar ones (the minima rule); an
     edge to a point outside the band adds its cost to the data term.
@@ -331,8 +356,11 @@ inline std::vector<std::size_t> split_disconnected_segments(const Neighborhood_g
   \param features the concave-convex features over `graph` (stage 1), for the smoothness term.
   \param regions the regions after stage 4 (or any earlier stage), with their kinds.
   \param options the parameters.
+  \param sdf optional: one shape diameter per point (stage 4; `no_sdf_value`, or any value that
+         is not finite and positive, where there is none), for the thickness term.
   \pre `points`, `features` and `regions.region_of_point` have `graph.number_of_points()` entries,
        and every point has a region.
+  \throws Invalid_input_error if `sdf` is given and its size is not the number of points.
 
   \return the segment of every point.
 */
@@ -340,9 +368,13 @@ inline std::vector<std::size_t> boundary_graph_cut(const std::vector<internal::P
                                                    const Neighborhood_graph& graph,
                                                    const Concave_convex_features& features,
                                                    const Regions& regions,
-                                                   const Graph_cut_options& options = Graph_cut_options())
+                                                   const Graph_cut_options& options = Graph_cut_options(),
+                                                   const std::vector<double>* sdf = nullptr)
 {
   const std::size_t n = graph.number_of_points();
+  if(sdf != nullptr && sdf->size() != n)
+    throw Invalid_input_error("boundary_graph_cut: " + std::to_string(sdf->size()) + " shape diameters for " +
+                              std::to_string(n) + " points");
   const std::size_t R = regions.number_of_regions();
   internal::check_graph_cut_options(options);
   const std::size_t minimum_size =
@@ -431,6 +463,59 @@ inline std::vector<std::size_t> boundary_graph_cut(const std::vector<internal::P
       if(!members[l].empty())
         proxy[l].fit(points, core[l].size() >= 20 ? core[l] : members[l]);
 
+    // The thickness term: a band point's log shape diameter is the mean over itself and its
+    // neighbors that have one (stage 4 shoots rays from every 4th point by default); a label's
+    // is the median over its core points (over all its points if fewer than 10 of those have one).
+    const bool use_sdf = sdf != nullptr && options.sdf_weight > 0.;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> point_log_sdf(use_sdf ? n : 0, nan), label_log_sdf(K, nan);
+    if(use_sdf)
+    {
+      std::vector<double> log_sdf(n, nan); // NaN where there is no shape diameter
+      for(std::size_t i = 0; i < n; ++i)
+        if(internal::is_shape_diameter((*sdf)[i]))
+          log_sdf[i] = std::log((*sdf)[i]);
+      for(std::size_t i : band) // only band points have a data term
+      {
+        double sum = 0.;
+        int count = 0;
+        const auto add = [&](std::size_t j) {
+          if(std::isfinite(log_sdf[j]))
+          {
+            sum += log_sdf[j];
+            ++count;
+          }
+        };
+        add(i);
+        for(auto j : graph.neighbors(i))
+          add(j);
+        if(count > 0)
+          point_log_sdf[i] = sum / count;
+      }
+      for(std::size_t l = 0; l < K; ++l)
+      {
+        std::vector<double> values;
+        for(const std::vector<std::size_t>* points_of_label : {&core[l], &members[l]})
+        {
+          values.clear();
+          for(std::size_t i : *points_of_label)
+            if(std::isfinite(log_sdf[i]))
+              values.push_back(log_sdf[i]);
+          if(values.size() >= 10)
+            break;
+        }
+        if(!values.empty())
+          label_log_sdf[l] = internal::upper_median(values);
+      }
+    }
+    const double log_sdf_ratio = std::log(options.sdf_ratio);
+    const auto thickness_cost = [&](std::size_t l, std::size_t i) {
+      if(!use_sdf || !std::isfinite(point_log_sdf[i]) || !std::isfinite(label_log_sdf[l]))
+        return 0.;
+      const double d = (point_log_sdf[i] - label_log_sdf[l]) / log_sdf_ratio;
+      return options.sdf_weight * (std::min)(d * d, 1.);
+    };
+
     const double unit = (std::max)(graph.mean_spacing() * graph.mean_spacing(), 1e-300);
     const double forbidden = 1e6;
     const auto edge_cost = [&](std::size_t entry) {
@@ -457,7 +542,7 @@ inline std::vector<std::size_t> boundary_graph_cut(const std::vector<internal::P
       std::sort(near.begin(), near.end());
       near.erase(std::unique(near.begin(), near.end()), near.end());
       for(std::size_t l : near)
-        cost[l][b] = (std::min)(proxy[l].squared_distance(points[i]) / unit, options.data_cap);
+        cost[l][b] = (std::min)(proxy[l].squared_distance(points[i]) / unit, options.data_cap) + thickness_cost(l, i);
       for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
       {
         const std::size_t j = graph.target(e);

@@ -49,6 +49,10 @@ struct Concave_split_options
 {
   /// Split at all. Default true.
   bool enabled = true;
+  /// In `refine_segments()`, split again, before the next round's graph cut, the segments that
+  /// a round's merging made (only when `enabled`): a limb merged with a patch of the body round
+  /// its root now has that concave root inside it. Default true.
+  bool between_rounds = true;
   /// A cut is taken if `sqrt(n)` times its normalized cut is at most this, `n` the number of
   /// points, whatever its shape along the sweep. Default 0.6.
   double maximum_normalized_cut = 0.6;
@@ -61,6 +65,16 @@ struct Concave_split_options
   /// counts. A bent tube of uniform thickness has no neck (0.6 to 0.9), a table's legs have
   /// (about 0.2). Default 0.7.
   double neck_maximum_ratio = 0.7;
+  /// A cut is also taken if `sqrt(m)` times its normalized cut is at most this, `m` the number
+  /// of points of its smaller part: the cut measured against the part it cuts off instead of
+  /// the whole shape. For a limb of length `L` and girth `P` cut off at its root it is about
+  /// `sqrt(P / L)` whatever the size of the rest, so short limbs of a large shape are cut off,
+  /// while halving a body or a bent tube is not. 0 turns the rule off. Default 0.35.
+  double protrusion_maximum_normalized_cut = 0.35;
+  /// The protrusion rule applies only to a cut whose smaller part holds at most this share of
+  /// the segment's points: a limb is clearly smaller than what it is cut from, while a cut near
+  /// the middle of a long tube halves it. 0.5 or more: no restriction. Default 0.15.
+  double protrusion_maximum_part_share = 0.15;
   /// A cut is taken only if it runs round a neck: the points along it (those with a neighbor
   /// across it) have on average at least this share of convex and weak-convex relations. It
   /// keeps the floor of a cavity (a cup's bottom, bounded by a concave ring inside a concave
@@ -92,6 +106,8 @@ inline void check_concave_split_options(const Concave_split_options& o)
   check_bound(o.maximum_normalized_cut, "splitting.maximum_normalized_cut", "");
   check_bound(o.neck_maximum_normalized_cut, "splitting.neck_maximum_normalized_cut", "");
   check_bound(o.neck_maximum_ratio, "splitting.neck_maximum_ratio", "");
+  check_bound(o.protrusion_maximum_normalized_cut, "splitting.protrusion_maximum_normalized_cut", " (0: off)");
+  check_bound(o.protrusion_maximum_part_share, "splitting.protrusion_maximum_part_share", " (0.5 or more: no restriction)");
   if(!(o.minimum_part_share > 0.) || !(o.minimum_part_share < 0.5))
     throw Invalid_input_error("splitting.minimum_part_share must lie in (0, 0.5), got " + std::to_string(o.minimum_part_share));
   if(!(o.minimum_convex_share >= 0.) || !(o.minimum_convex_share <= 1.))
@@ -207,7 +223,9 @@ inline double neck_ratio(const std::vector<double>& cut_at, std::size_t prefix)
   the cut of least normalized cut whose parts both hold at least `minimum_part_share` of the
   points. The cut is taken when `sqrt(n)` times its normalized cut is at most
   `maximum_normalized_cut`, or at most `neck_maximum_normalized_cut` where the cut is a clear
-  neck along the sweep (`neck_maximum_ratio`), and the points along it have at least
+  neck along the sweep (`neck_maximum_ratio`), or when `sqrt(m)` times it is at most
+  `protrusion_maximum_normalized_cut`, `m` the points of the smaller part, itself at most
+  `protrusion_maximum_part_share` of the segment, and the points along it have at least
   `minimum_convex_share` convex relations; both parts are then looked at again, until no cut is
   taken. The cells only make
   the eigenproblem smaller: a union of cells has the normalized cut of its points.
@@ -399,9 +417,12 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
     if(best_prefix == 0)
       continue;
     const double score = best * std::sqrt(double(n));
+    const double limb_score = best * std::sqrt(double((std::min)(best_prefix, m - best_prefix)));
     if(!(score <= options.maximum_normalized_cut) &&
        !(score <= options.neck_maximum_normalized_cut &&
-         internal::neck_ratio(cut_at, best_prefix) <= options.neck_maximum_ratio))
+         internal::neck_ratio(cut_at, best_prefix) <= options.neck_maximum_ratio) &&
+       !(limb_score <= options.protrusion_maximum_normalized_cut &&
+         double((std::min)(best_prefix, m - best_prefix)) <= options.protrusion_maximum_part_share * double(m)))
       continue;
     std::fill(side.begin(), side.end(), 0);
     for(std::size_t p = 0; p < best_prefix; ++p)
@@ -443,19 +464,31 @@ struct Weak_cut_merging_options
   /// least this, `n` the number of points: their border is too long, or too little concave, to
   /// be a cut the splitting would take. Default 5.
   double minimum_normalized_cut = 5.;
+  /// They also merge when `sqrt(m)` times that normalized cut is at least this, `m` the number of
+  /// points of the smaller one: the border measured against the segment it would cut off, as the
+  /// splitting's protrusion rule measures limbs. A part cut off along a concave crease scores low
+  /// whatever its size, a patch of a smooth surface whose border is about as long as the patch is
+  /// wide scores high (a disc on a plane about `4 sqrt(k) / (3 pi)`, 1.7 for `k` = 16 neighbors,
+  /// whatever its size). Infinity: never. Default 1.
+  double minimum_part_normalized_cut = 1.;
   /// Scale of the concavity in the edge weight, as in stage 5. Default 0.05.
   double concavity_scale = 0.05;
   /// Weight floor, as in `Concave_split_options`. Default 0.001.
   double weight_floor = 1e-3;
+  /// When the merging stops with at least this many segments, it goes on with
+  /// `relaxed_minimum_normalized_cut` in place of `minimum_normalized_cut`, as long as that many
+  /// segments remain: a shape seldom has many parts. Default 10.
+  std::size_t relaxed_minimum_segments = 10;
+  /// The bound of that second pass; a value not below `minimum_normalized_cut` leaves nothing
+  /// for it to do. Default 3.
+  double relaxed_minimum_normalized_cut = 3.;
   /// When shape diameters are given, two segments whose median shape diameters differ by at
-  /// most this factor also merge when `sqrt(m)` times their normalized cut is at least
-  /// `like_minimum_part_normalized_cut`, `m` the number of points of the smaller one: the
-  /// border measured against the segment it would cut off. Pieces of one body of one thickness
-  /// (a noisy sphere cut into patches) meet along borders as long as the pieces are wide,
-  /// while a part cut off along a concave crease or a neck scores low whatever its size. A
-  /// ratio below 1 holds for no pair. Default 1.2.
+  /// most this factor merge at the part score `like_minimum_part_normalized_cut` instead of
+  /// `minimum_part_normalized_cut`: large pieces of one smooth body of one thickness meet along
+  /// a long border that is hardly concave, whose part score is still low because the pieces
+  /// are large against it. A ratio below 1 holds for no pair. Default 1.2.
   double like_thickness_ratio = 1.2;
-  /// The bound of pairs of like thickness (see `like_thickness_ratio`). Default 0.5.
+  /// The part-score bound of pairs of like thickness (see `like_thickness_ratio`). Default 0.5.
   double like_minimum_part_normalized_cut = 0.5;
 };
 
@@ -464,11 +497,13 @@ namespace internal {
 
 inline void check_weak_cut_merging_options(const Weak_cut_merging_options& o)
 {
-  check_bound(o.minimum_normalized_cut, "weak_cut_merging.minimum_normalized_cut", " (infinity: never)", false);
+  check_bound(o.minimum_normalized_cut, "weak_cut_merging.minimum_normalized_cut", "", false);
+  check_bound(o.minimum_part_normalized_cut, "weak_cut_merging.minimum_part_normalized_cut", " (infinity: off)", false);
+  check_bound(o.relaxed_minimum_normalized_cut, "weak_cut_merging.relaxed_minimum_normalized_cut", " (infinity: off)", false);
   if(!(o.like_thickness_ratio >= 0.) || !std::isfinite(o.like_thickness_ratio))
-    throw Invalid_input_error("weak_cut_merging.like_thickness_ratio must be finite and non-negative (below 1: no pair), got " +
+    throw Invalid_input_error("weak_cut_merging.like_thickness_ratio must be finite and non-negative (below 1: off), got " +
                               std::to_string(o.like_thickness_ratio));
-  check_bound(o.like_minimum_part_normalized_cut, "weak_cut_merging.like_minimum_part_normalized_cut", " (infinity: never)", false);
+  check_bound(o.like_minimum_part_normalized_cut, "weak_cut_merging.like_minimum_part_normalized_cut", " (infinity: off)", false);
   if(!(o.concavity_scale > 0.) || !std::isfinite(o.concavity_scale))
     throw Invalid_input_error("weak_cut_merging.concavity_scale must be finite and positive, got " +
                               std::to_string(o.concavity_scale));
@@ -483,14 +518,18 @@ inline void check_weak_cut_merging_options(const Weak_cut_merging_options& o)
   Merges adjacent segments whose border is not a cheap cut: the converse of
   `split_at_concave_cuts()`. For two adjacent segments `A` and `B`, with `W` the summed weight of
   the kNN edges between them and `vol(A)`, `vol(B)` those of the edges of each within `A` and
-  `B`, the score is `sqrt(n) (W / vol(A) + W / vol(B))`. A pair qualifies when its score is at
-  least `minimum_normalized_cut`; the pair that exceeds it by the largest factor merges, the
-  scores of the merged segment are updated, and so on, until no pair qualifies: a small patch,
-  or a patch cut off along a line that is hardly concave, joins its neighbor; parts separated
-  by a concave crease or a neck stay apart. When `sdf` is given, a pair whose median shape
-  diameters (over the points with a value; the medians of merged segments are taken again)
-  differ by at most `like_thickness_ratio` also qualifies when `sqrt(m)` times its normalized
-  cut is at least `like_minimum_part_normalized_cut`, `m` the points of the smaller segment.
+  `B`, the score is `sqrt(n) (W / vol(A) + W / vol(B))`, and the part score `sqrt(m) (W / vol(A) +
+  W / vol(B))`, `m` the number of points of the smaller of `A` and `B`. A pair qualifies when its
+  score is at least `minimum_normalized_cut` or its part score at least
+  `minimum_part_normalized_cut`; the pair that exceeds its threshold by the largest factor merges,
+  the scores of the merged segment are updated, and so on, until no pair qualifies: a small
+  patch, or a patch of a smooth body cut off along a line that is hardly concave, joins its
+  neighbor; parts separated by a concave crease or a neck stay apart. When no pair qualifies and
+  at least `relaxed_minimum_segments` segments remain, the merging goes on with
+  `relaxed_minimum_normalized_cut` in place of `minimum_normalized_cut` until fewer remain or no
+  pair qualifies. When `sdf` is given, a pair whose median shape diameters (over the points with
+  a value; the medians of merged segments are taken again) differ by at most
+  `like_thickness_ratio` also qualifies at the part score `like_minimum_part_normalized_cut`.
 
   Deterministic: ties are broken by the smaller labels.
 
@@ -515,164 +554,185 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
     throw Invalid_input_error("merge_across_weak_cuts: " + std::to_string(sdf->size()) + " shape diameters for " +
                               std::to_string(n) + " points");
   const std::size_t K = internal::number_of_ids(labels);
-  if(!options.enabled || n == 0 || K < 2)
-    return internal::relabel_by_first_appearance(labels, K);
-  // inside[a]: weight of the entries within a (both directions); cut[a]: per neighbor b, the
-  // weight of the entries from a to b.
-  struct Border
+  if(options.enabled && n > 0 && K > 1)
   {
-    std::size_t neighbor;
-    double weight;
-  };
-  std::vector<double> inside(K, 0.);
-  std::vector<std::vector<Border> > cut(K);
-  for(std::size_t i = 0; i < n; ++i)
-    for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
+    // inside[a]: weight of the entries within a (both directions); cut[a]: per neighbor b, the
+    // weight of the entries from a to b.
+    struct Border
     {
-      const std::size_t j = graph.target(e);
-      if(j == i)
-        continue;
-      const double w = internal::cut_weight(features.relation(e), options.concavity_scale, options.weight_floor);
-      const std::size_t a = labels[i], b = labels[j];
-      if(a == b)
-        inside[a] += w;
-      else
-        cut[a].push_back(Border{b, w});
-    }
-  // Rows sorted by neighbor with summed weights.
-  const auto normalize = [](std::vector<Border>& row) {
-    std::sort(row.begin(), row.end(), [](const Border& x, const Border& y) { return x.neighbor < y.neighbor; });
-    std::size_t out = 0;
-    for(std::size_t t = 0; t < row.size(); ++t)
-    {
-      if(out > 0 && row[out - 1].neighbor == row[t].neighbor)
-        row[out - 1].weight += row[t].weight;
-      else
-        row[out++] = row[t];
-    }
-    row.resize(out);
-  };
-  for(auto& row : cut)
-    normalize(row);
-  // The weight of the entries between a and b. The graph is symmetric, so the two directions
-  // agree up to rounding: average them.
-  const auto weight_between = [&](std::size_t a, std::size_t b) {
-    double between = 0.;
-    for(const auto& e : cut[a])
-      if(e.neighbor == b)
-        between += 0.5 * e.weight;
-    for(const auto& e : cut[b])
-      if(e.neighbor == a)
-        between += 0.5 * e.weight;
-    return between;
-  };
-  const auto normalized_cut = [&](std::size_t a, std::size_t b) {
-    const double w = weight_between(a, b);
-    const double va = inside[a] + w, vb = inside[b] + w;
-    return va > 0. && vb > 0. ? w / va + w / vb : 0.;
-  };
-  // How far a value exceeds its bound: merged while at least 1 (a bound of 0 is always
-  // exceeded, an infinite one never).
-  const auto exceeds = [](double value, double bound) {
-    return bound > 0. ? value / bound : std::numeric_limits<double>::infinity();
-  };
-  // The points of each segment, and for the like-thickness rule the valid shape diameters of
-  // each and their median.
-  std::vector<double> size(K, 0.);
-  for(std::size_t l : labels)
-    size[l] += 1.;
-  const bool use_sdf = sdf != nullptr && options.like_thickness_ratio >= 1. &&
-                       std::isfinite(options.like_minimum_part_normalized_cut);
-  std::vector<std::vector<double> > sdf_values(use_sdf ? K : 0);
-  std::vector<double> sdf_median(K, 0.);
-  if(use_sdf)
-  {
+      std::size_t neighbor;
+      double weight;
+    };
+    std::vector<double> inside(K, 0.);
+    std::vector<std::vector<Border> > cut(K);
     for(std::size_t i = 0; i < n; ++i)
-      if(internal::is_shape_diameter((*sdf)[i]))
-        sdf_values[labels[i]].push_back((*sdf)[i]);
-    for(std::size_t a = 0; a < K; ++a)
-      sdf_median[a] = internal::upper_median(sdf_values[a]);
-  }
-  const auto like_thickness = [&](std::size_t a, std::size_t b) {
-    if(!use_sdf || !(sdf_median[a] > 0.) || !(sdf_median[b] > 0.))
-      return false;
-    const double high = (std::max)(sdf_median[a], sdf_median[b]), low = (std::min)(sdf_median[a], sdf_median[b]);
-    return high / low <= options.like_thickness_ratio;
-  };
-  const double root_n = std::sqrt(double(n));
-  const auto priority = [&](std::size_t a, std::size_t b) {
-    const double c = normalized_cut(a, b);
-    const double whole = exceeds(root_n * c, options.minimum_normalized_cut);
-    if(!like_thickness(a, b))
-      return whole;
-    return (std::max)(whole, exceeds(std::sqrt((std::min)(size[a], size[b])) * c,
-                                     options.like_minimum_part_normalized_cut));
-  };
-  std::vector<std::size_t> parent(K);
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  std::vector<char> alive(K, 1);
-  for(;;)
-  {
-    double best = -1.;
-    std::size_t best_a = 0, best_b = 0;
-    for(std::size_t a = 0; a < K; ++a)
-      if(alive[a])
-        for(const auto& e : cut[a])
-          if(e.neighbor > a)
-          {
-            const double s = priority(a, e.neighbor);
-            if(s > best)
-            {
-              best = s;
-              best_a = a;
-              best_b = e.neighbor;
-            }
-          }
-    if(!(best >= 1.))
-      break;
-    // b into a.
-    const std::size_t a = best_a, b = best_b;
-    inside[a] += inside[b] + weight_between(a, b) * 2.;
-    size[a] += size[b];
+      for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
+      {
+        const std::size_t j = graph.target(e);
+        if(j == i)
+          continue;
+        const double w = internal::cut_weight(features.relation(e), options.concavity_scale, options.weight_floor);
+        const std::size_t a = labels[i], b = labels[j];
+        if(a == b)
+          inside[a] += w;
+        else
+          cut[a].push_back(Border{b, w});
+      }
+    // Rows sorted by neighbor with summed weights.
+    const auto normalize = [](std::vector<Border>& row) {
+      std::sort(row.begin(), row.end(), [](const Border& x, const Border& y) { return x.neighbor < y.neighbor; });
+      std::size_t out = 0;
+      for(std::size_t t = 0; t < row.size(); ++t)
+      {
+        if(out > 0 && row[out - 1].neighbor == row[t].neighbor)
+          row[out - 1].weight += row[t].weight;
+        else
+          row[out++] = row[t];
+      }
+      row.resize(out);
+    };
+    for(auto& row : cut)
+      normalize(row);
+    // The weight of the entries between a and b. The graph is symmetric, so the two directions
+    // agree up to rounding: average them.
+    const auto weight_between = [&](std::size_t a, std::size_t b) {
+      double between = 0.;
+      for(const auto& e : cut[a])
+        if(e.neighbor == b)
+          between += 0.5 * e.weight;
+      for(const auto& e : cut[b])
+        if(e.neighbor == a)
+          between += 0.5 * e.weight;
+      return between;
+    };
+    const double root_n = std::sqrt(double(n));
+    const auto normalized_cut = [&](std::size_t a, std::size_t b) {
+      const double w = weight_between(a, b);
+      const double va = inside[a] + w, vb = inside[b] + w;
+      return va > 0. && vb > 0. ? w / va + w / vb : 0.;
+    };
+    // The points of each segment, for the part score.
+    std::vector<double> size(K, 0.);
+    for(std::size_t l : labels)
+      size[l] += 1.;
+    // How far a pair exceeds its thresholds: merged while at least 1 (a threshold of 0 is always
+    // exceeded, an infinite one never).
+    const auto exceeds = [](double value, double threshold) {
+      return threshold > 0. ? value / threshold : std::numeric_limits<double>::infinity();
+    };
+    // The bound on the score against the whole shape: `minimum_normalized_cut`, then, once no
+    // pair qualifies and many segments remain, the relaxed bound.
+    double whole_bound = options.minimum_normalized_cut;
+    const auto priority = [&](std::size_t a, std::size_t b) {
+      const double c = normalized_cut(a, b);
+      return (std::max)(exceeds(root_n * c, whole_bound),
+                        exceeds(std::sqrt((std::min)(size[a], size[b])) * c, options.minimum_part_normalized_cut));
+    };
+    const bool relaxable = options.relaxed_minimum_normalized_cut < options.minimum_normalized_cut;
+    bool relaxed = false;
+    // The segments that hold points (the labels may skip some ids).
+    std::size_t alive_count = 0;
+    for(double m : size)
+      alive_count += m > 0. ? 1 : 0;
+    std::vector<std::size_t> parent(K);
+    std::iota(parent.begin(), parent.end(), std::size_t(0));
+    std::vector<char> alive(K, 1);
+    // The like-thickness rule: the valid SDF values of each segment and their median.
+    const bool like_rule = options.like_thickness_ratio >= 1. && std::isfinite(options.like_minimum_part_normalized_cut);
+    const bool use_sdf = sdf != nullptr && like_rule;
+    std::vector<std::vector<double> > sdf_values(use_sdf ? K : 0);
+    std::vector<double> sdf_median(K, 0.);
+    const auto thickness_ratio = [&](std::size_t a, std::size_t b) {
+      return sdf_median[a] > sdf_median[b] ? sdf_median[a] / sdf_median[b] : sdf_median[b] / sdf_median[a];
+    };
+    const auto update_median = [&](std::size_t a) { sdf_median[a] = internal::upper_median(sdf_values[a]); };
     if(use_sdf)
     {
-      sdf_values[a].insert(sdf_values[a].end(), sdf_values[b].begin(), sdf_values[b].end());
-      std::vector<double>().swap(sdf_values[b]);
-      sdf_median[a] = internal::upper_median(sdf_values[a]);
+      for(std::size_t i = 0; i < n; ++i)
+        if(internal::is_shape_diameter((*sdf)[i]))
+          sdf_values[labels[i]].push_back((*sdf)[i]);
+      for(std::size_t a = 0; a < K; ++a)
+        update_median(a);
     }
-    std::vector<Border> row;
-    for(const auto& e : cut[a])
-      if(e.neighbor != b)
-        row.push_back(e);
-    for(const auto& e : cut[b])
-      if(e.neighbor != a)
-        row.push_back(e);
-    normalize(row);
-    cut[a] = std::move(row);
-    cut[b].clear();
-    alive[b] = 0;
-    parent[b] = a;
-    for(std::size_t c = 0; c < K; ++c)
+    // Pieces of like thickness qualify at the lower part bound.
+    const auto like_priority = [&](std::size_t a, std::size_t b) {
+      if(!use_sdf || !(sdf_median[a] > 0.) || !(sdf_median[b] > 0.) ||
+         thickness_ratio(a, b) > options.like_thickness_ratio)
+        return 0.;
+      return exceeds(std::sqrt((std::min)(size[a], size[b])) * normalized_cut(a, b), options.like_minimum_part_normalized_cut);
+    };
+    for(;;)
     {
-      if(!alive[c] || c == a)
+      double best = -1.;
+      std::size_t best_a = 0, best_b = 0;
+      for(std::size_t a = 0; a < K; ++a)
+        if(alive[a])
+          for(const auto& e : cut[a])
+            if(e.neighbor > a)
+            {
+              const double s = (std::max)(priority(a, e.neighbor), like_priority(a, e.neighbor));
+              if(s > best)
+              {
+                best = s;
+                best_a = a;
+                best_b = e.neighbor;
+              }
+            }
+      if(!(best >= 1.))
+      {
+        if(relaxed || !relaxable || alive_count < options.relaxed_minimum_segments)
+          break;
+        relaxed = true;
+        whole_bound = options.relaxed_minimum_normalized_cut;
         continue;
-      bool touched = false;
-      for(auto& e : cut[c])
-        if(e.neighbor == b)
-        {
-          e.neighbor = a;
-          touched = true;
-        }
-      if(touched)
-        normalize(cut[c]);
+      }
+      if(relaxed && alive_count < options.relaxed_minimum_segments)
+        break;
+      // b into a.
+      const std::size_t a = best_a, b = best_b;
+      --alive_count;
+      inside[a] += inside[b] + weight_between(a, b) * 2.;
+      size[a] += size[b];
+      std::vector<Border> row;
+      for(const auto& e : cut[a])
+        if(e.neighbor != b)
+          row.push_back(e);
+      for(const auto& e : cut[b])
+        if(e.neighbor != a)
+          row.push_back(e);
+      normalize(row);
+      cut[a] = std::move(row);
+      cut[b].clear();
+      alive[b] = 0;
+      parent[b] = a;
+      if(use_sdf)
+      {
+        sdf_values[a].insert(sdf_values[a].end(), sdf_values[b].begin(), sdf_values[b].end());
+        std::vector<double>().swap(sdf_values[b]);
+        update_median(a);
+      }
+      for(std::size_t c = 0; c < K; ++c)
+      {
+        if(!alive[c] || c == a)
+          continue;
+        bool touched = false;
+        for(auto& e : cut[c])
+          if(e.neighbor == b)
+          {
+            e.neighbor = a;
+            touched = true;
+          }
+        if(touched)
+          normalize(cut[c]);
+      }
     }
-  }
-  for(std::size_t& l : labels)
-  {
-    std::size_t r = l;
-    while(parent[r] != r)
-      r = parent[r];
-    l = r;
+    for(std::size_t& l : labels)
+    {
+      std::size_t r = l;
+      while(parent[r] != r)
+        r = parent[r];
+      l = r;
+    }
   }
   return internal::relabel_by_first_appearance(labels, K);
 }
@@ -680,32 +740,76 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
 /*!
   \ingroup PkgLCCHSegmentationStage5
 
-  The graph cut and the merging of stage 5 (the concave splitting, which `segment_point_set()`
-  runs before, is not part of it): `boundary_graph_cut()` on `regions`, then
-  `merge_across_weak_cuts()` on its labels, once the borders lie on the creases.
+  The graph cut and the merging of stage 5, in `Graph_cut_options::rounds` rounds (the first
+  concave splitting, which `segment_point_set()` runs before, is not part of it). Each round is
+  `boundary_graph_cut()` followed by `merge_across_weak_cuts()`. The first round's labels are
+  `regions`; each later round's labels are the segments of the round before, all of them parts
+  (`Region_kind::unclassified`). Those that its merging made (holding more than one label of its
+  cut) are first split again by `split_at_concave_cuts()`, unless `split_options.enabled` or
+  `split_options.between_rounds` is false: this cuts a limb that the merging joined to its body
+  together with a patch round its root. The graph cut then places the borders again with the
+  quadric proxies and the median thicknesses of the merged segments, within a band around the
+  borders of the round before, and the merging sees those borders.
 
   \param points the positions (indexed like the graph).
   \param graph the neighborhood graph (stage 0).
   \param features the concave-convex features over `graph` (stage 1).
-  \param regions the regions, with their kinds (as for `boundary_graph_cut()`).
-  \param cut_options the parameters of the graph cut.
+  \param regions the regions of the first round, with their kinds (as for `boundary_graph_cut()`).
+  \param cut_options the parameters of the graph cuts, and the number of rounds.
   \param merge_options the parameters of the merging.
-  \param sdf optional: one shape diameter per point (stage 4), for the merging.
+  \param sdf optional: one shape diameter per point (stage 4), for both.
+  \param split_options the parameters of the splitting between rounds; the default splits
+         (`Concave_split_options::between_rounds`), pass `between_rounds = false` for rounds of
+         graph cut and merging alone.
   \pre as for `boundary_graph_cut()`.
-  \throws Invalid_input_error if `sdf` is given and its size is not the number of points.
+  \throws Invalid_input_error if `cut_options.rounds` is 0, or `sdf` is given and its size is not
+          the number of points.
 
   \return the segment of every point, ids `0..K-1`.
 */
 inline std::vector<std::size_t> refine_segments(const std::vector<internal::Point>& points,
                                                 const Neighborhood_graph& graph,
                                                 const Concave_convex_features& features,
-                                                const Regions& regions,
+                                                Regions regions,
                                                 const Graph_cut_options& cut_options = Graph_cut_options(),
                                                 const Weak_cut_merging_options& merge_options = Weak_cut_merging_options(),
-                                                const std::vector<double>* sdf = nullptr)
+                                                const std::vector<double>* sdf = nullptr,
+                                                const Concave_split_options& split_options = Concave_split_options())
 {
-  return merge_across_weak_cuts(graph, features, boundary_graph_cut(points, graph, features, regions, cut_options),
-                                merge_options, sdf);
+  if(cut_options.rounds == 0)
+    throw Invalid_input_error("refine_segments: Graph_cut_options::rounds must be at least 1");
+  std::vector<std::size_t> segment, cut;
+  for(std::size_t round = 0; round < cut_options.rounds; ++round)
+  {
+    if(round > 0)
+    {
+      // A segment the merging made may hold a limb joined with a patch round its root: split
+      // those again. The others (one label of the cut) are left as they are.
+      if(split_options.between_rounds)
+      {
+        const std::size_t count = internal::number_of_ids(segment);
+        const std::size_t none = std::numeric_limits<std::size_t>::max();
+        std::vector<std::size_t> first_label(count, none);
+        std::vector<char> unmerged(count, 1);
+        for(std::size_t i = 0; i < segment.size(); ++i)
+        {
+          std::size_t& first = first_label[segment[i]];
+          if(first == none)
+            first = cut[i];
+          else if(first != cut[i])
+            unmerged[segment[i]] = 0;
+        }
+        segment = split_at_concave_cuts(points, graph, features, std::move(segment), unmerged, split_options);
+      }
+      const std::size_t count = internal::number_of_ids(segment);
+      regions.region_of_point = std::move(segment);
+      regions.region_kind.assign(count, Region_kind::unclassified);
+    }
+    cut = boundary_graph_cut(points, graph, features, regions, cut_options, sdf);
+    // Merging across weak cuts: the converse of the splitting, once the borders lie on the creases.
+    segment = merge_across_weak_cuts(graph, features, cut, merge_options, sdf);
+  }
+  return segment;
 }
 
 } // namespace LCCH_segmentation

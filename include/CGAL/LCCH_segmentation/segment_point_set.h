@@ -306,7 +306,7 @@ inline void remerge_by_sdf(const Neighborhood_graph& graph, const Concave_convex
   regions.region_kind = kinds;
 }
 
-// Stage 5: the concave splitting of the part regions, then the graph cut and the merging.
+// Stage 5: the concave splitting of the part regions, then the rounds of graph cut and merging.
 inline std::vector<std::size_t> graph_cut_boundaries(const std::vector<Point>& points, const Neighborhood_graph& graph,
                                                      const Concave_convex_features& features,
                                                      const Segmentation_options& options, Regions regions,
@@ -321,8 +321,8 @@ inline std::vector<std::size_t> graph_cut_boundaries(const std::vector<Point>& p
   for(std::size_t i = 0; i < split.size(); ++i)
     regions.region_kind[split[i]] = regions.region_kind[regions.region_of_point[i]];
   regions.region_of_point.swap(split);
-  return refine_segments(points, graph, features, regions, options.graph_cut, options.weak_cut_merging,
-                         sdf.empty() ? nullptr : &sdf);
+  return refine_segments(points, graph, features, std::move(regions), options.graph_cut, options.weak_cut_merging,
+                         sdf.empty() ? nullptr : &sdf, options.splitting);
 }
 
 // What stages 0 to 4 leave for stage 5.
@@ -364,7 +364,7 @@ Stages_0_to_4 run_stages_0_to_4(const Working_cloud& cloud, std::size_t k, const
   end_stage(0, 0, 0.3);
   r.features = compute_features<ConcurrencyTag>(pts, r.normals, r.graph, options.features);
   end_stage(1, 0, 0.35);
-  r.regions = semantic_clustering(r.graph, r.features, options.clustering);
+  r.regions = semantic_clustering(r.graph, r.features, options.clustering, &r.normals);
   end_stage(2, r.regions.number_of_regions(), 0.4);
   if(last_stage < 3)
     return r;
@@ -415,8 +415,9 @@ Segmentation_options segmentation_options(const NamedParameters& np)
   concave-convex features (1), semantic clustering (2), variational merging (3), shape
   diameter function and SDF remerging (4), graph-cut boundaries (5), which begins with the
   concave splitting of `split_at_concave_cuts()` and goes on with `refine_segments()`: the graph
-  cut of `boundary_graph_cut()` and the merging of `merge_across_weak_cuts()`. Every stage is
-  also callable alone (see their headers).
+  cut of `boundary_graph_cut()` and the merging of `merge_across_weak_cuts()`, in
+  `Graph_cut_options::rounds` rounds (two by default). Every stage is also callable alone (see
+  their headers).
 
   Every input point gets a label `0..K-1`, written to `label_map` in the order of the range;
   exact duplicates get the label of their first occurrence, and above `simplification_size`

@@ -284,6 +284,7 @@ inline const std::vector<Option_entry>& option_entries()
     CGAL_LCCH_OPTION("clustering.saddle_planar_share", clustering.saddle_planar_share),
     CGAL_LCCH_OPTION("clustering.minimum_boundary_size", clustering.minimum_boundary_size),
     CGAL_LCCH_OPTION("clustering.planar_share", clustering.planar_share),
+    CGAL_LCCH_OPTION("clustering.maximum_planar_angle", clustering.maximum_planar_angle),
     CGAL_LCCH_OPTION("clustering.maximum_growth_concave_share", clustering.maximum_growth_concave_share),
     CGAL_LCCH_OPTION("clustering.convex_share", clustering.convex_share),
     CGAL_LCCH_OPTION("clustering.weak_concave_share", clustering.weak_concave_share),
@@ -306,12 +307,17 @@ inline const std::vector<Option_entry>& option_entries()
     CGAL_LCCH_OPTION("sdf_merging.normalization", sdf_merging.normalization),
     CGAL_LCCH_OPTION("sdf_merging.range_quantile", sdf_merging.range_quantile),
     CGAL_LCCH_OPTION("sdf_merging.threshold", sdf_merging.threshold),
+    CGAL_LCCH_OPTION("sdf_merging.maximum_concave_border_share", sdf_merging.maximum_concave_border_share),
     CGAL_LCCH_OPTION("sdf_merging.minimum_convex_border_share", sdf_merging.minimum_convex_border_share),
+    CGAL_LCCH_OPTION("sdf_merging.maximum_convex_thickness_ratio", sdf_merging.maximum_convex_thickness_ratio),
     CGAL_LCCH_OPTION("sdf_merging.minimum_neck", sdf_merging.minimum_neck),
     CGAL_LCCH_OPTION("splitting.enabled", splitting.enabled),
+    CGAL_LCCH_OPTION("splitting.between_rounds", splitting.between_rounds),
     CGAL_LCCH_OPTION("splitting.maximum_normalized_cut", splitting.maximum_normalized_cut),
     CGAL_LCCH_OPTION("splitting.neck_maximum_normalized_cut", splitting.neck_maximum_normalized_cut),
     CGAL_LCCH_OPTION("splitting.neck_maximum_ratio", splitting.neck_maximum_ratio),
+    CGAL_LCCH_OPTION("splitting.protrusion_maximum_normalized_cut", splitting.protrusion_maximum_normalized_cut),
+    CGAL_LCCH_OPTION("splitting.protrusion_maximum_part_share", splitting.protrusion_maximum_part_share),
     CGAL_LCCH_OPTION("splitting.minimum_convex_share", splitting.minimum_convex_share),
     CGAL_LCCH_OPTION("splitting.minimum_part_share", splitting.minimum_part_share),
     CGAL_LCCH_OPTION("splitting.concavity_scale", splitting.concavity_scale),
@@ -319,15 +325,21 @@ inline const std::vector<Option_entry>& option_entries()
     CGAL_LCCH_OPTION("splitting.iterations", splitting.iterations),
     CGAL_LCCH_OPTION("weak_cut_merging.enabled", weak_cut_merging.enabled),
     CGAL_LCCH_OPTION("weak_cut_merging.minimum_normalized_cut", weak_cut_merging.minimum_normalized_cut),
+    CGAL_LCCH_OPTION("weak_cut_merging.minimum_part_normalized_cut", weak_cut_merging.minimum_part_normalized_cut),
     CGAL_LCCH_OPTION("weak_cut_merging.concavity_scale", weak_cut_merging.concavity_scale),
     CGAL_LCCH_OPTION("weak_cut_merging.weight_floor", weak_cut_merging.weight_floor),
+    CGAL_LCCH_OPTION("weak_cut_merging.relaxed_minimum_segments", weak_cut_merging.relaxed_minimum_segments),
+    CGAL_LCCH_OPTION("weak_cut_merging.relaxed_minimum_normalized_cut", weak_cut_merging.relaxed_minimum_normalized_cut),
     CGAL_LCCH_OPTION("weak_cut_merging.like_thickness_ratio", weak_cut_merging.like_thickness_ratio),
     CGAL_LCCH_OPTION("weak_cut_merging.like_minimum_part_normalized_cut", weak_cut_merging.like_minimum_part_normalized_cut),
     CGAL_LCCH_OPTION("graph_cut.band_rings", graph_cut.band_rings),
     CGAL_LCCH_OPTION("graph_cut.smoothness", graph_cut.smoothness),
     CGAL_LCCH_OPTION("graph_cut.concavity_scale", graph_cut.concavity_scale),
     CGAL_LCCH_OPTION("graph_cut.data_cap", graph_cut.data_cap),
-    CGAL_LCCH_OPTION("graph_cut.minimum_segment_size", graph_cut.minimum_segment_size)};
+    CGAL_LCCH_OPTION("graph_cut.minimum_segment_size", graph_cut.minimum_segment_size),
+    CGAL_LCCH_OPTION("graph_cut.sdf_weight", graph_cut.sdf_weight),
+    CGAL_LCCH_OPTION("graph_cut.sdf_ratio", graph_cut.sdf_ratio),
+    CGAL_LCCH_OPTION("graph_cut.rounds", graph_cut.rounds)};
   return entries;
 }
 
@@ -366,7 +378,10 @@ inline void apply_granularity(Segmentation_options& options, double granularity)
   options.sdf_merging.threshold = (std::min)(1., options.sdf_merging.threshold / f);
   options.splitting.maximum_normalized_cut *= f;
   options.splitting.neck_maximum_normalized_cut *= f;
+  options.splitting.protrusion_maximum_normalized_cut *= f;
   options.weak_cut_merging.minimum_normalized_cut *= f;
+  options.weak_cut_merging.minimum_part_normalized_cut *= f;
+  options.weak_cut_merging.relaxed_minimum_normalized_cut *= f;
   options.weak_cut_merging.like_minimum_part_normalized_cut *= f;
 }
 
@@ -397,7 +412,7 @@ inline void check_segmentation_options(const Segmentation_options& o)
   \ingroup PkgLCCHSegmentationPipeline
   The names of every setting of `Segmentation_options`, in the order of the stages: the
   pipeline's own (`"number_of_normal_neighbors"`, `"simplification_method"`), then
-  `"features.planar_threshold"`, ..., `"graph_cut.minimum_segment_size"`.
+  `"features.planar_threshold"`, ..., `"graph_cut.rounds"`.
 */
 inline std::vector<std::string> option_names()
 {
