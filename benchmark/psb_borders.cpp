@@ -193,8 +193,7 @@ int main(int argc, char** argv) {
         merged_spurious += merge && y[r] ? 1 : 0;
         merged_real += merge && !y[r] ? 1 : 0;
       }
-      md << "\n## Stage 5's rule\n\nThe first pass of the merging at its defaults, each pair alone (the relaxed "
-            "pass not modelled): merges "
+      md << "\n## Stage 5's rule\n\nThe merging at its defaults, each pair alone: merges "
          << merged_spurious << " of the " << spurious << " borders the humans do not draw and " << merged_real
          << " of the " << (rows.size() - spurious) << " they do; "
          << format("%.3f", double(right) / double(rows.size())) << " of the pairs right (keeping every border: "

@@ -100,7 +100,7 @@ std::vector<std::vector<int>> segment_variants(const psb::Samples& samples, cons
     std::map<std::string, std::vector<double>> sdf_of;
     for (std::size_t v : group.second) {
       const LS::Segmentation_options& o = variants[v].options;
-      LS::Regions regions = LS::semantic_clustering(graph, features, o.clustering, &normals);
+      LS::Regions regions = LS::semantic_clustering(graph, features, o.clustering);
       LS::variational_merging(pts, graph, regions, o.variational_merging);
       std::vector<double>& sdf = sdf_of[variants[v].key_sdf];
       if (sdf.empty()) LI::shape_diameter_function<Tag>(pts, normals, graph, o.sdf, sdf);

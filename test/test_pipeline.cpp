@@ -694,9 +694,7 @@ TEST_CASE("Merging across weak cuts joins patches cut off along smooth lines, an
     CHECK(LS::rand_index(merged, truth) == 1.);
   }
   // A small patch cut off along a smooth line joins its neighbor: the sphere's cap above 0.9 of
-  // its height and a wedge of 0.3 rad of the torus (each about 5 % of the points). Two large
-  // halves would not by the score against the whole shape (a sphere's halves score about 3.6);
-  // the part score joins them (next test case).
+  // its height and a wedge of 0.3 rad of the torus (each about 5 % of the points).
   const auto wedge = [](const LS::internal::Point& p) {
     const double angle = std::atan2(p.y(), p.x());
     return angle >= 0. && angle < 0.3;
@@ -715,10 +713,6 @@ TEST_CASE("Merging across weak cuts joins patches cut off along smooth lines, an
     CHECK(in_patch > 150);
     CHECK(in_patch < 600);
     CHECK(LS::merge_across_weak_cuts(s.graph, s.features, patch) == std::vector<std::size_t>(s.points.size(), 0));
-    // A shape diameter per point or none: another size is an error that says so.
-    std::vector<double> short_sdf(s.points.size() - 1, 0.1);
-    CHECK_THROWS_WITH(LS::merge_across_weak_cuts(s.graph, s.features, patch, LS::Weak_cut_merging_options(), &short_sdf),
-                      Catch::Contains("shape diameters"));
   }
   // The same wedge of the table's top joins the top again; the legs stay apart. The labels come
   // out contiguous in order of first appearance.
@@ -748,46 +742,9 @@ TEST_CASE("Merging across weak cuts joins patches cut off along smooth lines, an
   CHECK(LS::rand_index(LS::merge_across_weak_cuts(table.graph, table.features, labels, off), labels) == 1.);
   LS::Weak_cut_merging_options never;
   never.minimum_normalized_cut = std::numeric_limits<double>::infinity();
-  never.minimum_part_normalized_cut = std::numeric_limits<double>::infinity();
   CHECK(LS::merge_across_weak_cuts(table.graph, table.features, labels, never) ==
         LS::merge_across_weak_cuts(table.graph, table.features, labels, off));
-  // The wedge (about 5 % of the top) is joined by either score alone.
-  LS::Weak_cut_merging_options whole_only = never, part_only = never;
-  whole_only.minimum_normalized_cut = LS::Weak_cut_merging_options().minimum_normalized_cut;
-  part_only.minimum_part_normalized_cut = LS::Weak_cut_merging_options().minimum_part_normalized_cut;
-  CHECK(LS::rand_index(LS::merge_across_weak_cuts(table.graph, table.features, labels, whole_only), truth) == 1.);
-  CHECK(LS::rand_index(LS::merge_across_weak_cuts(table.graph, table.features, labels, part_only), truth) == 1.);
   CHECK(std::set<std::size_t>(labels.begin(), labels.end()).size() == 6);
-}
-
-TEST_CASE("The part score joins large patches of a smooth surface, not parts behind concave creases",
-          "[pipeline][merge]")
-{
-  // The sphere's halves score about 3.6 against the whole sphere, under the bound of 5, but their
-  // border is long against each half: the part score (about 2.5) joins them; without it they stay.
-  const Stages_01 sphere = stages_01(LS::Sample_shape::sphere, 6000);
-  std::vector<std::size_t> halves(sphere.points.size());
-  for(std::size_t i = 0; i < halves.size(); ++i)
-    halves[i] = sphere.points[i].z() > 0. ? 1 : 0;
-  LS::Weak_cut_merging_options options;
-  CHECK(options.minimum_part_normalized_cut == 1.);
-  CHECK(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options) ==
-        std::vector<std::size_t>(halves.size(), 0));
-  options.minimum_part_normalized_cut = std::numeric_limits<double>::infinity();
-  const std::vector<std::size_t> apart = LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options);
-  CHECK(std::set<std::size_t>(apart.begin(), apart.end()).size() == 2);
-  CHECK(LS::rand_index(apart, halves) == 1.);
-  // Parts behind concave creases stay apart with the part score alone, even at half the default:
-  // the table's legs and the snowman's balls (true parts score 0.11 to 0.36).
-  options.minimum_normalized_cut = std::numeric_limits<double>::infinity();
-  options.minimum_part_normalized_cut = 0.5;
-  for(LS::Sample_shape shape : {LS::Sample_shape::table, LS::Sample_shape::snowman})
-  {
-    INFO(LS::to_string(shape));
-    const Stages_01 s = stages_01(shape, 6000);
-    const std::vector<std::size_t> truth(s.truth.begin(), s.truth.end());
-    CHECK(LS::rand_index(LS::merge_across_weak_cuts(s.graph, s.features, truth, options), truth) == 1.);
-  }
 }
 
 TEST_CASE("The merging's options reach it; bad values name the option", "[pipeline][merge]")
@@ -799,40 +756,23 @@ TEST_CASE("The merging's options reach it; bad values name the option", "[pipeli
   run(with({{"weak_cut_merging.enabled", "false"}}), without);
   CHECK(LS::rand_index(with_merging, cloud.labels) >= 0.97);
   CHECK(LS::rand_index(without, cloud.labels) >= 0.97);
-  // Infinite thresholds merge nothing: as if merging were off.
-  run(with({{"weak_cut_merging.minimum_normalized_cut", "inf"}, {"weak_cut_merging.minimum_part_normalized_cut", "inf"}}),
-      never);
+  // An infinite threshold merges nothing: as if merging were off.
+  run(with({{"weak_cut_merging.minimum_normalized_cut", "inf"}}), never);
   CHECK(never == without);
-  // A part score bound of 0 alone merges everything.
-  std::vector<int> by_part;
-  CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "inf"}, {"weak_cut_merging.minimum_part_normalized_cut", "0"}}),
-            by_part) == 1);
   // A threshold of 0 merges every pair of adjacent segments: one segment (the table is connected).
   CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "0"}}), everything) == 1);
   CHECK(std::set<int>(everything.begin(), everything.end()) == std::set<int>{0});
-  // The relaxed pass: with no segment count too small for it and a bound of 0, every pair merges
-  // although the first pass merges nothing.
-  std::vector<int> relaxed_all;
-  CHECK(run(with({{"weak_cut_merging.minimum_normalized_cut", "inf"},
-                  {"weak_cut_merging.minimum_part_normalized_cut", "inf"},
-                  {"weak_cut_merging.relaxed_minimum_segments", "0"},
-                  {"weak_cut_merging.relaxed_minimum_normalized_cut", "0"}}),
-            relaxed_all) == 1);
-
   const auto message_of = [&](Settings settings) { return error_message(run, settings); };
-  for(const char* name : {"weak_cut_merging.minimum_normalized_cut", "weak_cut_merging.minimum_part_normalized_cut",
-                          "weak_cut_merging.relaxed_minimum_normalized_cut",
-                          "weak_cut_merging.like_minimum_part_normalized_cut"})
+  for(const char* name : {"weak_cut_merging.minimum_normalized_cut", "weak_cut_merging.like_minimum_part_normalized_cut"})
     for(const char* bad : {"-1", "nan"})
       CHECK_THAT(message_of({{name, bad}}), Catch::Contains(name));
-  CHECK_THAT(message_of({{"weak_cut_merging.relaxed_minimum_segments", "-1"}}),
-             Catch::Contains("weak_cut_merging.relaxed_minimum_segments"));
   for(const char* bad : {"-1", "inf", "nan"})
     CHECK_THAT(message_of({{"weak_cut_merging.like_thickness_ratio", bad}}),
                Catch::Contains("weak_cut_merging.like_thickness_ratio"));
+  CHECK_THAT(message_of({{"weak_cut_merging.concavity_scale", "0"}}), Catch::Contains("weak_cut_merging.concavity_scale"));
 }
 
-TEST_CASE("Pieces of like thickness merge at the lower part bound",
+TEST_CASE("Pieces of like thickness merge when their border is long against the smaller one",
           "[pipeline][merge]")
 {
   const double inf = std::numeric_limits<double>::infinity();
@@ -840,105 +780,47 @@ TEST_CASE("Pieces of like thickness merge at the lower part bound",
   const std::size_t n = c_shape.points.size();
   const auto count = segment_count;
   // The C shape (a bent tube of one thickness) cut in its middle: two large pieces of one part
-  // meeting across the tube, along a border that is not concave. Their part score lies between
-  // 0.5 and 1 (they merge at a part bound of 0.5, not at 1, with the like-thickness rule and the
-  // score against the whole shape off).
+  // meeting across the tube, along a border that is not concave, too short against the whole
+  // shape for the first bound.
   std::vector<std::size_t> halves(n);
   for(std::size_t i = 0; i < n; ++i)
     halves[i] = c_shape.points[i].y() > 0. ? 1 : 0;
   const std::vector<double> equal = two_thickness_sdf(halves, 1.), unlike = two_thickness_sdf(halves, 1.5);
-  LS::Weak_cut_merging_options plain;
-  plain.minimum_normalized_cut = inf;
-  plain.relaxed_minimum_normalized_cut = inf;
-  plain.like_thickness_ratio = 0.;
-  plain.minimum_part_normalized_cut = 1.;
-  REQUIRE(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, plain, &equal)) == 2);
-  plain.minimum_part_normalized_cut = 0.5;
-  REQUIRE(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, plain, &equal)) == 1);
-
-  // The defaults of the rule: ratio 1.2, part bound 0.5.
   LS::Weak_cut_merging_options options;
   CHECK(options.like_thickness_ratio == 1.2);
   CHECK(options.like_minimum_part_normalized_cut == 0.5);
-  options.minimum_normalized_cut = inf;
-  options.relaxed_minimum_normalized_cut = inf;
-  // Like thickness: merged, although the part score is below `minimum_part_normalized_cut`.
   CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options, &equal)) == 1);
-  // Thicknesses a factor 1.5 apart, no shape diameters, or the rule off: the halves stay apart.
+  // Thicknesses a factor 1.5 apart, no shape diameters, the rule off, or a part bound of 1: the
+  // halves stay apart.
   CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options, &unlike)) == 2);
   CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options)) == 2);
-  {
-    LS::Weak_cut_merging_options off = options;
-    off.like_thickness_ratio = 0.;
-    CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
-    off = options;
-    off.like_minimum_part_normalized_cut = inf;
-    CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
-  }
+  LS::Weak_cut_merging_options off = options;
+  off.like_thickness_ratio = 0.;
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
+  off = options;
+  off.like_minimum_part_normalized_cut = inf;
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
+  off = options;
+  off.like_minimum_part_normalized_cut = 1.;
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
   // A ratio of 1.6 admits the unlike halves (1.5 apart).
   LS::Weak_cut_merging_options wide = options;
   wide.like_thickness_ratio = 1.6;
   CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, wide, &unlike)) == 1);
-}
-
-TEST_CASE("When many segments remain, the merging goes on with the relaxed bound until fewer remain",
-          "[pipeline][merge]")
-{
-  const double inf = std::numeric_limits<double>::infinity();
-  const Stages_01 sphere = stages_01(LS::Sample_shape::sphere, 6000);
-  const std::size_t n = sphere.points.size();
-  const auto count = segment_count;
-  // The sphere's halves score about 3.6 against the whole sphere: under the first bound of 5, over
-  // a relaxed bound of 3, under one of 4 (the part score off, so that only that score decides).
-  std::vector<std::size_t> halves(n);
-  for(std::size_t i = 0; i < n; ++i)
-    halves[i] = sphere.points[i].z() > 0. ? 1 : 0;
-  LS::Weak_cut_merging_options options;
-  CHECK(options.relaxed_minimum_segments == 10);
-  CHECK(options.relaxed_minimum_normalized_cut == 3.);
-  options.minimum_part_normalized_cut = inf;
-  CHECK(count(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options)) == 2); // 2 < 10 segments
-  options.relaxed_minimum_segments = 2;
-  CHECK(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options) == std::vector<std::size_t>(n, 0));
-  options.relaxed_minimum_segments = 3;
-  CHECK(count(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options)) == 2);
-  options.relaxed_minimum_segments = 2;
-  options.relaxed_minimum_normalized_cut = 4.;
-  CHECK(count(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options)) == 2);
-  // A relaxed bound not below the first one is no second pass.
-  options.relaxed_minimum_normalized_cut = 5.;
-  options.minimum_normalized_cut = 3.;
-  CHECK(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options) == std::vector<std::size_t>(n, 0));
-  options.minimum_normalized_cut = 5.;
-  CHECK(count(LS::merge_across_weak_cuts(sphere.graph, sphere.features, halves, options)) == 2);
-
-  // Eight lunes, the first pass off and a relaxed bound of 0 (every pair qualifies): the pass
-  // merges while at least `relaxed_minimum_segments` remain, so it stops at one fewer; at 0 it
-  // merges everything. The labels of absent ids do not count (the lunes take the even ids).
-  std::vector<std::size_t> lunes(n);
-  for(std::size_t i = 0; i < n; ++i)
+  // Parts behind concave creases stay apart: the table's legs and the snowman's balls, with
+  // one thickness everywhere.
+  for(LS::Sample_shape shape : {LS::Sample_shape::table, LS::Sample_shape::snowman})
   {
-    const double azimuth = std::atan2(sphere.points[i].y(), sphere.points[i].x()) + CGAL_PI;
-    lunes[i] = 2 * (std::min)(std::size_t(7), std::size_t(azimuth / (CGAL_PI / 4.)));
+    INFO(LS::to_string(shape));
+    const Stages_01 s = stages_01(shape, 6000);
+    const std::vector<std::size_t> truth(s.truth.begin(), s.truth.end());
+    const std::vector<double> one_thickness(truth.size(), 0.1);
+    CHECK(LS::rand_index(LS::merge_across_weak_cuts(s.graph, s.features, truth, options, &one_thickness), truth) == 1.);
   }
-  REQUIRE(count(lunes) == 8);
-  LS::Weak_cut_merging_options lune_options;
-  lune_options.minimum_normalized_cut = inf;
-  lune_options.minimum_part_normalized_cut = inf;
-  lune_options.relaxed_minimum_normalized_cut = 0.;
-  for(std::size_t t : {std::size_t(9), std::size_t(8), std::size_t(5), std::size_t(2), std::size_t(1), std::size_t(0)})
-  {
-    INFO("relaxed_minimum_segments " << t);
-    lune_options.relaxed_minimum_segments = t;
-    const std::vector<std::size_t> merged = LS::merge_across_weak_cuts(sphere.graph, sphere.features, lunes, lune_options);
-    CHECK(count(merged) == (t > 8 ? std::size_t(8) : t <= 1 ? std::size_t(1) : t - 1));
-    // Merging only joins lunes: every lune stays in one segment.
-    std::map<std::size_t, std::set<std::size_t> > segments_of_lune;
-    for(std::size_t i = 0; i < n; ++i)
-      segments_of_lune[lunes[i]].insert(merged[i]);
-    for(const auto& kv : segments_of_lune)
-      CHECK(kv.second.size() == 1);
-  }
+  // A shape diameter per point or none: another size is an error that says so.
+  std::vector<double> short_sdf(n - 1, 0.1);
+  CHECK_THROWS_WITH(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options, &short_sdf),
+                    Catch::Contains("shape diameters"));
 }
 
 TEST_CASE("Simplification_method: names round-trip and a bad name is reported with the valid names",

@@ -428,7 +428,8 @@ TEST_CASE("Stage 3 reduces the region count without merging across part boundari
     check_partition(regions, p.points.size());
     CHECK(regions.number_of_regions() <= before);
     // A merge across parts lowers the purity of the merged region: on clean samples the
-    // non-boundary regions stay within one part each.
+    // non-boundary regions stay within one part each. (The error ceiling does it on the snowman
+    // and the dumbbell, whose few pair costs make the quantile one of them.)
     CHECK(purity(regions, p.truth) > 0.98);
     CHECK(purity(regions, p.truth) >= purity_before - 0.005);
     // The Rand index against the ground truth does not fall.

@@ -176,11 +176,10 @@ inline void set_separation(std::vector<Border_pair>& pairs, const std::vector<st
   }
 }
 
-/// Whether stage 5's merging (merge_across_weak_cuts()) would merge the pair on its first pass,
-/// alone: a score or a part score at least its bound, or a pair of like thickness with a part
-/// score at least the like bound. The relaxed pass is not modelled.
+/// Whether stage 5's merging (merge_across_weak_cuts()) would merge the pair alone: its score at
+/// least the bound, or a pair of like thickness with a part score at least the like bound.
 inline bool merges_as_a_pair(const Border_pair& p, const CGAL::LCCH_segmentation::Weak_cut_merging_options& o) {
-  if (p.score >= o.minimum_normalized_cut || p.part_score >= o.minimum_part_normalized_cut) return true;
+  if (p.score >= o.minimum_normalized_cut) return true;
   const bool like_rule = o.like_thickness_ratio >= 1. && std::isfinite(o.like_minimum_part_normalized_cut);
   return like_rule && std::isfinite(p.sdf_ratio) && p.sdf_ratio <= o.like_thickness_ratio &&
          p.part_score >= o.like_minimum_part_normalized_cut;

@@ -464,31 +464,19 @@ struct Weak_cut_merging_options
   /// least this, `n` the number of points: their border is too long, or too little concave, to
   /// be a cut the splitting would take. Default 5.
   double minimum_normalized_cut = 5.;
-  /// They also merge when `sqrt(m)` times that normalized cut is at least this, `m` the number of
-  /// points of the smaller one: the border measured against the segment it would cut off, as the
-  /// splitting's protrusion rule measures limbs. A part cut off along a concave crease scores low
-  /// whatever its size, a patch of a smooth surface whose border is about as long as the patch is
-  /// wide scores high (a disc on a plane about `4 sqrt(k) / (3 pi)`, 1.7 for `k` = 16 neighbors,
-  /// whatever its size). Infinity: never. Default 1.
-  double minimum_part_normalized_cut = 1.;
   /// Scale of the concavity in the edge weight, as in stage 5. Default 0.05.
   double concavity_scale = 0.05;
   /// Weight floor, as in `Concave_split_options`. Default 0.001.
   double weight_floor = 1e-3;
-  /// When the merging stops with at least this many segments, it goes on with
-  /// `relaxed_minimum_normalized_cut` in place of `minimum_normalized_cut`, as long as that many
-  /// segments remain: a shape seldom has many parts. Default 10.
-  std::size_t relaxed_minimum_segments = 10;
-  /// The bound of that second pass; a value not below `minimum_normalized_cut` leaves nothing
-  /// for it to do. Default 3.
-  double relaxed_minimum_normalized_cut = 3.;
   /// When shape diameters are given, two segments whose median shape diameters differ by at
-  /// most this factor merge at the part score `like_minimum_part_normalized_cut` instead of
-  /// `minimum_part_normalized_cut`: large pieces of one smooth body of one thickness meet along
-  /// a long border that is hardly concave, whose part score is still low because the pieces
-  /// are large against it. A ratio below 1 holds for no pair. Default 1.2.
+  /// most this factor also merge when `sqrt(m)` times their normalized cut is at least
+  /// `like_minimum_part_normalized_cut`, `m` the number of points of the smaller one: the
+  /// border measured against the segment it would cut off. Pieces of one body of one thickness
+  /// (a noisy sphere cut into patches) meet along borders as long as the pieces are wide,
+  /// while a part cut off along a concave crease or a neck scores low whatever its size. A
+  /// ratio below 1 holds for no pair. Default 1.2.
   double like_thickness_ratio = 1.2;
-  /// The part-score bound of pairs of like thickness (see `like_thickness_ratio`). Default 0.5.
+  /// The bound of pairs of like thickness (see `like_thickness_ratio`). Default 0.5.
   double like_minimum_part_normalized_cut = 0.5;
 };
 
@@ -497,13 +485,11 @@ namespace internal {
 
 inline void check_weak_cut_merging_options(const Weak_cut_merging_options& o)
 {
-  check_bound(o.minimum_normalized_cut, "weak_cut_merging.minimum_normalized_cut", "", false);
-  check_bound(o.minimum_part_normalized_cut, "weak_cut_merging.minimum_part_normalized_cut", " (infinity: off)", false);
-  check_bound(o.relaxed_minimum_normalized_cut, "weak_cut_merging.relaxed_minimum_normalized_cut", " (infinity: off)", false);
+  check_bound(o.minimum_normalized_cut, "weak_cut_merging.minimum_normalized_cut", " (infinity: never)", false);
   if(!(o.like_thickness_ratio >= 0.) || !std::isfinite(o.like_thickness_ratio))
-    throw Invalid_input_error("weak_cut_merging.like_thickness_ratio must be finite and non-negative (below 1: off), got " +
+    throw Invalid_input_error("weak_cut_merging.like_thickness_ratio must be finite and non-negative (below 1: no pair), got " +
                               std::to_string(o.like_thickness_ratio));
-  check_bound(o.like_minimum_part_normalized_cut, "weak_cut_merging.like_minimum_part_normalized_cut", " (infinity: off)", false);
+  check_bound(o.like_minimum_part_normalized_cut, "weak_cut_merging.like_minimum_part_normalized_cut", " (infinity: never)", false);
   if(!(o.concavity_scale > 0.) || !std::isfinite(o.concavity_scale))
     throw Invalid_input_error("weak_cut_merging.concavity_scale must be finite and positive, got " +
                               std::to_string(o.concavity_scale));
@@ -518,18 +504,14 @@ inline void check_weak_cut_merging_options(const Weak_cut_merging_options& o)
   Merges adjacent segments whose border is not a cheap cut: the converse of
   `split_at_concave_cuts()`. For two adjacent segments `A` and `B`, with `W` the summed weight of
   the kNN edges between them and `vol(A)`, `vol(B)` those of the edges of each within `A` and
-  `B`, the score is `sqrt(n) (W / vol(A) + W / vol(B))`, and the part score `sqrt(m) (W / vol(A) +
-  W / vol(B))`, `m` the number of points of the smaller of `A` and `B`. A pair qualifies when its
-  score is at least `minimum_normalized_cut` or its part score at least
-  `minimum_part_normalized_cut`; the pair that exceeds its threshold by the largest factor merges,
-  the scores of the merged segment are updated, and so on, until no pair qualifies: a small
-  patch, or a patch of a smooth body cut off along a line that is hardly concave, joins its
-  neighbor; parts separated by a concave crease or a neck stay apart. When no pair qualifies and
-  at least `relaxed_minimum_segments` segments remain, the merging goes on with
-  `relaxed_minimum_normalized_cut` in place of `minimum_normalized_cut` until fewer remain or no
-  pair qualifies. When `sdf` is given, a pair whose median shape diameters (over the points with
-  a value; the medians of merged segments are taken again) differ by at most
-  `like_thickness_ratio` also qualifies at the part score `like_minimum_part_normalized_cut`.
+  `B`, the score is `sqrt(n) (W / vol(A) + W / vol(B))`. A pair qualifies when its score is at
+  least `minimum_normalized_cut`; the pair that exceeds it by the largest factor merges, the
+  scores of the merged segment are updated, and so on, until no pair qualifies: a small patch,
+  or a patch cut off along a line that is hardly concave, joins its neighbor; parts separated
+  by a concave crease or a neck stay apart. When `sdf` is given, a pair whose median shape
+  diameters (over the points with a value; the medians of merged segments are taken again)
+  differ by at most `like_thickness_ratio` also qualifies when `sqrt(m)` times its normalized
+  cut is at least `like_minimum_part_normalized_cut`, `m` the points of the smaller segment.
 
   Deterministic: ties are broken by the smaller labels.
 
@@ -554,185 +536,164 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
     throw Invalid_input_error("merge_across_weak_cuts: " + std::to_string(sdf->size()) + " shape diameters for " +
                               std::to_string(n) + " points");
   const std::size_t K = internal::number_of_ids(labels);
-  if(options.enabled && n > 0 && K > 1)
+  if(!options.enabled || n == 0 || K < 2)
+    return internal::relabel_by_first_appearance(labels, K);
+  // inside[a]: weight of the entries within a (both directions); cut[a]: per neighbor b, the
+  // weight of the entries from a to b.
+  struct Border
   {
-    // inside[a]: weight of the entries within a (both directions); cut[a]: per neighbor b, the
-    // weight of the entries from a to b.
-    struct Border
+    std::size_t neighbor;
+    double weight;
+  };
+  std::vector<double> inside(K, 0.);
+  std::vector<std::vector<Border> > cut(K);
+  for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
     {
-      std::size_t neighbor;
-      double weight;
-    };
-    std::vector<double> inside(K, 0.);
-    std::vector<std::vector<Border> > cut(K);
+      const std::size_t j = graph.target(e);
+      if(j == i)
+        continue;
+      const double w = internal::cut_weight(features.relation(e), options.concavity_scale, options.weight_floor);
+      const std::size_t a = labels[i], b = labels[j];
+      if(a == b)
+        inside[a] += w;
+      else
+        cut[a].push_back(Border{b, w});
+    }
+  // Rows sorted by neighbor with summed weights.
+  const auto normalize = [](std::vector<Border>& row) {
+    std::sort(row.begin(), row.end(), [](const Border& x, const Border& y) { return x.neighbor < y.neighbor; });
+    std::size_t out = 0;
+    for(std::size_t t = 0; t < row.size(); ++t)
+    {
+      if(out > 0 && row[out - 1].neighbor == row[t].neighbor)
+        row[out - 1].weight += row[t].weight;
+      else
+        row[out++] = row[t];
+    }
+    row.resize(out);
+  };
+  for(auto& row : cut)
+    normalize(row);
+  // The weight of the entries between a and b. The graph is symmetric, so the two directions
+  // agree up to rounding: average them.
+  const auto weight_between = [&](std::size_t a, std::size_t b) {
+    double between = 0.;
+    for(const auto& e : cut[a])
+      if(e.neighbor == b)
+        between += 0.5 * e.weight;
+    for(const auto& e : cut[b])
+      if(e.neighbor == a)
+        between += 0.5 * e.weight;
+    return between;
+  };
+  const auto normalized_cut = [&](std::size_t a, std::size_t b) {
+    const double w = weight_between(a, b);
+    const double va = inside[a] + w, vb = inside[b] + w;
+    return va > 0. && vb > 0. ? w / va + w / vb : 0.;
+  };
+  // How far a value exceeds its bound: merged while at least 1 (a bound of 0 is always
+  // exceeded, an infinite one never).
+  const auto exceeds = [](double value, double bound) {
+    return bound > 0. ? value / bound : std::numeric_limits<double>::infinity();
+  };
+  // The points of each segment, and for the like-thickness rule the valid shape diameters of
+  // each and their median.
+  std::vector<double> size(K, 0.);
+  for(std::size_t l : labels)
+    size[l] += 1.;
+  const bool use_sdf = sdf != nullptr && options.like_thickness_ratio >= 1. &&
+                       std::isfinite(options.like_minimum_part_normalized_cut);
+  std::vector<std::vector<double> > sdf_values(use_sdf ? K : 0);
+  std::vector<double> sdf_median(K, 0.);
+  if(use_sdf)
+  {
     for(std::size_t i = 0; i < n; ++i)
-      for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
-      {
-        const std::size_t j = graph.target(e);
-        if(j == i)
-          continue;
-        const double w = internal::cut_weight(features.relation(e), options.concavity_scale, options.weight_floor);
-        const std::size_t a = labels[i], b = labels[j];
-        if(a == b)
-          inside[a] += w;
-        else
-          cut[a].push_back(Border{b, w});
-      }
-    // Rows sorted by neighbor with summed weights.
-    const auto normalize = [](std::vector<Border>& row) {
-      std::sort(row.begin(), row.end(), [](const Border& x, const Border& y) { return x.neighbor < y.neighbor; });
-      std::size_t out = 0;
-      for(std::size_t t = 0; t < row.size(); ++t)
-      {
-        if(out > 0 && row[out - 1].neighbor == row[t].neighbor)
-          row[out - 1].weight += row[t].weight;
-        else
-          row[out++] = row[t];
-      }
-      row.resize(out);
-    };
-    for(auto& row : cut)
-      normalize(row);
-    // The weight of the entries between a and b. The graph is symmetric, so the two directions
-    // agree up to rounding: average them.
-    const auto weight_between = [&](std::size_t a, std::size_t b) {
-      double between = 0.;
-      for(const auto& e : cut[a])
-        if(e.neighbor == b)
-          between += 0.5 * e.weight;
-      for(const auto& e : cut[b])
-        if(e.neighbor == a)
-          between += 0.5 * e.weight;
-      return between;
-    };
-    const double root_n = std::sqrt(double(n));
-    const auto normalized_cut = [&](std::size_t a, std::size_t b) {
-      const double w = weight_between(a, b);
-      const double va = inside[a] + w, vb = inside[b] + w;
-      return va > 0. && vb > 0. ? w / va + w / vb : 0.;
-    };
-    // The points of each segment, for the part score.
-    std::vector<double> size(K, 0.);
-    for(std::size_t l : labels)
-      size[l] += 1.;
-    // How far a pair exceeds its thresholds: merged while at least 1 (a threshold of 0 is always
-    // exceeded, an infinite one never).
-    const auto exceeds = [](double value, double threshold) {
-      return threshold > 0. ? value / threshold : std::numeric_limits<double>::infinity();
-    };
-    // The bound on the score against the whole shape: `minimum_normalized_cut`, then, once no
-    // pair qualifies and many segments remain, the relaxed bound.
-    double whole_bound = options.minimum_normalized_cut;
-    const auto priority = [&](std::size_t a, std::size_t b) {
-      const double c = normalized_cut(a, b);
-      return (std::max)(exceeds(root_n * c, whole_bound),
-                        exceeds(std::sqrt((std::min)(size[a], size[b])) * c, options.minimum_part_normalized_cut));
-    };
-    const bool relaxable = options.relaxed_minimum_normalized_cut < options.minimum_normalized_cut;
-    bool relaxed = false;
-    // The segments that hold points (the labels may skip some ids).
-    std::size_t alive_count = 0;
-    for(double m : size)
-      alive_count += m > 0. ? 1 : 0;
-    std::vector<std::size_t> parent(K);
-    std::iota(parent.begin(), parent.end(), std::size_t(0));
-    std::vector<char> alive(K, 1);
-    // The like-thickness rule: the valid SDF values of each segment and their median.
-    const bool like_rule = options.like_thickness_ratio >= 1. && std::isfinite(options.like_minimum_part_normalized_cut);
-    const bool use_sdf = sdf != nullptr && like_rule;
-    std::vector<std::vector<double> > sdf_values(use_sdf ? K : 0);
-    std::vector<double> sdf_median(K, 0.);
-    const auto thickness_ratio = [&](std::size_t a, std::size_t b) {
-      return sdf_median[a] > sdf_median[b] ? sdf_median[a] / sdf_median[b] : sdf_median[b] / sdf_median[a];
-    };
-    const auto update_median = [&](std::size_t a) { sdf_median[a] = internal::upper_median(sdf_values[a]); };
+      if(internal::is_shape_diameter((*sdf)[i]))
+        sdf_values[labels[i]].push_back((*sdf)[i]);
+    for(std::size_t a = 0; a < K; ++a)
+      sdf_median[a] = internal::upper_median(sdf_values[a]);
+  }
+  const auto like_thickness = [&](std::size_t a, std::size_t b) {
+    if(!use_sdf || !(sdf_median[a] > 0.) || !(sdf_median[b] > 0.))
+      return false;
+    const double high = (std::max)(sdf_median[a], sdf_median[b]), low = (std::min)(sdf_median[a], sdf_median[b]);
+    return high / low <= options.like_thickness_ratio;
+  };
+  const double root_n = std::sqrt(double(n));
+  const auto priority = [&](std::size_t a, std::size_t b) {
+    const double c = normalized_cut(a, b);
+    const double whole = exceeds(root_n * c, options.minimum_normalized_cut);
+    if(!like_thickness(a, b))
+      return whole;
+    return (std::max)(whole, exceeds(std::sqrt((std::min)(size[a], size[b])) * c,
+                                     options.like_minimum_part_normalized_cut));
+  };
+  std::vector<std::size_t> parent(K);
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  std::vector<char> alive(K, 1);
+  for(;;)
+  {
+    double best = -1.;
+    std::size_t best_a = 0, best_b = 0;
+    for(std::size_t a = 0; a < K; ++a)
+      if(alive[a])
+        for(const auto& e : cut[a])
+          if(e.neighbor > a)
+          {
+            const double s = priority(a, e.neighbor);
+            if(s > best)
+            {
+              best = s;
+              best_a = a;
+              best_b = e.neighbor;
+            }
+          }
+    if(!(best >= 1.))
+      break;
+    // b into a.
+    const std::size_t a = best_a, b = best_b;
+    inside[a] += inside[b] + weight_between(a, b) * 2.;
+    size[a] += size[b];
     if(use_sdf)
     {
-      for(std::size_t i = 0; i < n; ++i)
-        if(internal::is_shape_diameter((*sdf)[i]))
-          sdf_values[labels[i]].push_back((*sdf)[i]);
-      for(std::size_t a = 0; a < K; ++a)
-        update_median(a);
+      sdf_values[a].insert(sdf_values[a].end(), sdf_values[b].begin(), sdf_values[b].end());
+      std::vector<double>().swap(sdf_values[b]);
+      sdf_median[a] = internal::upper_median(sdf_values[a]);
     }
-    // Pieces of like thickness qualify at the lower part bound.
-    const auto like_priority = [&](std::size_t a, std::size_t b) {
-      if(!use_sdf || !(sdf_median[a] > 0.) || !(sdf_median[b] > 0.) ||
-         thickness_ratio(a, b) > options.like_thickness_ratio)
-        return 0.;
-      return exceeds(std::sqrt((std::min)(size[a], size[b])) * normalized_cut(a, b), options.like_minimum_part_normalized_cut);
-    };
-    for(;;)
+    std::vector<Border> row;
+    for(const auto& e : cut[a])
+      if(e.neighbor != b)
+        row.push_back(e);
+    for(const auto& e : cut[b])
+      if(e.neighbor != a)
+        row.push_back(e);
+    normalize(row);
+    cut[a] = std::move(row);
+    cut[b].clear();
+    alive[b] = 0;
+    parent[b] = a;
+    for(std::size_t c = 0; c < K; ++c)
     {
-      double best = -1.;
-      std::size_t best_a = 0, best_b = 0;
-      for(std::size_t a = 0; a < K; ++a)
-        if(alive[a])
-          for(const auto& e : cut[a])
-            if(e.neighbor > a)
-            {
-              const double s = (std::max)(priority(a, e.neighbor), like_priority(a, e.neighbor));
-              if(s > best)
-              {
-                best = s;
-                best_a = a;
-                best_b = e.neighbor;
-              }
-            }
-      if(!(best >= 1.))
-      {
-        if(relaxed || !relaxable || alive_count < options.relaxed_minimum_segments)
-          break;
-        relaxed = true;
-        whole_bound = options.relaxed_minimum_normalized_cut;
+      if(!alive[c] || c == a)
         continue;
-      }
-      if(relaxed && alive_count < options.relaxed_minimum_segments)
-        break;
-      // b into a.
-      const std::size_t a = best_a, b = best_b;
-      --alive_count;
-      inside[a] += inside[b] + weight_between(a, b) * 2.;
-      size[a] += size[b];
-      std::vector<Border> row;
-      for(const auto& e : cut[a])
-        if(e.neighbor != b)
-          row.push_back(e);
-      for(const auto& e : cut[b])
-        if(e.neighbor != a)
-          row.push_back(e);
-      normalize(row);
-      cut[a] = std::move(row);
-      cut[b].clear();
-      alive[b] = 0;
-      parent[b] = a;
-      if(use_sdf)
-      {
-        sdf_values[a].insert(sdf_values[a].end(), sdf_values[b].begin(), sdf_values[b].end());
-        std::vector<double>().swap(sdf_values[b]);
-        update_median(a);
-      }
-      for(std::size_t c = 0; c < K; ++c)
-      {
-        if(!alive[c] || c == a)
-          continue;
-        bool touched = false;
-        for(auto& e : cut[c])
-          if(e.neighbor == b)
-          {
-            e.neighbor = a;
-            touched = true;
-          }
-        if(touched)
-          normalize(cut[c]);
-      }
+      bool touched = false;
+      for(auto& e : cut[c])
+        if(e.neighbor == b)
+        {
+          e.neighbor = a;
+          touched = true;
+        }
+      if(touched)
+        normalize(cut[c]);
     }
-    for(std::size_t& l : labels)
-    {
-      std::size_t r = l;
-      while(parent[r] != r)
-        r = parent[r];
-      l = r;
-    }
+  }
+  for(std::size_t& l : labels)
+  {
+    std::size_t r = l;
+    while(parent[r] != r)
+      r = parent[r];
+    l = r;
   }
   return internal::relabel_by_first_appearance(labels, K);
 }

@@ -364,7 +364,7 @@ Stages_0_to_4 run_stages_0_to_4(const Working_cloud& cloud, std::size_t k, const
   end_stage(0, 0, 0.3);
   r.features = compute_features<ConcurrencyTag>(pts, r.normals, r.graph, options.features);
   end_stage(1, 0, 0.35);
-  r.regions = semantic_clustering(r.graph, r.features, options.clustering, &r.normals);
+  r.regions = semantic_clustering(r.graph, r.features, options.clustering);
   end_stage(2, r.regions.number_of_regions(), 0.4);
   if(last_stage < 3)
     return r;

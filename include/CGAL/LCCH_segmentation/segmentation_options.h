@@ -284,7 +284,6 @@ inline const std::vector<Option_entry>& option_entries()
     CGAL_LCCH_OPTION("clustering.saddle_planar_share", clustering.saddle_planar_share),
     CGAL_LCCH_OPTION("clustering.minimum_boundary_size", clustering.minimum_boundary_size),
     CGAL_LCCH_OPTION("clustering.planar_share", clustering.planar_share),
-    CGAL_LCCH_OPTION("clustering.maximum_planar_angle", clustering.maximum_planar_angle),
     CGAL_LCCH_OPTION("clustering.maximum_growth_concave_share", clustering.maximum_growth_concave_share),
     CGAL_LCCH_OPTION("clustering.convex_share", clustering.convex_share),
     CGAL_LCCH_OPTION("clustering.weak_concave_share", clustering.weak_concave_share),
@@ -325,11 +324,8 @@ inline const std::vector<Option_entry>& option_entries()
     CGAL_LCCH_OPTION("splitting.iterations", splitting.iterations),
     CGAL_LCCH_OPTION("weak_cut_merging.enabled", weak_cut_merging.enabled),
     CGAL_LCCH_OPTION("weak_cut_merging.minimum_normalized_cut", weak_cut_merging.minimum_normalized_cut),
-    CGAL_LCCH_OPTION("weak_cut_merging.minimum_part_normalized_cut", weak_cut_merging.minimum_part_normalized_cut),
     CGAL_LCCH_OPTION("weak_cut_merging.concavity_scale", weak_cut_merging.concavity_scale),
     CGAL_LCCH_OPTION("weak_cut_merging.weight_floor", weak_cut_merging.weight_floor),
-    CGAL_LCCH_OPTION("weak_cut_merging.relaxed_minimum_segments", weak_cut_merging.relaxed_minimum_segments),
-    CGAL_LCCH_OPTION("weak_cut_merging.relaxed_minimum_normalized_cut", weak_cut_merging.relaxed_minimum_normalized_cut),
     CGAL_LCCH_OPTION("weak_cut_merging.like_thickness_ratio", weak_cut_merging.like_thickness_ratio),
     CGAL_LCCH_OPTION("weak_cut_merging.like_minimum_part_normalized_cut", weak_cut_merging.like_minimum_part_normalized_cut),
     CGAL_LCCH_OPTION("graph_cut.band_rings", graph_cut.band_rings),
@@ -380,8 +376,6 @@ inline void apply_granularity(Segmentation_options& options, double granularity)
   options.splitting.neck_maximum_normalized_cut *= f;
   options.splitting.protrusion_maximum_normalized_cut *= f;
   options.weak_cut_merging.minimum_normalized_cut *= f;
-  options.weak_cut_merging.minimum_part_normalized_cut *= f;
-  options.weak_cut_merging.relaxed_minimum_normalized_cut *= f;
   options.weak_cut_merging.like_minimum_part_normalized_cut *= f;
 }
 

@@ -38,9 +38,6 @@ struct Semantic_clustering_options
   std::size_t minimum_boundary_size = 8;
   /// A point meets the planar attribute when its planar share is at least this.
   double planar_share = 0.7;
-  /// Largest angle, in degrees, between the normal of a planar region's point and its seed's.
-  /// Default 20.
-  double maximum_planar_angle = 20.;
   /// Planar and convex regions take no point whose concave share (concave and weak concave)
   /// exceeds this: points next to a concave crease stay out of them (for weak-concave
   /// clustering and the competition), so that a crease blocks growth even where too few of its
@@ -111,22 +108,17 @@ private:
 
   Planar regions: seeds are points of the planar attribute (planar share at least
   `Semantic_clustering_options::planar_share`), by decreasing planar share; a region grows
-  through planar relations to neighbors of the planar attribute whose normal is within
-  `Semantic_clustering_options::maximum_planar_angle` of the seed's (when normals are given):
-  on a densely sampled smooth shape every relation is planar, and without the angle a planar
-  region would wrap around the whole shape instead of staying a plane.
+  through planar relations to neighbors of the planar attribute.
 */
 class Planar_region_kind
 {
 public:
   /// The kind over the features of stage 1 with the thresholds of `options`; regions of fewer
-  /// than `minimum_size` points are dissolved. `normals` (unit normals, indexed like the
-  /// points; may be null) bound the angle to the seed's normal. All are referenced, not
-  /// copied: they must outlive the kind.
+  /// than `minimum_size` points are dissolved. Both are referenced, not copied: they must
+  /// outlive the kind.
   Planar_region_kind(const Concave_convex_features& features, const Semantic_clustering_options& options,
-                     std::size_t minimum_size, const std::vector<internal::Vector>* normals = nullptr)
-    : m_features(features), m_options(options), m_minimum_size(minimum_size), m_normals(normals),
-      m_cos_angle(std::cos(options.maximum_planar_angle * 3.14159265358979323846 / 180.))
+                     std::size_t minimum_size)
+    : m_features(features), m_options(options), m_minimum_size(minimum_size)
   {}
   /// Whether point `i` meets the planar attribute and has no more concave share than
   /// `Semantic_clustering_options::maximum_growth_concave_share`.
@@ -137,12 +129,10 @@ public:
   }
   /// The planar share of point `i`.
   double seed_priority(std::size_t i) const { return attribute(i); }
-  /// Whether the relation of `entry` is planar, `j` would be a seed, and the normal of `j` is
-  /// within the maximum planar angle of the seed's.
-  bool may_join(std::size_t seed, std::size_t, std::size_t j, std::size_t entry) const
+  /// Whether the relation of `entry` is planar and `j` would be a seed.
+  bool may_join(std::size_t, std::size_t, std::size_t j, std::size_t entry) const
   {
-    return m_features.relation_class(entry) == Relation_class::planar && is_seed(j) &&
-           (m_normals == nullptr || (*m_normals)[j] * (*m_normals)[seed] >= m_cos_angle);
+    return m_features.relation_class(entry) == Relation_class::planar && is_seed(j);
   }
   /// The `minimum_size` given to the constructor.
   std::size_t minimum_region_size() const { return m_minimum_size; }
@@ -154,8 +144,6 @@ private:
   const Concave_convex_features& m_features;
   const Semantic_clustering_options& m_options;
   std::size_t m_minimum_size;
-  const std::vector<internal::Vector>* m_normals;
-  double m_cos_angle;
 };
 
 /*!
@@ -255,9 +243,6 @@ inline void check_semantic_clustering_options(const Semantic_clustering_options&
     if(!(share.second >= 0. && share.second <= 1.))
       throw Invalid_input_error(std::string("clustering.") + share.first + " must lie in [0, 1], got " +
                                 std::to_string(share.second));
-  if(!(o.maximum_planar_angle >= 0.) || !(o.maximum_planar_angle <= 180.))
-    throw Invalid_input_error("clustering.maximum_planar_angle must lie in [0, 180] degrees, got " +
-                              std::to_string(o.maximum_planar_angle));
 }
 
 template <typename NamedParameters>
@@ -288,15 +273,12 @@ Semantic_clustering_options semantic_clustering_options(const NamedParameters& n
   \param graph the neighborhood graph (stage 0).
   \param features the concave-convex features over `graph` (stage 1).
   \param options the thresholds.
-  \param normals the unit normals, indexed like the points, for the planar angle (optional:
-         without them planar regions are not bounded by the angle to their seed's normal).
   \return the regions: every point's region and every region's kind.
   \throws Invalid_input_error if the features do not have as many points as the graph, or a
           setting is out of its range.
 */
 inline Regions semantic_clustering(const Neighborhood_graph& graph, const Concave_convex_features& features,
-                                   const Semantic_clustering_options& options = Semantic_clustering_options(),
-                                   const std::vector<internal::Vector>* normals = nullptr)
+                                   const Semantic_clustering_options& options = Semantic_clustering_options())
 {
   internal::check_semantic_clustering_options(options);
   const std::size_t n = graph.number_of_points();
@@ -307,7 +289,7 @@ inline Regions semantic_clustering(const Neighborhood_graph& graph, const Concav
   regions.region_of_point.assign(n, no_region);
   const std::size_t minimum_size = options.minimum_region_size_for(n);
   grow_regions(graph, Boundary_region_kind(features, options), regions);
-  grow_regions(graph, Planar_region_kind(features, options, minimum_size, normals), regions);
+  grow_regions(graph, Planar_region_kind(features, options, minimum_size), regions);
   grow_regions(graph, Convex_region_kind(features, options, minimum_size), regions);
   grow_regions(graph, Weak_concave_region_kind(features, options, minimum_size), regions);
   compete_for_unassigned_points(graph, regions);
@@ -317,9 +299,7 @@ inline Regions semantic_clustering(const Neighborhood_graph& graph, const Concav
 
 /*!
   \ingroup PkgLCCHSegmentationStage2
-  The same, with the settings given as named parameters, and without normals (planar regions
-  are then not bounded by the angle to their seed's normal; `segment_point_set()` passes its
-  normals).
+  The same, with the settings given as named parameters.
   \tparam NamedParameters a sequence of named parameters.
   \param graph the neighborhood graph (stage 0).
   \param features the concave-convex features over `graph` (stage 1).
