@@ -1,5 +1,5 @@
 // Border analysis, for psb_borders: the borders between adjacent segments of a labelling,
-// measured with stage 5's own measures (concave_splitting.h) and a few of thickness and shape,
+// measured with stage 5's own measures (concave_splitting.h, weak_cut_merging.h) and a few of thickness and shape,
 // and how well those measures tell the borders that most humans draw from those they do not.
 //
 // For a pair of adjacent segments A and B of n points, with W the summed stage-5 weight of the

@@ -14,6 +14,7 @@
 #include <CGAL/LCCH_segmentation/segmentation_options.h>
 #include <CGAL/LCCH_segmentation/internal/point_cloud.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
+#include <CGAL/LCCH_segmentation/refine_segments.h>
 #include <CGAL/LCCH_segmentation/sdf_merging.h>
 #include <CGAL/LCCH_segmentation/semantic_clustering.h>
 #include <CGAL/LCCH_segmentation/shape_diameter_function.h>

@@ -17,6 +17,7 @@
 #include <CGAL/LCCH_segmentation/semantic_clustering.h>
 #include <CGAL/LCCH_segmentation/shape_diameter_function.h>
 #include <CGAL/LCCH_segmentation/variational_merging.h>
+#include <CGAL/LCCH_segmentation/weak_cut_merging.h>
 
 #include <array>
 #include <cerrno>
