@@ -1193,7 +1193,9 @@ TEST_CASE("Between rounds, the splitting cuts off a limb that the merging joined
   // it (x < -0.2, y < 0), the rest of the top in another, legs 2 to 4 in theirs. The border of
   // the quarter runs across the flat top, far from the leg's concave root and farther than a
   // graph cut can move it, so the first round's merging joins the quarter, and the leg with it,
-  // to the top. The splitting of the merged top cuts the leg off at its root again.
+  // to the top, once its bound is low enough for that border across the flat top (the pair
+  // scores between 2.5 and 3; the default bound of 5 keeps it). The splitting of the merged top
+  // cuts the leg off at its root again.
   const Stages_01 table = stages_01(LS::Sample_shape::table, 6000);
   const std::size_t n = table.points.size();
   std::vector<std::size_t> labels(n);
@@ -1222,7 +1224,8 @@ TEST_CASE("Between rounds, the splitting cuts off a limb that the merging joined
     return double(with_top) / double(leg);
   };
   const LS::Graph_cut_options cut;
-  const LS::Weak_cut_merging_options merging;
+  LS::Weak_cut_merging_options merging;
+  merging.minimum_normalized_cut = 2.5;
   LS::Concave_split_options split, no_split = split;
   CHECK(split.between_rounds);
   no_split.between_rounds = false;
