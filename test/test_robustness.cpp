@@ -837,6 +837,67 @@ TEST_CASE("Hostile PLY, OFF, XYZ and PWN files: read_point_set names the problem
     CHECK(contains(read_error(std::string(LCCH_SOURCE_DIR) + "/data/" + sample_file), "no error, 20000 points"));
 }
 
+TEST_CASE("Every PLY check has its message: the header, the vertices, the ascii and the binary body",
+          "[robustness][io]")
+{
+  const auto ply_error = [](const std::string& name, const std::string& content) {
+    const std::string what = read_error(write_file(name, content));
+    const std::size_t at = what.find(" as ply: ");
+    return at == std::string::npos ? what : what.substr(at + 9);
+  };
+  const std::string face = "element face 1\nproperty list uchar int vertex_indices\n";
+  // The header.
+  CHECK(ply_error("magic.ply", "plyx\nformat ascii 1.0\nelement vertex 1\n" + xyz_float + "end_header\n0 0 0\n") ==
+        "the first line is not 'ply'");
+  CHECK(ply_error("format_line.ply", "ply\nformat ascii\nelement vertex 1\n" + xyz_float + "end_header\n0 0 0\n") ==
+        "the second line is not 'format <ascii|binary_little_endian|binary_big_endian> 1.0'");
+  CHECK(ply_error("empty_line.ply", "ply\nformat ascii 1.0\nelement vertex 1\n\n" + xyz_float + "end_header\n0 0 0\n") ==
+        "empty line in the header (header line 4)");
+  CHECK(ply_error("float_count.ply", ascii_ply(xyz_float + "property list float int junk\n", 1, "0 0 0 0\n")) ==
+        "the count of list 'junk' has type 'float', not an integer type (header line 7)");
+  CHECK(ply_error("list_item_type.ply", ascii_ply(xyz_float + "property list uchar int64 junk\n", 1, "0 0 0 0\n")) ==
+        "unknown type 'int64' (header line 7)");
+  CHECK(ply_error("property_line.ply", ascii_ply(xyz_float + "property list int junk\n", 1, "0 0 0\n")) ==
+        "malformed property line (header line 7)");
+  CHECK(ply_error("keyword.ply", ascii_ply(xyz_float + "foo bar\n", 1, "0 0 0\n")) ==
+        "unknown header keyword 'foo' (header line 7)");
+  // The vertices.
+  CHECK(ply_error("two_vertex.ply", "ply\nformat ascii 1.0\nelement vertex 1\n" + xyz_float + "element vertex 1\n" +
+                                        xyz_float + "end_header\n0 0 0\n0 0 0\n") ==
+        "two 'vertex' elements");
+  // The ascii body.
+  CHECK(ply_error("ascii_no_property.ply", "ply\nformat ascii 1.0\nelement vertex 1\n" + xyz_float +
+                                               "element face 2\nend_header\n0 0 0\n") ==
+        "element 'face' has no property");
+  CHECK(ply_error("ascii_short.ply", ascii_ply(xyz_float, 3, "0 0 0\n1 0 0\n")) ==
+        "the file ends in vertex 2 of the 3 its header declares (truncated file)");
+  CHECK(ply_error("ascii_list_length.ply", ascii_ply(xyz_float + "property list uchar int junk\n", 1, "0 0 0 x 1\n")) ==
+        "list 'junk' of vertex 0 has a bad length 'x'");
+  CHECK(ply_error("ascii_list_end.ply", ascii_ply(xyz_float + "property list uchar int junk\n", 1, "0 0 0 3 1 2\n")) ==
+        "the file ends in list 'junk' of vertex 0 (truncated file)");
+  CHECK(read_error(write_file("ascii_comments_faces.ply", "ply\nformat ascii 1.0\ncomment a\nobj_info b\nelement vertex 3\n" +
+                                                              xyz_float + face + "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")) ==
+        "no error, 3 points");
+  // The binary body.
+  std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + xyz_float + "end_header\n";
+  const float coordinates[9] = {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f};
+  const std::string rows(reinterpret_cast<const char*>(coordinates), sizeof(coordinates));
+  CHECK(ply_error("binary_short.ply", binary + rows.substr(0, rows.size() - 5)) ==
+        "the file is shorter than the 3 vertex rows its header declares (truncated file)");
+  CHECK(ply_error("binary_no_property.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + xyz_float +
+                                                "element face 2\nend_header\n" + rows) ==
+        "element 'face' has no property");
+  CHECK(ply_error("binary_negative_list.ply", "ply\nformat binary_big_endian 1.0\nelement vertex 1\n" + xyz_float +
+                                                  "property list short uchar junk\nend_header\n" + std::string(12, '\0') +
+                                                  "\xff\xff") ==
+        "list 'junk' of vertex 0 has a negative length");
+  // A line break after the rows is tolerated, one more byte is not.
+  CHECK(read_error(write_file("binary_newline.ply", binary + rows + "\n")) == "no error, 3 points");
+  CHECK(read_error(write_file("binary_crlf.ply", binary + rows + "\r\n")) == "no error, 3 points");
+  CHECK(ply_error("binary_one_byte.ply", binary + rows + "X") ==
+        "data after the last of the 3 vertices and other elements its header declares");
+}
+
 #ifdef LCCH_SEGMENT_EXECUTABLE
 
 namespace {
