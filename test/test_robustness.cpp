@@ -1062,3 +1062,26 @@ TEST_CASE("lcch_segment on hostile files: exit 1 with the problem named, or ever
 }
 
 #endif
+
+TEST_CASE("A PLY element without rows needs no property; a header that ends without a line break has no body",
+          "[robustness][io]")
+{
+  const float coordinates[9] = {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f};
+  const std::string rows(reinterpret_cast<const char*>(coordinates), sizeof(coordinates));
+  // An empty face element after the vertices, with no property to size its rows by.
+  const std::string head = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + xyz_float;
+  CHECK(contains(read_error(write_file("empty_faces.ply", head + "element face 0\nend_header\n" + rows)),
+                 "no error, 3 points"));
+  CHECK(contains(read_error(write_file("empty_faces_ascii.ply",
+                                       "ply\nformat ascii 1.0\nelement vertex 3\n" + xyz_float +
+                                         "element face 0\nend_header\n0 0 0\n1 0 0\n0 1 0\n")),
+                 "no error, 3 points"));
+  // 'end_header' as the last bytes of the file: the body is empty, so the declared rows are missing.
+  for(const std::string& last : {std::string(), std::string("property list uchar int junk\n")})
+  {
+    INFO(last);
+    CHECK(contains(read_error(write_file("no_body.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1\n" +
+                                                          xyz_float + last + "end_header")),
+                   "truncated"));
+  }
+}

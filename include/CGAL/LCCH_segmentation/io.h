@@ -105,7 +105,7 @@ struct Ply_header
 {
   Ply_format format = Ply_format::ascii;
   std::vector<Ply_element> elements;
-  std::size_t body_begin = 0; // after the 'end_header' line and its '\n' (data.size() + 1 without one)
+  std::size_t body_begin = 0; // after the 'end_header' line and its '\n'; data.size() at most
 };
 
 // Throws the error of a PLY file that the checks below reject.
@@ -248,7 +248,8 @@ inline Ply_header read_ply_header(const std::string& data, const Ply_failure& fa
   }
   if(!ended)
     fail("the header has no 'end_header' line");
-  header.body_begin = pos;
+  // A last header line without '\n' leaves `pos` one past the end.
+  header.body_begin = (std::min)(pos, data.size());
   return header;
 }
 
@@ -397,6 +398,8 @@ inline void check_ply_binary_element(const std::string& data, std::size_t& pos, 
 {
   const std::size_t end = data.size();
   check_ply_element_has_properties(e, fail);
+  if(e.count == 0) // no rows, and maybe no property to size a row with
+    return;
   bool fixed = true;
   std::size_t row = 0;
   for(const Ply_property& p : e.properties)
