@@ -12,6 +12,12 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
 
+#include <boost/graph/breadth_first_search.hpp>
+#include <boost/graph/connected_components.hpp>
+#include <boost/graph/graph_concepts.hpp>
+#include <boost/graph/visitors.hpp>
+#include <boost/property_map/property_map.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -20,6 +26,7 @@
 #include <numeric>
 #include <random>
 #include <set>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -232,6 +239,164 @@ TEST_CASE("Connected components of the graph separate distant objects", "[stage0
   std::vector<std::size_t> component;
   REQUIRE(g.connected_components(component) == 2);
   CHECK(component.front() != component.back());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Stage 0: the graph as a graph of the Boost Graph Library
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+
+typedef boost::graph_traits<LS::Neighborhood_graph> Graph_traits;
+
+// Three spheres whose points are interleaved, so that the order of the components' smallest
+// points (sphere 2, then 0, then 1) is neither the order of the spheres nor that of the blocks.
+std::vector<Point> three_interleaved_spheres(std::vector<std::size_t>& sphere_of_point)
+{
+  std::vector<std::vector<Point> > spheres;
+  for(unsigned int s = 0; s < 3; ++s)
+  {
+    spheres.emplace_back();
+    for(const Point& p : LS::generate_sample_shape<K>(LS::Sample_shape::sphere, 600, s + 1).points)
+      spheres.back().push_back(p + Vector(10. * s, 0., 0.));
+  }
+  std::vector<Point> pts;
+  sphere_of_point.clear();
+  for(std::size_t i = 0; i < 600; ++i)
+    for(std::size_t s : {std::size_t(2), std::size_t(0), std::size_t(1)})
+    {
+      pts.push_back(spheres[s][i]);
+      sphere_of_point.push_back(s);
+    }
+  return pts;
+}
+
+} // namespace
+
+TEST_CASE("Neighborhood_graph models BGL's undirected VertexListGraph, IncidenceGraph, AdjacencyGraph, "
+          "EdgeListGraph and AdjacencyMatrix, with vertex and edge indices",
+          "[stage0][graph][bgl]")
+{
+  typedef LS::Neighborhood_graph G;
+  BOOST_CONCEPT_ASSERT((boost::VertexListGraphConcept<G>));
+  BOOST_CONCEPT_ASSERT((boost::IncidenceGraphConcept<G>));
+  BOOST_CONCEPT_ASSERT((boost::AdjacencyGraphConcept<G>));
+  BOOST_CONCEPT_ASSERT((boost::EdgeListGraphConcept<G>));
+  BOOST_CONCEPT_ASSERT((boost::VertexAndEdgeListGraphConcept<G>));
+  BOOST_CONCEPT_ASSERT((boost::AdjacencyMatrixConcept<G>));
+  BOOST_CONCEPT_ASSERT((boost::ReadablePropertyGraphConcept<G, Graph_traits::vertex_descriptor, boost::vertex_index_t>));
+  BOOST_CONCEPT_ASSERT((boost::ReadablePropertyGraphConcept<G, Graph_traits::edge_descriptor, boost::edge_index_t>));
+  static_assert(std::is_same<Graph_traits::vertex_descriptor, std::size_t>::value, "vertices are point indices");
+  static_assert(std::is_same<Graph_traits::edge_descriptor, G::Edge>::value, "edges are Neighborhood_graph::Edge");
+  static_assert(std::is_same<Graph_traits::directed_category, boost::undirected_tag>::value, "undirected");
+  static_assert(std::is_same<Graph_traits::edge_parallel_category, boost::disallow_parallel_edge_tag>::value,
+                "no parallel edges");
+  SUCCEED("the concept checks compile");
+}
+
+TEST_CASE("BGL's view of the graph agrees with its rows: out-edges, degrees, adjacent vertices, edges",
+          "[stage0][graph][bgl]")
+{
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::torus, 2000, 3);
+  const auto g = LS::build_neighborhood_graph(cloud.points, LP::number_of_neighbors(10));
+  REQUIRE(num_vertices(g) == g.number_of_points());
+  REQUIRE(num_edges(g) == g.number_of_edges());
+  const auto vertex_index = get(boost::vertex_index, g);
+  std::size_t expected_vertex = 0;
+  for(std::size_t v : CGAL::make_range(vertices(g)))
+  {
+    CHECK(v == expected_vertex++);
+    CHECK(get(vertex_index, v) == v);
+    REQUIRE(out_degree(v, g) == g.degree(v));
+    // Out-edges are the entries of the row, seen from v, in the order of neighbors(v).
+    const auto row = g.neighbors(v);
+    std::vector<std::size_t> out_targets, adjacent;
+    std::size_t entry = g.entry_begin(v);
+    for(const auto& e : CGAL::make_range(out_edges(v, g)))
+    {
+      CHECK(source(e, g) == v);
+      CHECK(e.entry == entry);
+      CHECK(target(e, g) == g.target(entry));
+      out_targets.push_back(target(e, g));
+      ++entry;
+    }
+    for(std::size_t w : CGAL::make_range(adjacent_vertices(v, g)))
+      adjacent.push_back(w);
+    CHECK(std::equal(row.begin(), row.end(), out_targets.begin(), out_targets.end()));
+    CHECK(std::equal(row.begin(), row.end(), adjacent.begin(), adjacent.end()));
+  }
+  CHECK(expected_vertex == g.number_of_points());
+}
+
+TEST_CASE("Edge indices number the undirected edges 0..m-1 in the order of edges(g), the same from both ends",
+          "[stage0][graph][bgl]")
+{
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::snowman, 2000, 4);
+  const auto g = LS::build_neighborhood_graph(cloud.points, LP::number_of_neighbors(8));
+  const auto edge_index = get(boost::edge_index, g);
+  std::size_t position = 0;
+  for(const auto& e : CGAL::make_range(edges(g)))
+  {
+    CHECK(source(e, g) < target(e, g)); // each edge once, from its smaller end
+    CHECK(get(edge_index, e) == position++);
+  }
+  REQUIRE(position == num_edges(g));
+  // From both ends: the two descriptors of an edge compare equal and have the same index, and
+  // every index is reached twice, once from each end.
+  std::vector<std::size_t> seen(num_edges(g), 0);
+  for(std::size_t v = 0; v < num_vertices(g); ++v)
+    for(const auto& e : CGAL::make_range(out_edges(v, g)))
+    {
+      const auto back = edge(target(e, g), v, g);
+      REQUIRE(back.second);
+      CHECK(back.first == e);
+      CHECK(source(back.first, g) == target(e, g));
+      CHECK(get(edge_index, back.first) == get(edge_index, e));
+      CHECK(get(boost::edge_index, g, e) == get(edge_index, e));
+      ++seen[get(edge_index, e)];
+    }
+  CHECK(std::all_of(seen.begin(), seen.end(), [](std::size_t c) { return c == 2; }));
+  // edge(u, v) finds exactly the neighbors.
+  const auto row = g.neighbors(0);
+  for(std::size_t v = 1; v < 200; ++v)
+    CHECK(edge(0, v, g).second == std::binary_search(row.begin(), row.end(), LS::Neighborhood_graph::Index(v)));
+}
+
+TEST_CASE("BGL's connected_components and breadth_first_search separate three interleaved spheres; "
+          "component ids are in order of each component's smallest point",
+          "[stage0][graph][bgl]")
+{
+  std::vector<std::size_t> sphere_of_point;
+  const std::vector<Point> pts = three_interleaved_spheres(sphere_of_point);
+  const auto g = LS::build_neighborhood_graph(pts);
+
+  std::vector<std::size_t> by_bgl(num_vertices(g));
+  REQUIRE(boost::connected_components(g, boost::make_iterator_property_map(by_bgl.begin(),
+                                                                           get(boost::vertex_index, g))) == 3);
+  std::vector<std::size_t> component;
+  REQUIRE(g.connected_components(component) == 3);
+  CHECK(component == by_bgl);
+  // The points 0, 1, 2 are on spheres 2, 0, 1: the first points of the three components.
+  const std::size_t expected_id_of_sphere[3] = {1, 2, 0};
+  for(std::size_t i = 0; i < pts.size(); ++i)
+    REQUIRE(component[i] == expected_id_of_sphere[sphere_of_point[i]]);
+
+  // A breadth-first search from point 0 reaches its sphere and nothing else, and the hop
+  // distances of neighbors differ by at most one.
+  const std::size_t unreached = (std::numeric_limits<std::size_t>::max)();
+  std::vector<std::size_t> hops(num_vertices(g), unreached);
+  hops[0] = 0;
+  auto hop_map = boost::make_iterator_property_map(hops.begin(), get(boost::vertex_index, g));
+  boost::breadth_first_search(g, 0,
+                              boost::visitor(boost::make_bfs_visitor(boost::record_distances(hop_map, boost::on_tree_edge()))));
+  for(std::size_t i = 0; i < pts.size(); ++i)
+  {
+    REQUIRE((hops[i] != unreached) == (sphere_of_point[i] == sphere_of_point[0]));
+    if(hops[i] == unreached)
+      continue;
+    for(auto j : g.neighbors(i))
+      CHECK((std::max)(hops[i], hops[j]) - (std::min)(hops[i], hops[j]) <= 1);
+  }
 }
 
 TEST_CASE("Cancelling the graph through the callback returns an empty graph", "[stage0][graph]")

@@ -284,6 +284,37 @@ TEST_CASE("Competition makes unreached components regions of their own", "[stage
     CHECK(regions.region_of_point[i] == (i < 800 ? 0u : 1u));
 }
 
+TEST_CASE("Unreached components become regions in order of their smallest point", "[stage2][engine]")
+{
+  // Sphere A (points 0..599) holds a region; spheres B and C are unreached, their points
+  // interleaved C, B, C, B, ...: C's smallest point comes first, so C is region 1 and B region 2.
+  const auto a = LS::generate_sample_shape<K>(LS::Sample_shape::sphere, 600, 1);
+  std::vector<Point> pts;
+  std::vector<std::size_t> expected;
+  for(const auto& p : a.points)
+  {
+    pts.push_back(LI::to_internal_point(p));
+    expected.push_back(0);
+  }
+  for(std::size_t i = 0; i < a.points.size(); ++i)
+  {
+    pts.push_back(LI::to_internal_point(a.points[i]) + Vector(10., 0., 0.)); // C
+    expected.push_back(1);
+    pts.push_back(LI::to_internal_point(a.points[i]) + Vector(5., 0., 0.)); // B
+    expected.push_back(2);
+  }
+  const auto graph = LI::build_neighborhood_graph<CGAL::Sequential_tag>(pts, 12);
+  LS::Regions regions;
+  regions.region_of_point.assign(pts.size(), LS::no_region);
+  regions.region_of_point[0] = 0;
+  regions.region_kind.push_back(LS::Region_kind::planar);
+  LS::compete_for_unassigned_points(graph, regions);
+  REQUIRE(regions.number_of_regions() == 3);
+  CHECK(regions.region_kind[1] == LS::Region_kind::unclassified);
+  CHECK(regions.region_kind[2] == LS::Region_kind::unclassified);
+  CHECK(regions.region_of_point == expected);
+}
+
 TEST_CASE("Region adjacency counts the kNN edges between regions", "[stage2]")
 {
   const auto p = stages_01(LS::Sample_shape::snowman, 4000, true);

@@ -17,10 +17,19 @@
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
+#include <boost/graph/adjacency_iterator.hpp>
+#include <boost/graph/connected_components.hpp>
+#include <boost/graph/graph_traits.hpp>
+#include <boost/graph/properties.hpp>
+#include <boost/iterator/counting_iterator.hpp>
+#include <boost/iterator/iterator_facade.hpp>
+#include <boost/property_map/property_map.hpp>
+
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <utility>
 #include <vector>
@@ -40,6 +49,24 @@ namespace LCCH_segmentation {
 
   Exact duplicates of a point are among its neighbors (they are at distance 0); stages that
   need a direction between neighbors skip them.
+
+  The graph is an undirected graph of the Boost Graph Library, without parallel edges or
+  loops, so BGL's algorithms (`boost::connected_components()`, `boost::breadth_first_search()`,
+  `boost::filtered_graph`, ...) run on it directly. Its free functions (`vertices()`,
+  `out_edges()`, `edges()`, `edge()`, `get()`, ...) are in this namespace, found by argument
+  lookup:
+  - the vertex descriptor is `std::size_t`, the index of the point; `get(boost::vertex_index, g)`
+    is the identity;
+  - the edge descriptor is `Neighborhood_graph::Edge`: an edge seen from one of its ends, its
+    `source`, with the `entry` at which per-entry values are read. `out_edges(i, g)` gives the
+    entries of `i` in order; `edges(g)` gives each edge once, from its smaller end. The two
+    directions of an edge are different descriptors (different entries) that compare equal;
+  - `get(boost::edge_index, g)` numbers the undirected edges `0..number_of_edges()-1`, in the
+    order of `edges(g)`; both directions of an edge have the same index. From the end with the
+    larger index it costs a binary search in the row of the other end, as does `edge(u, v, g)`.
+
+  \cgalModels `VertexListGraph`, `IncidenceGraph`, `AdjacencyGraph`, `EdgeListGraph`,
+  `AdjacencyMatrix`, and `ReadablePropertyGraph` for `boost::vertex_index` and `boost::edge_index`
 */
 class Neighborhood_graph
 {
@@ -49,17 +76,50 @@ public:
   /// The neighbors of one point.
   typedef CGAL::Iterator_range<const Index*> Neighbor_range;
 
+  /// An edge seen from one of its ends: the edge descriptor of the graph as a BGL graph.
+  struct Edge
+  {
+    Index source = 0;      ///< the end the edge is seen from
+    Index target = 0;      ///< the other end
+    std::size_t entry = 0; ///< the entry of `target` in the row of `source`
+
+    /// The same undirected edge, seen from either end.
+    friend bool operator==(const Edge& a, const Edge& b)
+    {
+      return (a.source == b.source && a.target == b.target) || (a.source == b.target && a.target == b.source);
+    }
+    friend bool operator!=(const Edge& a, const Edge& b) { return !(a == b); }
+    /// Orders edges by their (smaller end, larger end), consistently with `==`.
+    friend bool operator<(const Edge& a, const Edge& b)
+    {
+      return std::make_pair((std::min)(a.source, a.target), (std::max)(a.source, a.target)) <
+             std::make_pair((std::min)(b.source, b.target), (std::max)(b.source, b.target));
+    }
+  };
+
   /// An empty graph.
-  Neighborhood_graph() : m_offsets(1, 0), m_k(0) {}
+  Neighborhood_graph() : m_offsets(1, 0), m_upper_offsets(1, 0), m_k(0) {}
 
   /// Builds the graph from compressed rows (used by `build_neighborhood_graph()`).
   /// \pre `offsets.size() == spacing.size() + 1`, `offsets.front() == 0`, `offsets.back() == targets.size()`.
+  /// \pre Each row is sorted, without repeats and without its own point, and `j` is in the row
+  ///      of `i` exactly when `i` is in the row of `j`.
   Neighborhood_graph(std::vector<std::size_t> offsets, std::vector<Index> targets,
                      std::vector<double> spacing, std::size_t k)
     : m_offsets(std::move(offsets)), m_targets(std::move(targets)), m_spacing(std::move(spacing)), m_k(k)
   {
     CGAL_precondition(m_offsets.size() == m_spacing.size() + 1);
     CGAL_precondition(m_offsets.front() == 0 && m_offsets.back() == m_targets.size());
+    CGAL_precondition(has_symmetric_sorted_rows());
+    // Edges are numbered from their smaller end: the upper part of each row, counted.
+    const std::size_t n = number_of_points();
+    m_upper_offsets.assign(n + 1, 0);
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const Neighbor_range row = neighbors(i);
+      const Index* upper = std::upper_bound(row.begin(), row.end(), Index(i));
+      m_upper_offsets[i + 1] = m_upper_offsets[i] + std::size_t(row.end() - upper);
+    }
   }
 
   /// Number of points (vertices).
@@ -84,6 +144,26 @@ public:
   {
     return Neighbor_range(m_targets.data() + m_offsets[i], m_targets.data() + m_offsets[i + 1]);
   }
+  /// First entry of point `i` whose neighbor has a larger index than `i`: the entries from it to
+  /// `entry_end(i)-1` are the edges of which `i` is the smaller end.
+  std::size_t upper_entry_begin(std::size_t i) const
+  {
+    return m_offsets[i + 1] - (m_upper_offsets[i + 1] - m_upper_offsets[i]);
+  }
+  /// Index of the undirected edge `e` in `0..number_of_edges()-1`, the same from both ends:
+  /// edges are numbered by their smaller end, then by their larger end.
+  std::size_t edge_index(const Edge& e) const
+  {
+    const std::size_t low = (std::min)(e.source, e.target), high = (std::max)(e.source, e.target);
+    std::size_t entry = e.entry;
+    if(e.source != low)
+    {
+      const Neighbor_range row = neighbors(low);
+      entry = m_offsets[low] + std::size_t(std::lower_bound(row.begin(), row.end(), Index(high)) - row.begin());
+    }
+    CGAL_assertion(m_targets[entry] == high);
+    return m_upper_offsets[low + 1] - (m_offsets[low + 1] - entry);
+  }
 
   /// Mean distance from point `i` to its `k` nearest neighbors: the local sampling spacing.
   double spacing(std::size_t i) const { return m_spacing[i]; }
@@ -97,40 +177,304 @@ public:
 
   /// Connected components: the component id of each point (ids `0..c-1` in order of the
   /// smallest point index of each component) and, as return value, their number `c`.
-  std::size_t connected_components(std::vector<std::size_t>& component) const
-  {
-    const std::size_t n = number_of_points();
-    component.assign(n, std::size_t(-1));
-    std::vector<Index> stack;
-    std::size_t count = 0;
-    for(std::size_t seed = 0; seed < n; ++seed)
-    {
-      if(component[seed] != std::size_t(-1))
-        continue;
-      component[seed] = count;
-      stack.assign(1, Index(seed));
-      while(!stack.empty())
-      {
-        const Index i = stack.back();
-        stack.pop_back();
-        for(Index j : neighbors(i))
-          if(component[j] == std::size_t(-1))
-          {
-            component[j] = count;
-            stack.push_back(j);
-          }
-      }
-      ++count;
-    }
-    return count;
-  }
+  std::size_t connected_components(std::vector<std::size_t>& component) const;
 
 private:
+  bool has_symmetric_sorted_rows() const
+  {
+    for(std::size_t i = 0; i < number_of_points(); ++i)
+    {
+      const Neighbor_range row = neighbors(i);
+      for(const Index* j = row.begin(); j != row.end(); ++j)
+      {
+        if(*j == Index(i) || (j != row.begin() && *(j - 1) >= *j) || std::size_t(*j) >= number_of_points())
+          return false;
+        const Neighbor_range back = neighbors(*j);
+        if(!std::binary_search(back.begin(), back.end(), Index(i)))
+          return false;
+      }
+    }
+    return true;
+  }
+
   std::vector<std::size_t> m_offsets;
   std::vector<Index> m_targets;
+  // m_upper_offsets[i]: number of edges whose smaller end is below i (the edge index base of i).
+  std::vector<std::size_t> m_upper_offsets;
   std::vector<double> m_spacing;
   std::size_t m_k;
 };
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// The out-edges of a point: its entries, as edges seen from it.
+class Neighborhood_graph_out_edge_iterator
+  : public boost::iterator_facade<Neighborhood_graph_out_edge_iterator, Neighborhood_graph::Edge,
+                                  boost::random_access_traversal_tag, Neighborhood_graph::Edge>
+{
+public:
+  typedef Neighborhood_graph::Index Index;
+  Neighborhood_graph_out_edge_iterator() = default;
+  // `target` points at the neighbor stored at `entry`.
+  Neighborhood_graph_out_edge_iterator(Index source, const Index* target, std::size_t entry)
+    : m_source(source), m_target(target), m_entry(entry)
+  {}
+
+private:
+  friend class boost::iterator_core_access;
+  Neighborhood_graph::Edge dereference() const
+  {
+    Neighborhood_graph::Edge e;
+    e.source = m_source;
+    e.target = *m_target;
+    e.entry = m_entry;
+    return e;
+  }
+  bool equal(const Neighborhood_graph_out_edge_iterator& other) const { return m_entry == other.m_entry; }
+  void increment() { advance(1); }
+  void decrement() { advance(-1); }
+  void advance(std::ptrdiff_t d)
+  {
+    m_target += d;
+    m_entry = std::size_t(std::ptrdiff_t(m_entry) + d);
+  }
+  std::ptrdiff_t distance_to(const Neighborhood_graph_out_edge_iterator& other) const
+  {
+    return std::ptrdiff_t(other.m_entry) - std::ptrdiff_t(m_entry);
+  }
+
+  Index m_source = 0;
+  const Index* m_target = nullptr;
+  std::size_t m_entry = 0;
+};
+
+// Every undirected edge once, from its smaller end, in the order of the edge index.
+class Neighborhood_graph_edge_iterator
+  : public boost::iterator_facade<Neighborhood_graph_edge_iterator, Neighborhood_graph::Edge,
+                                  boost::forward_traversal_tag, Neighborhood_graph::Edge>
+{
+public:
+  Neighborhood_graph_edge_iterator() = default;
+  // The first edge whose smaller end is `source` or after (`source == n`: the end).
+  Neighborhood_graph_edge_iterator(const Neighborhood_graph& graph, std::size_t source)
+    : m_graph(&graph), m_source(source),
+      m_entry(source < graph.number_of_points() ? graph.upper_entry_begin(source) : graph.number_of_entries())
+  {
+    skip_finished_rows();
+  }
+
+private:
+  friend class boost::iterator_core_access;
+  Neighborhood_graph::Edge dereference() const
+  {
+    Neighborhood_graph::Edge e;
+    e.source = Neighborhood_graph::Index(m_source);
+    e.target = m_graph->target(m_entry);
+    e.entry = m_entry;
+    return e;
+  }
+  // Entries are unique across rows, and the end is past the last one.
+  bool equal(const Neighborhood_graph_edge_iterator& other) const { return m_entry == other.m_entry; }
+  void increment()
+  {
+    ++m_entry;
+    skip_finished_rows();
+  }
+  void skip_finished_rows()
+  {
+    const std::size_t n = m_graph->number_of_points();
+    while(m_source < n && m_entry == m_graph->entry_end(m_source))
+    {
+      ++m_source;
+      m_entry = m_source < n ? m_graph->upper_entry_begin(m_source) : m_graph->number_of_entries();
+    }
+  }
+
+  const Neighborhood_graph* m_graph = nullptr;
+  std::size_t m_source = 0;
+  std::size_t m_entry = 0;
+};
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationStage0
+  The property map of `get(boost::edge_index, graph)`: the index of an undirected edge of a
+  `Neighborhood_graph`, see `Neighborhood_graph::edge_index()`.
+  \cgalModels `ReadablePropertyMap`
+*/
+class Neighborhood_graph_edge_index_map
+{
+public:
+  typedef Neighborhood_graph::Edge key_type;
+  typedef std::size_t value_type;
+  typedef std::size_t reference;
+  typedef boost::readable_property_map_tag category;
+
+  Neighborhood_graph_edge_index_map() = default;
+  explicit Neighborhood_graph_edge_index_map(const Neighborhood_graph& graph) : m_graph(&graph) {}
+
+  friend std::size_t get(const Neighborhood_graph_edge_index_map& map, const Neighborhood_graph::Edge& e)
+  {
+    return map.m_graph->edge_index(e);
+  }
+
+private:
+  const Neighborhood_graph* m_graph = nullptr;
+};
+
+} // namespace LCCH_segmentation
+} // namespace CGAL
+
+namespace boost {
+
+template <>
+struct graph_traits<CGAL::LCCH_segmentation::Neighborhood_graph>
+{
+  struct traversal_category : public virtual boost::vertex_list_graph_tag,
+                              public virtual boost::incidence_graph_tag,
+                              public virtual boost::adjacency_graph_tag,
+                              public virtual boost::edge_list_graph_tag,
+                              public virtual boost::adjacency_matrix_tag
+  {};
+  typedef CGAL::LCCH_segmentation::Neighborhood_graph Graph;
+  typedef std::size_t vertex_descriptor;
+  typedef Graph::Edge edge_descriptor;
+  typedef boost::undirected_tag directed_category;
+  typedef boost::disallow_parallel_edge_tag edge_parallel_category;
+
+  typedef boost::counting_iterator<std::size_t> vertex_iterator;
+  typedef CGAL::LCCH_segmentation::internal::Neighborhood_graph_out_edge_iterator out_edge_iterator;
+  typedef CGAL::LCCH_segmentation::internal::Neighborhood_graph_edge_iterator edge_iterator;
+  typedef boost::adjacency_iterator_generator<Graph, vertex_descriptor, out_edge_iterator>::type adjacency_iterator;
+  // Undirected: the in-edges would be the out-edges; BGL's own default for a graph without them.
+  typedef void in_edge_iterator;
+
+  typedef std::size_t vertices_size_type;
+  typedef std::size_t edges_size_type;
+  typedef std::size_t degree_size_type;
+
+  static vertex_descriptor null_vertex() { return (std::numeric_limits<std::size_t>::max)(); }
+};
+
+template <>
+struct property_map<CGAL::LCCH_segmentation::Neighborhood_graph, boost::vertex_index_t>
+{
+  typedef boost::identity_property_map type;
+  typedef boost::identity_property_map const_type;
+};
+
+template <>
+struct property_map<CGAL::LCCH_segmentation::Neighborhood_graph, boost::edge_index_t>
+{
+  typedef CGAL::LCCH_segmentation::Neighborhood_graph_edge_index_map type;
+  typedef CGAL::LCCH_segmentation::Neighborhood_graph_edge_index_map const_type;
+};
+
+} // namespace boost
+
+namespace CGAL {
+namespace LCCH_segmentation {
+
+/// \name BGL functions of `Neighborhood_graph`
+/// @{
+
+/// The points `0..n-1`.
+inline std::pair<boost::counting_iterator<std::size_t>, boost::counting_iterator<std::size_t> >
+vertices(const Neighborhood_graph& g)
+{
+  return std::make_pair(boost::counting_iterator<std::size_t>(0),
+                        boost::counting_iterator<std::size_t>(g.number_of_points()));
+}
+
+/// Number of points.
+inline std::size_t num_vertices(const Neighborhood_graph& g) { return g.number_of_points(); }
+
+/// The edges of point `v`, seen from `v`, by increasing neighbor index.
+inline std::pair<internal::Neighborhood_graph_out_edge_iterator, internal::Neighborhood_graph_out_edge_iterator>
+out_edges(std::size_t v, const Neighborhood_graph& g)
+{
+  typedef internal::Neighborhood_graph_out_edge_iterator Iterator;
+  const Neighborhood_graph::Neighbor_range row = g.neighbors(v);
+  return std::make_pair(Iterator(Neighborhood_graph::Index(v), row.begin(), g.entry_begin(v)),
+                        Iterator(Neighborhood_graph::Index(v), row.end(), g.entry_end(v)));
+}
+
+/// Number of neighbors of point `v`.
+inline std::size_t out_degree(std::size_t v, const Neighborhood_graph& g) { return g.degree(v); }
+
+/// The end `e` is seen from.
+inline std::size_t source(const Neighborhood_graph::Edge& e, const Neighborhood_graph&) { return e.source; }
+
+/// The other end of `e`.
+inline std::size_t target(const Neighborhood_graph::Edge& e, const Neighborhood_graph&) { return e.target; }
+
+/// The neighbors of point `v`, by increasing index.
+inline std::pair<boost::graph_traits<Neighborhood_graph>::adjacency_iterator,
+                 boost::graph_traits<Neighborhood_graph>::adjacency_iterator>
+adjacent_vertices(std::size_t v, const Neighborhood_graph& g)
+{
+  typedef boost::graph_traits<Neighborhood_graph>::adjacency_iterator Iterator;
+  const auto edges = out_edges(v, g);
+  return std::make_pair(Iterator(edges.first, &g), Iterator(edges.second, &g));
+}
+
+/// Every undirected edge once, seen from its smaller end, in the order of the edge index.
+inline std::pair<internal::Neighborhood_graph_edge_iterator, internal::Neighborhood_graph_edge_iterator>
+edges(const Neighborhood_graph& g)
+{
+  return std::make_pair(internal::Neighborhood_graph_edge_iterator(g, 0),
+                        internal::Neighborhood_graph_edge_iterator(g, g.number_of_points()));
+}
+
+/// Number of undirected edges.
+inline std::size_t num_edges(const Neighborhood_graph& g) { return g.number_of_edges(); }
+
+/// The edge from `u` to `v`, if they are neighbors (a binary search in the row of `u`).
+inline std::pair<Neighborhood_graph::Edge, bool> edge(std::size_t u, std::size_t v, const Neighborhood_graph& g)
+{
+  const Neighborhood_graph::Neighbor_range row = g.neighbors(u);
+  const Neighborhood_graph::Index* it = std::lower_bound(row.begin(), row.end(), Neighborhood_graph::Index(v));
+  Neighborhood_graph::Edge e;
+  if(it == row.end() || *it != Neighborhood_graph::Index(v))
+    return std::make_pair(e, false);
+  e.source = Neighborhood_graph::Index(u);
+  e.target = Neighborhood_graph::Index(v);
+  e.entry = g.entry_begin(u) + std::size_t(it - row.begin());
+  return std::make_pair(e, true);
+}
+
+/// The identity: a point is its own index.
+inline boost::identity_property_map get(boost::vertex_index_t, const Neighborhood_graph&)
+{
+  return boost::identity_property_map();
+}
+
+inline std::size_t get(boost::vertex_index_t, const Neighborhood_graph&, std::size_t v) { return v; }
+
+/// The index of each undirected edge, see `Neighborhood_graph::edge_index()`.
+inline Neighborhood_graph_edge_index_map get(boost::edge_index_t, const Neighborhood_graph& g)
+{
+  return Neighborhood_graph_edge_index_map(g);
+}
+
+inline std::size_t get(boost::edge_index_t, const Neighborhood_graph& g, const Neighborhood_graph::Edge& e)
+{
+  return g.edge_index(e);
+}
+
+/// @}
+
+// BGL's depth-first search starts its components from the vertices in increasing order, so
+// the ids are in order of the smallest point index of each component.
+inline std::size_t Neighborhood_graph::connected_components(std::vector<std::size_t>& component) const
+{
+  component.assign(number_of_points(), 0);
+  return boost::connected_components(*this, boost::make_iterator_property_map(component.begin(),
+                                                                              boost::identity_property_map()));
+}
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {

@@ -10,6 +10,10 @@
 
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
 
+#include <boost/graph/connected_components.hpp>
+#include <boost/graph/filtered_graph.hpp>
+#include <boost/property_map/property_map.hpp>
+
 #include <algorithm>
 #include <cstddef>
 #include <limits>
@@ -165,6 +169,16 @@ inline void compact_regions(Regions& regions)
   regions.region_kind.swap(kinds);
 }
 
+// The points without a region, as the vertex filter of a `boost::filtered_graph`.
+struct Is_unassigned
+{
+  Is_unassigned() = default;
+  explicit Is_unassigned(const std::vector<std::size_t>& region_of_point) : m_region_of_point(&region_of_point) {}
+  bool operator()(std::size_t i) const { return (*m_region_of_point)[i] == no_region; }
+
+  const std::vector<std::size_t>* m_region_of_point = nullptr;
+};
+
 } // namespace internal
 /// \endcond
 
@@ -244,7 +258,8 @@ std::size_t grow_regions(const Neighborhood_graph& graph, const RegionKind& kind
   assigned neighbors (ties to the smallest id). All points of a round decide from the state
   of the previous round, so the result does not depend on the order of the points; rounds
   repeat until no point changes. Each connected set of points that no region reaches becomes
-  a region of kind `Region_kind::unclassified`. Afterwards every point has a region.
+  a region of kind `Region_kind::unclassified`, numbered after the existing regions in order of
+  its smallest point. Afterwards every point has a region.
   \param graph the neighborhood graph.
   \param regions the partition so far, completed in place.
   \pre `regions.region_of_point.size() == graph.number_of_points()`
@@ -302,27 +317,18 @@ inline std::size_t compete_for_unassigned_points(const Neighborhood_graph& graph
     pending.swap(still);
   }
 
-  // What no region reached: one region per connected component.
-  for(std::size_t s : pending)
-  {
-    if(label[s] != no_region)
-      continue;
-    const std::size_t id = regions.number_of_regions();
-    regions.region_kind.push_back(Region_kind::unclassified);
-    std::vector<std::size_t> stack(1, s);
-    label[s] = id;
-    while(!stack.empty())
-    {
-      const std::size_t i = stack.back();
-      stack.pop_back();
-      for(auto j : graph.neighbors(i))
-        if(label[j] == no_region)
-        {
-          label[j] = id;
-          stack.push_back(j);
-        }
-    }
-  }
+  // What no region reached: one region per connected component, in order of its smallest point.
+  if(pending.empty())
+    return rounds;
+  const boost::filtered_graph<Neighborhood_graph, boost::keep_all, internal::Is_unassigned> unreached(
+    graph, boost::keep_all(), internal::Is_unassigned(label));
+  std::vector<std::size_t> component(n, 0);
+  const std::size_t first = regions.number_of_regions();
+  const std::size_t count = boost::connected_components(
+    unreached, boost::make_iterator_property_map(component.begin(), get(boost::vertex_index, graph)));
+  for(std::size_t i : pending)
+    label[i] = first + component[i];
+  regions.region_kind.insert(regions.region_kind.end(), count, Region_kind::unclassified);
   return rounds;
 }
 
