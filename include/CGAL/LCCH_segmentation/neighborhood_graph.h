@@ -88,6 +88,7 @@ public:
     {
       return (a.source == b.source && a.target == b.target) || (a.source == b.target && a.target == b.source);
     }
+    /// Not the same undirected edge.
     friend bool operator!=(const Edge& a, const Edge& b) { return !(a == b); }
     /// Orders edges by their (smaller end, larger end), consistently with `==`.
     friend bool operator<(const Edge& a, const Edge& b)
@@ -308,14 +309,17 @@ private:
 class Neighborhood_graph_edge_index_map
 {
 public:
-  typedef Neighborhood_graph::Edge key_type;
-  typedef std::size_t value_type;
-  typedef std::size_t reference;
-  typedef boost::readable_property_map_tag category;
+  typedef Neighborhood_graph::Edge key_type;           ///< an edge
+  typedef std::size_t value_type;                      ///< its index
+  typedef std::size_t reference;                       ///< returned by value
+  typedef boost::readable_property_map_tag category;   ///< read only
 
+  /// A map that must not be read (default constructible, as property maps are).
   Neighborhood_graph_edge_index_map() = default;
+  /// The edge indices of `graph`, which must outlive the map.
   explicit Neighborhood_graph_edge_index_map(const Neighborhood_graph& graph) : m_graph(&graph) {}
 
+  /// The index of `e` in the graph of `map`.
   friend std::size_t get(const Neighborhood_graph_edge_index_map& map, const Neighborhood_graph::Edge& e)
   {
     return map.m_graph->edge_index(e);
@@ -328,6 +332,7 @@ private:
 } // namespace LCCH_segmentation
 } // namespace CGAL
 
+/// \cond SKIP_IN_MANUAL
 namespace boost {
 
 template <>
@@ -374,6 +379,7 @@ struct property_map<CGAL::LCCH_segmentation::Neighborhood_graph, boost::edge_ind
 };
 
 } // namespace boost
+/// \endcond
 
 namespace CGAL {
 namespace LCCH_segmentation {
@@ -452,6 +458,7 @@ inline boost::identity_property_map get(boost::vertex_index_t, const Neighborhoo
   return boost::identity_property_map();
 }
 
+/// The index of point `v`: `v`.
 inline std::size_t get(boost::vertex_index_t, const Neighborhood_graph&, std::size_t v) { return v; }
 
 /// The index of each undirected edge, see `Neighborhood_graph::edge_index()`.
@@ -460,6 +467,7 @@ inline Neighborhood_graph_edge_index_map get(boost::edge_index_t, const Neighbor
   return Neighborhood_graph_edge_index_map(g);
 }
 
+/// The index of edge `e`.
 inline std::size_t get(boost::edge_index_t, const Neighborhood_graph& g, const Neighborhood_graph::Edge& e)
 {
   return g.edge_index(e);
