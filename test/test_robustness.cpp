@@ -1066,6 +1066,10 @@ TEST_CASE("lcch_segment on hostile files: exit 1 with the problem named, or ever
 TEST_CASE("A PLY element without rows needs no property; a header that ends without a line break has no body",
           "[robustness][io]")
 {
+  const auto contains = [](const std::string& text, const std::string& words) {
+    INFO(text);
+    return text.find(words) != std::string::npos;
+  };
   const float coordinates[9] = {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f};
   const std::string rows(reinterpret_cast<const char*>(coordinates), sizeof(coordinates));
   // An empty face element after the vertices, with no property to size its rows by.
