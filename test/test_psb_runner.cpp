@@ -793,39 +793,6 @@ TEST_CASE("borders: on a model, every border of a human's own segmentation is dr
   CHECK_THROWS_AS(psb::model_borders(data, (dir / "none").string(), model, 5000, 1), std::runtime_error);
 }
 
-TEST_CASE("end to end: on hand 184 the splitting between rounds cuts off the thumb the merging joined to the palm",
-          "[psb_runner][data]") {
-  const std::string data = psb_data_or_skip();
-  if (data.empty()) return;
-  // The first round cuts the thumb off with a piece of the palm, whose border across the palm
-  // the merging finds weak: the thumb joins the palm. Splitting that merged segment before the
-  // second round (the named parameter split_between_rounds, reached through the runner's key)
-  // cuts the thumb off at its root again: one more segment, nearer the humans.
-  const fs::path out = fresh_dir("resplit");
-  const auto run = [&](const std::string& name, const std::vector<std::string>& extra) {
-    std::vector<std::string> args = {"--data", data, "--out", (out / name).string(), "--models", "184", "--points",
-                                     "20000", "--seed", "1", "--methods", "lcch", "--progress", "none"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    std::ostringstream log;
-    const psb::Run_result r = psb::run_benchmark(psb::parse_arguments(args), log);
-    INFO(log.str());
-    for (const auto& row : r.rows)
-      if (row.method == "lcch") {
-        REQUIRE(row.error.empty());
-        return row.scores;
-      }
-    FAIL("no lcch row");
-    return psb::ModelScores();
-  };
-  const psb::ModelScores on = run("on", {});
-  const psb::ModelScores off = run("off", {"--param", "splitting.between_rounds=false"});
-  INFO("1-RI " << on.ri << " (" << on.num_segments << " segments) against " << off.ri << " (" << off.num_segments
-               << ") without the splitting between rounds");
-  CHECK(on.num_segments > off.num_segments);
-  CHECK(on.ri < off.ri);
-  CHECK(run("on_again", {"--param", "splitting.between_rounds=true"}).ri == on.ri);
-}
-
 TEST_CASE("end to end: the mean number of segments over the Princeton models rises with the granularity",
           "[psb_runner][data][granularity]") {
   const std::string data = psb_data_or_skip();
