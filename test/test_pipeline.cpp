@@ -8,6 +8,7 @@
 #include <CGAL/LCCH_segmentation/segment_point_set.h>
 
 #include <CGAL/Aff_transformation_3.h>
+#include <CGAL/boost/graph/alpha_expansion_graphcut.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
 
@@ -1325,4 +1326,125 @@ TEST_CASE("stage 5: the restricted alpha expansion finds CGAL's labels", "[stage
       CHECK(energy(ours) < energy(start));
       CHECK(energy(ours) < forbidden);
     }
+}
+
+namespace {
+
+double potts_energy(const std::vector<std::pair<std::size_t, std::size_t> >& edges, const std::vector<double>& edge_costs,
+                    const std::vector<std::vector<double> >& cost, const std::vector<std::size_t>& labels)
+{
+  double e = 0.;
+  for(std::size_t i = 0; i < labels.size(); ++i)
+    e += cost[labels[i]][i];
+  for(std::size_t k = 0; k < edges.size(); ++k)
+    e += labels[edges[k].first] != labels[edges[k].second] ? edge_costs[k] : 0.;
+  return e;
+}
+
+// The path 0 - 1 - ... - (n-1) as a neighborhood graph.
+LS::Neighborhood_graph path_graph(std::size_t n)
+{
+  std::vector<std::size_t> offsets(1, 0);
+  std::vector<LS::Neighborhood_graph::Index> targets;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(i > 0)
+      targets.push_back(LS::Neighborhood_graph::Index(i - 1));
+    if(i + 1 < n)
+      targets.push_back(LS::Neighborhood_graph::Index(i + 1));
+    offsets.push_back(targets.size());
+  }
+  return LS::Neighborhood_graph(offsets, targets, std::vector<double>(n, 1.), 2);
+}
+
+} // namespace
+
+TEST_CASE("stage 5: the alpha expansion cuts where the energy is lowest", "[stage5]")
+{
+  // A chain of four points: the first two prefer label 0, the last two label 1, and the middle
+  // edge is cheap to cut. From all 0, the expansion of label 1 takes the last two points.
+  const std::vector<std::pair<std::size_t, std::size_t> > edges = {{0, 1}, {1, 2}, {2, 3}};
+  const std::vector<double> edge_costs = {1., 0.1, 1.};
+  const std::vector<std::vector<double> > cost = {{0., 0., 1., 1.}, {3., 3., 0., 0.}};
+  std::vector<std::size_t> labels(4, 0);
+  LS::internal::restricted_alpha_expansion(edges, edge_costs, cost, labels, 1e6);
+  CHECK(labels == std::vector<std::size_t>({0, 0, 1, 1}));
+  // When every cut costs more than the last two points save (2), everything stays 0.
+  const std::vector<double> dear = {1.5, 2.5, 1.5};
+  labels.assign(4, 0);
+  LS::internal::restricted_alpha_expansion(edges, dear, cost, labels, 1e6);
+  CHECK(labels == std::vector<std::size_t>(4, 0));
+}
+
+TEST_CASE("stage 5: the alpha expansion finds the optimum of two labels and stays within twice the "
+          "optimum of more, never raising the energy",
+          "[stage5]")
+{
+  // Boykov, Veksler and Zabih (2001): with two labels a labelling no expansion move improves is
+  // a global minimum; with more labels and Potts costs its energy is at most twice the minimum.
+  // Checked by brute force over every labelling of random problems on a 3 x 3 grid with
+  // diagonals, some labels forbidden on some points.
+  const std::size_t side = 3, N = side * side;
+  const double forbidden = 1e6;
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  for(std::size_t y = 0; y < side; ++y)
+    for(std::size_t x = 0; x < side; ++x)
+    {
+      if(x + 1 < side)
+        edges.emplace_back(y * side + x, y * side + x + 1);
+      if(y + 1 < side)
+        edges.emplace_back(y * side + x, (y + 1) * side + x);
+      if(x + 1 < side && y + 1 < side)
+        edges.emplace_back(y * side + x, (y + 1) * side + x + 1);
+    }
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> uniform(0., 1.);
+  for(const std::size_t K : {std::size_t(2), std::size_t(3)})
+    for(int trial = 0; trial < 20; ++trial)
+    {
+      std::vector<double> edge_costs(edges.size());
+      for(double& w : edge_costs)
+        w = uniform(random);
+      std::vector<std::vector<double> > cost(K, std::vector<double>(N));
+      std::vector<std::size_t> start(N);
+      for(std::size_t i = 0; i < N; ++i)
+      {
+        start[i] = std::size_t(uniform(random) * K) % K;
+        for(std::size_t l = 0; l < K; ++l)
+          cost[l][i] = l != start[i] && uniform(random) < 0.2 ? forbidden : 2. * uniform(random);
+      }
+      double minimum = std::numeric_limits<double>::infinity();
+      std::vector<std::size_t> labelling(N, 0);
+      for(std::size_t code = 0, count = std::size_t(std::pow(double(K), double(N))); code < count; ++code)
+      {
+        for(std::size_t i = 0, c = code; i < N; ++i, c /= K)
+          labelling[i] = c % K;
+        minimum = (std::min)(minimum, potts_energy(edges, edge_costs, cost, labelling));
+      }
+      std::vector<std::size_t> labels = start;
+      LS::internal::restricted_alpha_expansion(edges, edge_costs, cost, labels, forbidden);
+      const double energy = potts_energy(edges, edge_costs, cost, labels);
+      CHECK(energy <= potts_energy(edges, edge_costs, cost, start));
+      if(K == 2)
+        CHECK(energy == Approx(minimum).epsilon(1e-12));
+      else
+        CHECK(energy <= 2. * minimum + 1e-12);
+    }
+}
+
+TEST_CASE("stage 5: segments split into connected pieces, small pieces join the larger neighbor, "
+          "ids follow the first point",
+          "[stage5]")
+{
+  const LS::Neighborhood_graph path = path_graph(10);
+  typedef std::vector<std::size_t> Labels;
+  // Label 7 in two pieces: two segments; ids by first appearance.
+  CHECK(LS::internal::split_disconnected_segments(path, Labels({7, 7, 7, 3, 3, 3, 7, 7, 7, 7}), 1) ==
+        Labels({0, 0, 0, 1, 1, 1, 2, 2, 2, 2}));
+  // A piece below the minimum size between two others, one edge to each: it joins the larger.
+  CHECK(LS::internal::split_disconnected_segments(path, Labels({5, 5, 5, 9, 4, 4, 4, 4, 4, 4}), 2) ==
+        Labels({0, 0, 0, 1, 1, 1, 1, 1, 1, 1}));
+  // A small piece at the end of the path joins its only neighbor, wherever its label occurs.
+  CHECK(LS::internal::split_disconnected_segments(path, Labels({1, 2, 2, 2, 2, 1, 1, 1, 1, 1}), 2) ==
+        Labels({0, 0, 0, 0, 0, 1, 1, 1, 1, 1}));
 }
