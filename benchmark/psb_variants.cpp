@@ -95,17 +95,18 @@ std::vector<std::vector<int>> segment_variants(const psb::Samples& samples, cons
     const std::vector<LI::Point>& pts = cloud.points;
     const LS::Neighborhood_graph graph = LI::build_neighborhood_graph<Tag>(pts, k);
     std::vector<LI::Vector> normals;
-    LI::estimate_normals<Tag>(pts, graph, LI::number_of_normal_neighbors(first.number_of_normal_neighbors, k), normals);
-    const LS::Concave_convex_features features = LI::compute_features<Tag>(pts, normals, graph, first.features);
+    LI::estimate_normals<Tag>(graph, LI::number_of_normal_neighbors(first.number_of_normal_neighbors, k), normals);
+    const LS::Concave_convex_features features = LI::compute_features<Tag>(graph, normals, first.features);
     std::map<std::string, std::vector<double>> sdf_of;
     for (std::size_t v : group.second) {
       const LS::Segmentation_options& o = variants[v].options;
       LS::Regions regions = LS::semantic_clustering(graph, features, o.clustering);
-      LS::variational_merging(pts, graph, regions, o.variational_merging);
+      LS::variational_merging(graph, regions, o.variational_merging);
       std::vector<double>& sdf = sdf_of[variants[v].key_sdf];
-      if (sdf.empty()) LI::shape_diameter_function<Tag>(pts, normals, graph, o.sdf, sdf);
-      LI::remerge_by_sdf(graph, features, sdf, o.sdf_merging, regions);
-      const std::vector<std::size_t> segment = LI::graph_cut_boundaries(pts, graph, features, o, std::move(regions), sdf);
+      if (sdf.empty()) LI::shape_diameter_function<Tag>(graph, normals, o.sdf, sdf);
+      LS::merge_regions_by_sdf(graph, features, sdf, regions, o.sdf_merging);
+      LS::split_at_concave_cuts(graph, features, regions, o.splitting);
+      const std::vector<std::size_t> segment = LS::refine_segments(graph, features, std::move(regions), sdf, o);
       labels[v].resize(points.size());
       for (std::size_t i = 0; i < points.size(); ++i) labels[v][i] = int(segment[cloud.representative[i]]);
     }

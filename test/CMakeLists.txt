@@ -41,6 +41,10 @@ if(TARGET test_robustness AND TARGET lcch_segment)
   target_compile_definitions(test_robustness PRIVATE LCCH_SEGMENT_EXECUTABLE="$<TARGET_FILE:lcch_segment>")
   add_dependencies(test_robustness lcch_segment)
 endif()
+# test_pipeline runs the manual's example of the stages chained by hand.
+if(TARGET test_pipeline)
+  target_include_directories(test_pipeline PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+endif()
 # The runner's charts are PNG files.
 if(TARGET test_psb_runner)
   find_package(PNG REQUIRED)

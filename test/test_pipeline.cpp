@@ -3,13 +3,19 @@
 
 #include <catch2/catch.hpp>
 
+// The manual's example of the stages chained by hand, without its main().
+#define LCCH_SEGMENT_STAGE_BY_STAGE_NO_MAIN
+#include "segment_stage_by_stage.cpp"
+
 #include <CGAL/LCCH_segmentation/rand_index.h>
 #include <CGAL/LCCH_segmentation/sample_shapes.h>
 #include <CGAL/LCCH_segmentation/segment_point_set.h>
 
 #include <CGAL/Aff_transformation_3.h>
 #include <CGAL/boost/graph/alpha_expansion_graphcut.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/Point_set_3.h>
 
 #include <algorithm>
@@ -325,6 +331,72 @@ TEST_CASE("Labels are identical with one thread and with all threads, and across
   CHECK(b.labels == c.labels);
 }
 
+TEST_CASE("The public stages chained by hand give segment_point_set()'s labels", "[pipeline][api]")
+{
+  // Every generator shape, at the defaults and at another granularity, whose options reach
+  // each stage through Segmentation_options. The shapes are far from the origin, so both paths
+  // work in the frame of the neighborhood graph.
+  const CGAL::Aff_transformation_3<K> far_away(CGAL::TRANSLATION, Vector(1e6, -2e6, 5e5));
+  for(const LS::Sample_shape shape : LS::all_sample_shapes())
+    for(const double granularity : {0.5, 0.8})
+      for(const bool moved : {false, true})
+      {
+        INFO(LS::to_string(shape) << " at granularity " << granularity << (moved ? ", moved by 1e6" : ""));
+        const auto cloud = LS::generate_sample_shape<K>(shape, 3000, 5);
+        CGAL::Point_set_3<Point> points;
+        points.add_normal_map();
+        for(std::size_t i = 0; i < cloud.points.size(); ++i)
+          points.insert(moved ? far_away(cloud.points[i]) : cloud.points[i], cloud.normals[i]);
+        LS::Segmentation_options options;
+        LS::apply_granularity(options, granularity);
+        std::vector<std::size_t> whole(points.size());
+        const std::size_t K_whole =
+          LS::segment_point_set(points, CGAL::make_property_map(whole), LP::granularity(granularity));
+        const std::vector<std::size_t> by_hand = segment_stage_by_stage(points, options);
+        CHECK(by_hand == whole);
+        // The shapes of several parts have borders to place.
+        if(std::set<int>(cloud.labels.begin(), cloud.labels.end()).size() > 1)
+          CHECK(K_whole > 1);
+      }
+}
+
+TEST_CASE("Any CGAL kernel: exact constructions, float coordinates; the labels are those of the same "
+          "coordinates as doubles",
+          "[pipeline][kernel]")
+{
+  typedef CGAL::Simple_cartesian<float> Float_kernel;
+  typedef CGAL::Exact_predicates_exact_constructions_kernel Exact_kernel;
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::table, 3000, 6);
+  const std::size_t n = cloud.points.size();
+  std::vector<std::size_t> indices(n);
+  std::iota(indices.begin(), indices.end(), std::size_t(0));
+
+  std::vector<Float_kernel::Point_3> floats;
+  std::vector<Point> rounded;
+  for(const Point& p : cloud.points)
+  {
+    floats.emplace_back(float(p.x()), float(p.y()), float(p.z()));
+    rounded.emplace_back(double(floats.back().x()), double(floats.back().y()), double(floats.back().z()));
+  }
+  std::vector<int> from_floats(n, -1);
+  LS::segment_point_set(indices, CGAL::make_property_map(from_floats),
+                        CGAL::parameters::point_map(CGAL::make_property_map(floats)));
+  const Result base = segment(rounded);
+  CHECK(base.segments > 1);
+  CHECK(from_floats == base.labels);
+
+  // A Point_set_3 of the exact kernel, with normals estimated into its map of exact vectors.
+  CGAL::Point_set_3<Exact_kernel::Point_3> exact;
+  for(const Point& p : cloud.points)
+    exact.insert(Exact_kernel::Point_3(p.x(), p.y(), p.z()));
+  std::vector<int> from_exact(n, -1);
+  LS::segment_point_set(exact, CGAL::make_property_map(from_exact));
+  CHECK(from_exact == segment(cloud.points).labels);
+  LS::estimate_normals(exact);
+  REQUIRE(exact.has_normal_map());
+  CHECK(CGAL::to_double(exact.normal(*exact.begin()).squared_length()) == Approx(1.));
+}
+
 TEST_CASE("Translating, scaling or rotating the input leaves the segmentation unchanged", "[pipeline][invariance]")
 {
   const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::dumbbell, 5000, 4);
@@ -473,8 +545,8 @@ Stages_01 stages_01(LS::Sample_shape shape, std::size_t n)
     s.points.push_back(LI::to_internal_point(q));
   s.truth = cloud.labels;
   s.graph = LI::build_neighborhood_graph<CGAL::Sequential_tag>(s.points, 16);
-  LI::estimate_normals<CGAL::Sequential_tag>(s.points, s.graph, 16, s.normals);
-  s.features = LI::compute_features<CGAL::Sequential_tag>(s.points, s.normals, s.graph, LS::Concave_convex_options());
+  LI::estimate_normals<CGAL::Sequential_tag>(s.graph, 16, s.normals);
+  s.features = LI::compute_features<CGAL::Sequential_tag>(s.graph, s.normals, LS::Concave_convex_options());
   return s;
 }
 
@@ -511,6 +583,35 @@ std::vector<double> two_thickness_sdf(const std::vector<std::size_t>& halves, do
   return sdf;
 }
 
+// The settings of stage 5's rounds that refine_segments() reads.
+LS::Segmentation_options stage5_options(const LS::Graph_cut_options& cut, const LS::Weak_cut_merging_options& merging,
+                                        const LS::Concave_split_options& split = LS::Concave_split_options())
+{
+  LS::Segmentation_options options;
+  options.graph_cut = cut;
+  options.weak_cut_merging = merging;
+  options.splitting = split;
+  return options;
+}
+
+// The edges of a side x side grid of points numbered row by row, with or without one diagonal
+// per cell.
+std::vector<std::pair<std::size_t, std::size_t> > grid_edges(std::size_t side, bool diagonals)
+{
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  for(std::size_t y = 0; y < side; ++y)
+    for(std::size_t x = 0; x < side; ++x)
+    {
+      if(x + 1 < side)
+        edges.emplace_back(y * side + x, y * side + x + 1);
+      if(y + 1 < side)
+        edges.emplace_back(y * side + x, (y + 1) * side + x);
+      if(diagonals && x + 1 < side && y + 1 < side)
+        edges.emplace_back(y * side + x, (y + 1) * side + x + 1);
+    }
+  return edges;
+}
+
 } // namespace
 
 TEST_CASE("Concave splitting cuts one segment over the table into its top and legs, and leaves a sphere, "
@@ -518,7 +619,7 @@ TEST_CASE("Concave splitting cuts one segment over the table into its top and le
 {
   const Stages_01 table = stages_01(LS::Sample_shape::table, 6000);
   const std::vector<std::size_t> one(table.points.size(), 0);
-  const std::vector<std::size_t> split = LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {});
+  const std::vector<std::size_t> split = LS::split_at_concave_cuts(table.graph, table.features, one, {});
   const std::set<std::size_t> parts(split.begin(), split.end());
   CHECK(parts.size() == 5);
   CHECK(LS::rand_index(split, table.truth) >= 0.95);
@@ -526,16 +627,16 @@ TEST_CASE("Concave splitting cuts one segment over the table into its top and le
   CHECK(*parts.begin() == 0);
   CHECK(*parts.rbegin() == parts.size() - 1);
   // A frozen label is left alone, and so is everything when splitting is off.
-  CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {1}) == one);
+  CHECK(LS::split_at_concave_cuts(table.graph, table.features, one, {1}) == one);
   LS::Concave_split_options off;
   off.enabled = false;
-  CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, off) == one);
+  CHECK(LS::split_at_concave_cuts(table.graph, table.features, one, {}, off) == one);
   // No part below the minimum share: with a share of 0.3, at most two parts (of >= 30 % each)
   // fit, and the legs (about 8 % each) cannot be cut off.
   LS::Concave_split_options large;
   large.minimum_part_share = 0.3;
   const std::vector<std::size_t> coarse =
-    LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, large);
+    LS::split_at_concave_cuts(table.graph, table.features, one, {}, large);
   std::map<std::size_t, std::size_t> coarse_sizes;
   for(std::size_t l : coarse)
     ++coarse_sizes[l];
@@ -547,7 +648,7 @@ TEST_CASE("Concave splitting cuts one segment over the table into its top and le
     INFO(LS::to_string(shape));
     const Stages_01 s = stages_01(shape, 6000);
     const std::vector<std::size_t> whole(s.points.size(), 0);
-    CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}) == whole);
+    CHECK(LS::split_at_concave_cuts(s.graph, s.features, whole, {}) == whole);
   }
 }
 
@@ -560,14 +661,14 @@ TEST_CASE("The convex share keeps a cavity's floor with its walls", "[pipeline][
   const std::vector<std::size_t> one(cup.points.size(), 0);
   LS::Concave_split_options options;
   CHECK(options.minimum_convex_share == 0.1);
-  const std::vector<std::size_t> split = LS::split_at_concave_cuts(cup.points, cup.graph, cup.features, one, {}, options);
+  const std::vector<std::size_t> split = LS::split_at_concave_cuts(cup.graph, cup.features, one, {}, options);
   CHECK(std::set<std::size_t>(split.begin(), split.end()).size() == 2);
   CHECK(LS::rand_index(split, cup.truth) >= 0.95);
   // Without the guard the floor is cut off too. The end-to-end test on the cup (2 segments)
   // needs this rule.
   options.minimum_convex_share = 0.;
   const std::vector<std::size_t> floorless =
-    LS::split_at_concave_cuts(cup.points, cup.graph, cup.features, one, {}, options);
+    LS::split_at_concave_cuts(cup.graph, cup.features, one, {}, options);
   CHECK(std::set<std::size_t>(floorless.begin(), floorless.end()).size() > 2);
 }
 
@@ -613,19 +714,19 @@ TEST_CASE("The protrusion rule cuts limbs off at their roots, measured against t
   // against the whole table their cuts score about 0.25, against a leg sqrt(0.08) of that.
   CHECK(limbs_only.protrusion_maximum_part_share == 0.15);
   const std::vector<std::size_t> split =
-    LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, limbs_only);
+    LS::split_at_concave_cuts(table.graph, table.features, one, {}, limbs_only);
   CHECK(std::set<std::size_t>(split.begin(), split.end()).size() == 5);
   CHECK(LS::rand_index(split, table.truth) >= 0.95);
   // Off (0), and at 0.01, well below a leg's score, nothing is cut.
   LS::Concave_split_options strict = limbs_only;
   strict.protrusion_maximum_normalized_cut = 0.;
-  CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
+  CHECK(LS::split_at_concave_cuts(table.graph, table.features, one, {}, strict) == one);
   strict.protrusion_maximum_normalized_cut = 0.01;
-  CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
+  CHECK(LS::split_at_concave_cuts(table.graph, table.features, one, {}, strict) == one);
   // Below a leg's share (8 %), the part share refuses the legs.
   strict = limbs_only;
   strict.protrusion_maximum_part_share = 0.04;
-  CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
+  CHECK(LS::split_at_concave_cuts(table.graph, table.features, one, {}, strict) == one);
   // Halving a bent tube of uniform thickness, a torus or a sphere cuts off no limb: kept whole at
   // the default 0.35. With a bound of 3 they are kept whole too: their best cuts halve them (more
   // than the part share of 0.15 on the smaller side); without the part share they are cut.
@@ -636,11 +737,11 @@ TEST_CASE("The protrusion rule cuts limbs off at their roots, measured against t
     const std::vector<std::size_t> whole(s.points.size(), 0);
     LS::Concave_split_options options = limbs_only;
     CHECK(options.protrusion_maximum_normalized_cut == 0.35);
-    CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) == whole);
+    CHECK(LS::split_at_concave_cuts(s.graph, s.features, whole, {}, options) == whole);
     options.protrusion_maximum_normalized_cut = 3.;
-    CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) == whole);
+    CHECK(LS::split_at_concave_cuts(s.graph, s.features, whole, {}, options) == whole);
     options.protrusion_maximum_part_share = 0.5;
-    CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) != whole);
+    CHECK(LS::split_at_concave_cuts(s.graph, s.features, whole, {}, options) != whole);
   }
 }
 
@@ -657,14 +758,14 @@ TEST_CASE("The neck rule takes longer cuts only at clear necks: the table's legs
   // further into the leg and into the top.
   const Stages_01 table = stages_01(LS::Sample_shape::table, 6000);
   const std::vector<std::size_t> one(table.points.size(), 0);
-  const std::vector<std::size_t> split = LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {},
+  const std::vector<std::size_t> split = LS::split_at_concave_cuts(table.graph, table.features, one, {},
                                                                    neck_only);
   CHECK(std::set<std::size_t>(split.begin(), split.end()).size() == 5);
   CHECK(LS::rand_index(split, table.truth) >= 0.95);
   // A ratio of 0.1 is stricter than any of the legs' cuts (0.16 to 0.20 of their surroundings).
   LS::Concave_split_options strict = neck_only;
   strict.neck_maximum_ratio = 0.1;
-  CHECK(LS::split_at_concave_cuts(table.points, table.graph, table.features, one, {}, strict) == one);
+  CHECK(LS::split_at_concave_cuts(table.graph, table.features, one, {}, strict) == one);
   // A bent tube of uniform thickness (best cut about 0.9) and a sphere (about 2.8) have no neck:
   // kept whole below the thresholds; without the ratio they are cut.
   for(LS::Sample_shape shape : {LS::Sample_shape::c_shape, LS::Sample_shape::sphere})
@@ -674,9 +775,9 @@ TEST_CASE("The neck rule takes longer cuts only at clear necks: the table's legs
     const std::vector<std::size_t> whole(s.points.size(), 0);
     LS::Concave_split_options options = neck_only;
     options.neck_maximum_normalized_cut = shape == LS::Sample_shape::c_shape ? 2. : 5.;
-    CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) == whole);
+    CHECK(LS::split_at_concave_cuts(s.graph, s.features, whole, {}, options) == whole);
     options.neck_maximum_ratio = 100.;
-    CHECK(LS::split_at_concave_cuts(s.points, s.graph, s.features, whole, {}, options) != whole);
+    CHECK(LS::split_at_concave_cuts(s.graph, s.features, whole, {}, options) != whole);
   }
 }
 
@@ -790,24 +891,24 @@ TEST_CASE("Pieces of like thickness merge when their border is long against the 
   LS::Weak_cut_merging_options options;
   CHECK(options.like_thickness_ratio == 1.2);
   CHECK(options.like_minimum_part_normalized_cut == 0.5);
-  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options, &equal)) == 1);
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, equal, options)) == 1);
   // Thicknesses a factor 1.5 apart, no shape diameters, the rule off, or a part bound of 1: the
   // halves stay apart.
-  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options, &unlike)) == 2);
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, unlike, options)) == 2);
   CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options)) == 2);
   LS::Weak_cut_merging_options off = options;
   off.like_thickness_ratio = 0.;
-  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, equal, off)) == 2);
   off = options;
   off.like_minimum_part_normalized_cut = inf;
-  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, equal, off)) == 2);
   off = options;
   off.like_minimum_part_normalized_cut = 1.;
-  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, off, &equal)) == 2);
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, equal, off)) == 2);
   // A ratio of 1.6 admits the unlike halves (1.5 apart).
   LS::Weak_cut_merging_options wide = options;
   wide.like_thickness_ratio = 1.6;
-  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, wide, &unlike)) == 1);
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, unlike, wide)) == 1);
   // Parts behind concave creases stay apart: the table's legs and the snowman's balls, with
   // one thickness everywhere.
   for(LS::Sample_shape shape : {LS::Sample_shape::table, LS::Sample_shape::snowman})
@@ -816,11 +917,11 @@ TEST_CASE("Pieces of like thickness merge when their border is long against the 
     const Stages_01 s = stages_01(shape, 6000);
     const std::vector<std::size_t> truth(s.truth.begin(), s.truth.end());
     const std::vector<double> one_thickness(truth.size(), 0.1);
-    CHECK(LS::rand_index(LS::merge_across_weak_cuts(s.graph, s.features, truth, options, &one_thickness), truth) == 1.);
+    CHECK(LS::rand_index(LS::merge_across_weak_cuts(s.graph, s.features, truth, one_thickness, options), truth) == 1.);
   }
   // A shape diameter per point or none: another size is an error that says so.
   std::vector<double> short_sdf(n - 1, 0.1);
-  CHECK_THROWS_WITH(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, options, &short_sdf),
+  CHECK_THROWS_WITH(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, short_sdf, options),
                     Catch::Contains("shape diameters"));
 }
 
@@ -1041,7 +1142,8 @@ TEST_CASE("The graph cut's thickness term moves a border that no crease holds to
   CHECK(defaults.sdf_weight == 3.);
   CHECK(defaults.sdf_ratio == 2.);
   const auto cut = [&](const LS::Graph_cut_options& options, const std::vector<double>* diameters) {
-    return LS::boundary_graph_cut(c.points, c.graph, c.features, regions, options, diameters);
+    return diameters != nullptr ? LS::boundary_graph_cut(c.graph, c.features, regions, *diameters, options)
+                                : LS::boundary_graph_cut(c.graph, c.features, regions, options);
   };
   // The share of the points with 0 < y < step / 2 that end with the thin side's label, and
   // whether the points far from both borders kept their side's label.
@@ -1165,27 +1267,27 @@ TEST_CASE("A second round of stage 5 moves a border farther than one graph cut c
   one.rounds = 1;
   two.rounds = 2;
   const LS::Weak_cut_merging_options merging;
-  const std::vector<std::size_t> after_one = LS::refine_segments(c.points, c.graph, c.features, regions, one, merging, &sdf);
+  const std::vector<std::size_t> after_one = LS::refine_segments(c.graph, c.features, regions, sdf, stage5_options(one, merging));
   // Rounds of cut and merging alone: the splitting between rounds is the next test's.
   LS::Concave_split_options no_split;
   no_split.between_rounds = false;
   const std::vector<std::size_t> after_two =
-    LS::refine_segments(c.points, c.graph, c.features, regions, two, merging, &sdf, no_split);
+    LS::refine_segments(c.graph, c.features, regions, sdf, stage5_options(two, merging, no_split));
   // The first check confirms the setup (ring 3 is out of one round's reach); the second is the
   // one at stake: the second round must go on from where the first left the border.
   CHECK(slab_share_thin(after_one) < 0.2);
   CHECK(slab_share_thin(after_two) > 0.8);
   // One round is the graph cut, then the merging; the second round starts from its segments.
   const std::vector<std::size_t> composed = LS::merge_across_weak_cuts(
-      c.graph, c.features, LS::boundary_graph_cut(c.points, c.graph, c.features, regions, one, &sdf), merging, &sdf);
+      c.graph, c.features, LS::boundary_graph_cut(c.graph, c.features, regions, sdf, one), sdf, merging);
   CHECK(after_one == composed);
-  CHECK(after_two == LS::refine_segments(c.points, c.graph, c.features, part_regions(composed), one, merging, &sdf));
+  CHECK(after_two == LS::refine_segments(c.graph, c.features, part_regions(composed), sdf, stage5_options(one, merging)));
   // Neither segment of the first round was made by its merging, so the default splitting between
   // rounds leaves them alone.
-  CHECK(LS::refine_segments(c.points, c.graph, c.features, regions, two, merging, &sdf) == after_two);
+  CHECK(LS::refine_segments(c.graph, c.features, regions, sdf, stage5_options(two, merging)) == after_two);
   LS::Graph_cut_options none = defaults;
   none.rounds = 0;
-  CHECK_THROWS_AS(LS::refine_segments(c.points, c.graph, c.features, regions, none, merging, &sdf), LS::Invalid_input_error);
+  CHECK_THROWS_AS(LS::refine_segments(c.graph, c.features, regions, sdf, stage5_options(none, merging)), LS::Invalid_input_error);
 }
 
 TEST_CASE("Between rounds, the splitting cuts off a limb that the merging joined to its body", "[stage5][rounds]")
@@ -1233,22 +1335,22 @@ TEST_CASE("Between rounds, the splitting cuts off a limb that the merging joined
   LS::Graph_cut_options one = cut;
   one.rounds = 1;
   // The setup: after one round, the leg is in the top's segment.
-  const std::vector<std::size_t> after_one = LS::refine_segments(table.points, table.graph, table.features, regions, one, merging);
+  const std::vector<std::size_t> after_one = LS::refine_segments(table.graph, table.features, regions, stage5_options(one, merging));
   REQUIRE(leg_share_in_top(after_one) > 0.9);
   // Two rounds without the splitting between them keep it there; with it (the default), the
   // leg is a segment of its own again, and the table is its top and legs.
   const std::vector<std::size_t> kept =
-    LS::refine_segments(table.points, table.graph, table.features, regions, cut, merging, nullptr, no_split);
+    LS::refine_segments(table.graph, table.features, regions, stage5_options(cut, merging, no_split));
   CHECK(leg_share_in_top(kept) > 0.9);
   const std::vector<std::size_t> split_again =
-    LS::refine_segments(table.points, table.graph, table.features, regions, cut, merging, nullptr, split);
+    LS::refine_segments(table.graph, table.features, regions, stage5_options(cut, merging, split));
   CHECK(leg_share_in_top(split_again) < 0.1);
   CHECK(segment_count(split_again) == 5);
   CHECK(LS::rand_index(split_again, table.truth) >= 0.95);
-  CHECK(LS::refine_segments(table.points, table.graph, table.features, regions, cut, merging) == split_again);
+  CHECK(LS::refine_segments(table.graph, table.features, regions, stage5_options(cut, merging)) == split_again);
   // The second round is the splitting of the segments the first round's merging made (those
   // that hold more than one label of its cut; the others are frozen), then one round.
-  const std::vector<std::size_t> cut_one = LS::boundary_graph_cut(table.points, table.graph, table.features, regions, one);
+  const std::vector<std::size_t> cut_one = LS::boundary_graph_cut(table.graph, table.features, regions, one);
   REQUIRE(LS::merge_across_weak_cuts(table.graph, table.features, cut_one, merging) == after_one);
   std::set<std::pair<std::size_t, std::size_t> > pieces;  // (segment, label of the cut)
   for(std::size_t i = 0; i < n; ++i)
@@ -1264,17 +1366,17 @@ TEST_CASE("Between rounds, the splitting cuts off a limb that the merging joined
   CHECK(!frozen[after_one[centre]]);
   CHECK(std::count(frozen.begin(), frozen.end(), char(1)) == 3);  // legs 2 to 4
   const LS::Regions resplit =
-    part_regions(LS::split_at_concave_cuts(table.points, table.graph, table.features, after_one, frozen, split));
-  CHECK(split_again == LS::refine_segments(table.points, table.graph, table.features, resplit, one, merging));
+    part_regions(LS::split_at_concave_cuts(table.graph, table.features, after_one, frozen, split));
+  CHECK(split_again == LS::refine_segments(table.graph, table.features, resplit, stage5_options(one, merging)));
   // A segment the merging did not make is not split again: the whole table as one region stays
   // whole, though the splitting alone cuts it into its top and legs.
   const LS::Regions whole = part_regions(std::vector<std::size_t>(n, 0));
-  REQUIRE(segment_count(LS::split_at_concave_cuts(table.points, table.graph, table.features, whole.region_of_point, {}, split)) == 5);
-  CHECK(segment_count(LS::refine_segments(table.points, table.graph, table.features, whole, cut, merging)) == 1);
+  REQUIRE(segment_count(LS::split_at_concave_cuts(table.graph, table.features, whole.region_of_point, {}, split)) == 5);
+  CHECK(segment_count(LS::refine_segments(table.graph, table.features, whole, stage5_options(cut, merging))) == 1);
   // Splitting off (`enabled` false) is no splitting between rounds either.
   LS::Concave_split_options off = split;
   off.enabled = false;
-  CHECK(LS::refine_segments(table.points, table.graph, table.features, regions, cut, merging, nullptr, off) == kept);
+  CHECK(LS::refine_segments(table.graph, table.features, regions, stage5_options(cut, merging, off)) == kept);
 }
 
 TEST_CASE("stage 5: the restricted alpha expansion finds CGAL's labels", "[stage5]")
@@ -1287,15 +1389,7 @@ TEST_CASE("stage 5: the restricted alpha expansion finds CGAL's labels", "[stage
   const double forbidden = 1e6;
   std::mt19937 random(7);
   std::uniform_real_distribution<double> uniform(0., 1.);
-  std::vector<std::pair<std::size_t, std::size_t> > edges;
-  for(std::size_t y = 0; y < side; ++y)
-    for(std::size_t x = 0; x < side; ++x)
-    {
-      if(x + 1 < side)
-        edges.emplace_back(y * side + x, y * side + x + 1);
-      if(y + 1 < side)
-        edges.emplace_back(y * side + x, (y + 1) * side + x);
-    }
+  const std::vector<std::pair<std::size_t, std::size_t> > edges = grid_edges(side, false);
   for(const double forbidden_share : {0., 0.5})
     for(int trial = 0; trial < 5; ++trial)
     {
@@ -1354,7 +1448,10 @@ LS::Neighborhood_graph path_graph(std::size_t n)
       targets.push_back(LS::Neighborhood_graph::Index(i + 1));
     offsets.push_back(targets.size());
   }
-  return LS::Neighborhood_graph(offsets, targets, std::vector<double>(n, 1.), 2);
+  std::vector<LS::Neighborhood_graph::Point_3> points;
+  for(std::size_t i = 0; i < n; ++i)
+    points.emplace_back(double(i), 0., 0.);
+  return LS::Neighborhood_graph(points, offsets, targets, std::vector<double>(n, 1.), 2);
 }
 
 } // namespace
@@ -1386,17 +1483,7 @@ TEST_CASE("stage 5: the alpha expansion finds the optimum of two labels and stay
   // diagonals, some labels forbidden on some points.
   const std::size_t side = 3, N = side * side;
   const double forbidden = 1e6;
-  std::vector<std::pair<std::size_t, std::size_t> > edges;
-  for(std::size_t y = 0; y < side; ++y)
-    for(std::size_t x = 0; x < side; ++x)
-    {
-      if(x + 1 < side)
-        edges.emplace_back(y * side + x, y * side + x + 1);
-      if(y + 1 < side)
-        edges.emplace_back(y * side + x, (y + 1) * side + x);
-      if(x + 1 < side && y + 1 < side)
-        edges.emplace_back(y * side + x, (y + 1) * side + x + 1);
-    }
+  const std::vector<std::pair<std::size_t, std::size_t> > edges = grid_edges(side, true);
   std::mt19937 random(11);
   std::uniform_real_distribution<double> uniform(0., 1.);
   for(const std::size_t K : {std::size_t(2), std::size_t(3)})

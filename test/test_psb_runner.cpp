@@ -14,6 +14,11 @@
 #include "psb/runner.h"
 #include "psb/sampling.h"
 
+// The manual's example of the stages chained by hand, without its main().
+#define LCCH_SEGMENT_STAGE_BY_STAGE_NO_MAIN
+#include "segment_stage_by_stage.cpp"
+
+#include <CGAL/LCCH_segmentation/rand_index.h>
 #include <CGAL/LCCH_segmentation/sample_shapes.h>
 #include <CGAL/LCCH_segmentation/segment_point_set.h>
 #include <CGAL/Simple_cartesian.h>
@@ -741,7 +746,7 @@ TEST_CASE("borders: the measures of a pair are stage 5's, and its rule decides a
     CHECK(p.mean_weight > 0.);
     CHECK(p.mean_weight <= 1.);
     CHECK(p.sdf_ratio >= 1.);
-    const std::vector<std::size_t> after = LS::merge_across_weak_cuts(in.graph, in.features, labels, defaults, &in.sdf);
+    const std::vector<std::size_t> after = LS::merge_across_weak_cuts(in.graph, in.features, labels, in.sdf, defaults);
     const bool one = std::set<std::size_t>(after.begin(), after.end()).size() == 1;
     INFO("shape " << int(shape) << ": score " << p.score << ", part score " << p.part_score << ", mean weight "
                   << p.mean_weight << ", SDF ratio " << p.sdf_ratio);
@@ -823,6 +828,37 @@ TEST_CASE("end to end: the mean number of segments over the Princeton models ris
   INFO("mean segments " << coarse << ", " << middle << ", " << fine << " at granularity 0, 0.5, 1");
   CHECK(coarse < middle);
   CHECK(middle < fine);
+}
+
+TEST_CASE("a Princeton model moved by 1e6: the stages chained by hand give segment_point_set()'s labels",
+          "[psb_runner][data][api]") {
+  const std::string data = psb_data_or_skip();
+  if (data.empty()) return;
+  using K = CGAL::Simple_cartesian<double>;
+  namespace LS = CGAL::LCCH_segmentation;
+  const psb::ModelData d = psb::load_model(data, 1);
+  const psb::Samples samples = psb::sample_uniform(d.mesh, 20000, psb::model_seed(1, 1));
+  const std::vector<psb::Point3> normals = psb::sample_face_normals(d.mesh, samples);
+  const auto segment_both = [&](double offset, std::vector<std::size_t>& by_hand) {
+    CGAL::Point_set_3<K::Point_3> points;
+    points.add_normal_map();
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      points.insert(K::Point_3(samples.points[i][0] + offset, samples.points[i][1] - offset,
+                               samples.points[i][2] + 0.5 * offset),
+                    K::Vector_3(normals[i][0], normals[i][1], normals[i][2]));
+    std::vector<std::size_t> whole(points.size());
+    LS::segment_point_set(points, CGAL::make_property_map(whole));
+    by_hand = segment_stage_by_stage(points);
+    return whole;
+  };
+  std::vector<std::size_t> by_hand, by_hand_here;
+  const std::vector<std::size_t> whole = segment_both(1e6, by_hand);
+  CHECK(by_hand == whole);
+  // Moved by 1e6 the coordinates lose about 20 bits; the parts stay those of the model at home.
+  const std::vector<std::size_t> here = segment_both(0., by_hand_here);
+  CHECK(by_hand_here == here);
+  INFO("Rand index between the model moved and at home: " << LS::rand_index(whole, here));
+  CHECK(LS::rand_index(whole, here) > 0.95);
 }
 
 TEST_CASE("end to end: one model per category, one_segment on all, cgal_sdf on three", "[psb_runner][data]") {

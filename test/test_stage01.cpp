@@ -479,6 +479,29 @@ TEST_CASE("Every disconnected object gets outward normals", "[stage0][normals]")
   CHECK(double(good_b) / double(b.points.size()) >= 0.99);
 }
 
+TEST_CASE("estimate_normals on the graph of stage 0 gives the normals it gives alone", "[stage0][normals]")
+{
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::snowman, 3000, 4);
+  CGAL::Point_set_3<Point> alone, on_graph;
+  for(const Point& p : cloud.points)
+  {
+    alone.insert(p);
+    on_graph.insert(p);
+  }
+  LS::estimate_normals(alone);
+  const LS::Neighborhood_graph graph = LS::build_neighborhood_graph(on_graph);
+  LS::estimate_normals(on_graph, graph);
+  REQUIRE(on_graph.has_normal_map());
+  for(std::size_t i = 0; i < alone.size(); ++i)
+    REQUIRE(alone.normal(i) == on_graph.normal(i));
+  // The graph of another point set is an error that says so.
+  CGAL::Point_set_3<Point> fewer;
+  for(std::size_t i = 0; i + 1 < cloud.points.size(); ++i)
+    fewer.insert(cloud.points[i]);
+  CHECK_THROWS_WITH(LS::estimate_normals(fewer, graph),
+                    Catch::Contains("the neighborhood graph has " + std::to_string(graph.number_of_points()) + " points"));
+}
+
 TEST_CASE("estimate_normals adds a normal map to a Point_set_3 and gives the same normals in parallel",
           "[stage0][normals]")
 {
@@ -518,7 +541,7 @@ TEST_CASE("The jet fit on the graph's neighbors gives CGAL::jet_estimate_normals
     INFO("k = " << k);
     const auto graph = LI::build_neighborhood_graph<CGAL::Sequential_tag>(points, k);
     std::vector<LI::Vector> ours, cgal(points.size());
-    LI::estimate_normals<CGAL::Sequential_tag>(points, graph, k, ours);
+    LI::estimate_normals<CGAL::Sequential_tag>(graph, k, ours);
     std::vector<std::uint32_t> indices(points.size());
     std::iota(indices.begin(), indices.end(), std::uint32_t(0));
     CGAL::jet_estimate_normals<CGAL::Sequential_tag>(

@@ -90,8 +90,8 @@ Pipeline_23 stages_01(LS::Sample_shape shape, std::size_t n, bool exact_normals,
     for(const auto& v : cloud.normals)
       p.normals.push_back(LI::to_internal_vector(v));
   else
-    LI::estimate_normals<CGAL::Parallel_if_available_tag>(p.points, p.graph, 16, p.normals);
-  p.features = LI::compute_features<CGAL::Parallel_if_available_tag>(p.points, p.normals, p.graph,
+    LI::estimate_normals<CGAL::Parallel_if_available_tag>(p.graph, 16, p.normals);
+  p.features = LI::compute_features<CGAL::Parallel_if_available_tag>(p.graph, p.normals,
                                                                      LS::Concave_convex_options());
   return p;
 }
@@ -241,7 +241,10 @@ TEST_CASE("Region growing engine: seeds by priority, joins by the kind, dissolve
       targets.push_back(LS::Neighborhood_graph::Index(i + 1));
     offsets.push_back(targets.size());
   }
-  const LS::Neighborhood_graph graph(offsets, targets, std::vector<double>(10, 1.), 1);
+  std::vector<LS::Neighborhood_graph::Point_3> positions;
+  for(std::size_t i = 0; i < 10; ++i)
+    positions.emplace_back(double(i), 0., 0.);
+  const LS::Neighborhood_graph graph(positions, offsets, targets, std::vector<double>(10, 1.), 1);
   struct Kind
   {
     bool is_seed(std::size_t i) const { return i == 0 || i == 8; }
@@ -432,7 +435,7 @@ TEST_CASE("An over-segmented ellipsoid ends as one region after variational merg
   const std::size_t before = regions.number_of_regions();
   REQUIRE(before >= 30);
   const LS::Regions before_merging = regions;
-  const auto report = LS::variational_merging(p.points, p.graph, regions);
+  const auto report = LS::variational_merging(p.graph, regions);
   CHECK(regions.number_of_regions() == 1);
   CHECK(report.merges == before - 1);
   // The error floor does it: the pieces fit their quadrics so well that the adaptive quantile
@@ -440,7 +443,7 @@ TEST_CASE("An over-segmented ellipsoid ends as one region after variational merg
   LS::Regions unfloored = before_merging;
   LS::Variational_merging_options no_floor;
   no_floor.error_floor = 0.;
-  LS::variational_merging(p.points, p.graph, unfloored, no_floor);
+  LS::variational_merging(p.graph, unfloored, no_floor);
   CHECK(unfloored.number_of_regions() > 1);
 }
 
@@ -455,7 +458,7 @@ TEST_CASE("Stage 3 reduces the region count without merging across part boundari
     const std::size_t before = regions.number_of_regions();
     const double purity_before = purity(regions, p.truth);
     const double ri_before = LS::rand_index(regions.region_of_point, p.truth);
-    LS::variational_merging(p.points, p.graph, regions);
+    LS::variational_merging(p.graph, regions);
     check_partition(regions, p.points.size());
     CHECK(regions.number_of_regions() <= before);
     // A merge across parts lowers the purity of the merged region: on clean samples the
@@ -490,7 +493,7 @@ TEST_CASE("Variational merging prices adjacent pairs only: fits grow with region
   REQUIRE(r_num == 400);
   const LS::Region_adjacency_graph rag(p.graph, regions.region_of_point, r_num);
   const std::size_t pairs = rag.number_of_adjacencies();
-  const auto report = LS::variational_merging(p.points, p.graph, regions);
+  const auto report = LS::variational_merging(p.graph, regions);
   INFO("pairs " << pairs << ", fits " << report.proxy_fits << ", merges " << report.merges);
   CHECK(report.initial_pairs == pairs);
   CHECK(pairs < 8 * r_num);

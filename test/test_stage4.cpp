@@ -162,13 +162,23 @@ struct Position_map
   }
 };
 
+// The settings for the value of every point: 30 rays, about 3 degrees apart, from every point
+// (the defaults, the pipeline's, shoot 10 rays from every 4th point, for region histograms).
+LS::Sdf_options per_point()
+{
+  LS::Sdf_options options;
+  options.number_of_rays = 30;
+  options.sample_stride = 1;
+  return options;
+}
+
 template <typename Tag = CGAL::Parallel_if_available_tag>
-std::vector<double> sdf_of(const Cloud& cloud, const LS::Sdf_options& options = LS::Sdf_options(),
+std::vector<double> sdf_of(const Cloud& cloud, const LS::Sdf_options& options = per_point(),
                            LS::Neighborhood_graph* graph_out = nullptr)
 {
   const LS::Neighborhood_graph graph = LI::build_neighborhood_graph<Tag>(cloud.points, 16);
   std::vector<double> sdf;
-  LI::shape_diameter_function<Tag>(cloud.points, cloud.normals, graph, options, sdf);
+  LI::shape_diameter_function<Tag>(graph, cloud.normals, options, sdf);
   if(graph_out != nullptr)
     *graph_out = graph;
   return sdf;
@@ -267,7 +277,7 @@ TEST_CASE("order-relation SDF gives the largest weight to the ray closest to the
 {
   // Three rays at angles whose cosines are 0.9, 1, 0.95, of lengths 1, 2, 3.
   std::vector<LI::Sdf_ray> rays = {{1., 0.9, 0}, {2., 1., 1}, {3., 0.95, 2}};
-  LS::Sdf_options options;
+  LS::Sdf_options options = per_point();
   options.outlier_factor = std::numeric_limits<double>::infinity();
   std::vector<double> scratch, weights;
   const double g = options.gamma, s = 1. + g + g * g;
@@ -305,7 +315,7 @@ TEST_CASE("SDF of a sphere of radius R is 2R", "[stage4][sdf]")
   const std::vector<char> all(sphere.size(), 1);
   const std::vector<double> improved = sdf_of(sphere);
   check_thickness(improved, all, 2.);
-  LS::Sdf_options options;
+  LS::Sdf_options options = per_point();
   options.weighting = LS::Sdf_weighting::classic;
   const std::vector<double> classic = sdf_of(sphere, options);
   check_thickness(classic, all, 2.);
@@ -351,7 +361,7 @@ TEST_CASE("SDF on the big faces of a slab of thickness t is t", "[stage4][sdf]")
     for(std::size_t i = 0; i < slab.size(); ++i)
       inner[i] = slab.labels[i] == 0 && std::abs(slab.points[i].x()) < 0.8 && std::abs(slab.points[i].y()) < 0.8;
     LS::Neighborhood_graph graph;
-    const std::vector<double> sdf = sdf_of(slab, LS::Sdf_options(), &graph);
+    const std::vector<double> sdf = sdf_of(slab, per_point(), &graph);
     std::size_t across = 0;
     for(std::size_t i = 0; i < slab.size(); ++i)
       for(auto j : graph.neighbors(i))
@@ -359,7 +369,7 @@ TEST_CASE("SDF on the big faces of a slab of thickness t is t", "[stage4][sdf]")
     REQUIRE(across > slab.size()); // the premise: the graph spans the slab
     check_thickness(sdf, inner, t);
     // Ignoring every neighbor, rays pass through the far face where it is nearest.
-    LS::Sdf_options ignore_all;
+    LS::Sdf_options ignore_all = per_point();
     ignore_all.keep_opposite_neighbors = false;
     const std::vector<double> blind = sdf_of(slab, ignore_all);
     std::size_t good = 0, total = 0;
@@ -429,7 +439,7 @@ TEST_CASE("SDF: sequential and parallel runs give bit-identical values", "[stage
   const Cloud shape = from_sample_shape(LS::Sample_shape::cup, 3000);
   for(const LS::Sdf_weighting weighting : {LS::Sdf_weighting::order_relation, LS::Sdf_weighting::classic})
   {
-    LS::Sdf_options options;
+    LS::Sdf_options options = per_point();
     options.weighting = weighting;
     const std::vector<double> sequential = sdf_of<CGAL::Sequential_tag>(shape, options);
     // Parallel_tag where TBB is linked (the test is then trivial without it).
@@ -445,7 +455,7 @@ TEST_CASE("SDF: sequential and parallel runs give bit-identical values", "[stage
 TEST_CASE("SDF sample stride computes every s-th point only", "[stage4][sdf]")
 {
   const Cloud sphere = from_sample_shape(LS::Sample_shape::sphere, 3000);
-  LS::Sdf_options options;
+  LS::Sdf_options options = per_point();
   const std::vector<double> full = sdf_of(sphere, options);
   options.sample_stride = 7;
   const std::vector<double> sampled = sdf_of(sphere, options);
@@ -471,7 +481,8 @@ TEST_CASE("compute_shape_diameter_function: ranges, maps, parameters, errors", "
       set.insert(cloud.points[i], cloud.normals[i]);
     auto sdf_map = set.add_property_map<double>("sdf", 0.).first;
     const std::size_t count = LS::compute_shape_diameter_function(set, sdf_map);
-    CHECK(count == n);
+    // The defaults are the pipeline's: every 4th point.
+    CHECK(count == (n + 3) / 4);
     std::vector<double> values;
     for(auto index : set)
       values.push_back(sdf_map[index]);
@@ -479,9 +490,29 @@ TEST_CASE("compute_shape_diameter_function: ranges, maps, parameters, errors", "
     for(std::size_t i = 0; i < n; ++i)
       internal_cloud.add(cloud.points[i].x(), cloud.points[i].y(), cloud.points[i].z(), cloud.normals[i].x(),
                          cloud.normals[i].y(), cloud.normals[i].z());
-    const std::vector<double> expected = sdf_of(internal_cloud);
+    const std::vector<double> expected = sdf_of(internal_cloud, LS::Sdf_options());
     for(std::size_t i = 0; i < n; i += 31)
       CHECK(values[i] == Approx(expected[i]).epsilon(1e-9));
+  }
+
+  SECTION("on the graph of stage 0: the same values, without a second graph")
+  {
+    CGAL::Point_set_3<Point> set;
+    set.add_normal_map();
+    for(std::size_t i = 0; i < n; ++i)
+      set.insert(cloud.points[i], cloud.normals[i]);
+    std::vector<double> alone(n), on_graph(n);
+    const auto np = LP::segmentation_options(LS::Segmentation_options());
+    LS::compute_shape_diameter_function(set, CGAL::make_property_map(alone), np);
+    const LS::Neighborhood_graph graph = LS::build_neighborhood_graph(set);
+    CHECK(LS::compute_shape_diameter_function(set, graph, CGAL::make_property_map(on_graph), np) == (n + 3) / 4);
+    CHECK(on_graph == alone);
+    CGAL::Point_set_3<Point> fewer;
+    fewer.add_normal_map();
+    for(std::size_t i = 0; i + 1 < n; ++i)
+      fewer.insert(cloud.points[i], cloud.normals[i]);
+    CHECK_THROWS_WITH(LS::compute_shape_diameter_function(fewer, graph, CGAL::make_property_map(on_graph)),
+                      Catch::Contains("the neighborhood graph has"));
   }
 
   SECTION("Point_set_3 without normals is an error")
@@ -531,7 +562,7 @@ TEST_CASE("compute_shape_diameter_function: ranges, maps, parameters, errors", "
       last = a;
       return true;
     };
-    CHECK(LS::compute_shape_diameter_function<CGAL::Sequential_tag>(pwn, sdf_map, np.callback(watch)) == n);
+    CHECK(LS::compute_shape_diameter_function<CGAL::Sequential_tag>(pwn, sdf_map, np.callback(watch)) == (n + 3) / 4);
     CHECK(monotone);
     CHECK(last == Approx(1.));
   }
@@ -602,7 +633,7 @@ struct Merging_fixture
   explicit Merging_fixture(LS::Sample_shape shape, std::size_t n = 4000)
     : cloud(from_sample_shape(shape, n))
   {
-    sdf = sdf_of(cloud, LS::Sdf_options(), &graph);
+    sdf = sdf_of(cloud, per_point(), &graph);
     for(std::size_t i = 0; i < cloud.size(); ++i)
     {
       regions.push_back(2 * std::size_t(cloud.labels[i]) + (cloud.points[i].y() > 0. ? 1 : 0));
@@ -623,7 +654,7 @@ struct Merging_fixture
       const LI::Vector n = LI::to_internal_vector(cloud.normals[i]);
       normals.push_back(inward ? -n : n);
     }
-    return LI::compute_features<CGAL::Sequential_tag>(points, normals, graph, LS::Concave_convex_options());
+    return LI::compute_features<CGAL::Sequential_tag>(graph, normals, LS::Concave_convex_options());
   }
 };
 

@@ -291,12 +291,10 @@ inline Border_inputs border_inputs(std::vector<CGAL::LCCH_segmentation::internal
   in.points = std::move(points);
   LI::normalize_positions(in.points);
   in.graph = LI::build_neighborhood_graph<CGAL::Sequential_tag>(in.points, k, LI::Progress());
-  LI::estimate_normals<CGAL::Sequential_tag>(in.points, in.graph,
-                                             LI::number_of_normal_neighbors(options.number_of_normal_neighbors, k),
+  LI::estimate_normals<CGAL::Sequential_tag>(in.graph, LI::number_of_normal_neighbors(options.number_of_normal_neighbors, k),
                                              in.normals, LI::Progress());
-  in.features = LI::compute_features<CGAL::Sequential_tag>(in.points, in.normals, in.graph, options.features);
-  const LS::Sdf_options& sdf_options = options.sdf;
-  LI::shape_diameter_function<CGAL::Sequential_tag>(in.points, in.normals, in.graph, sdf_options, in.sdf);
+  in.features = LI::compute_features<CGAL::Sequential_tag>(in.graph, in.normals, options.features);
+  LI::shape_diameter_function<CGAL::Sequential_tag>(in.graph, in.normals, options.sdf, in.sdf);
   return in;
 }
 

@@ -732,47 +732,16 @@ inline void expand_per_band_component(const Band& band, const Band_energy& energ
 } // namespace internal
 /// \endcond
 
-/*!
-  \ingroup PkgLCCHSegmentationStage5
+/// \cond SKIP_IN_MANUAL
+namespace internal {
 
-  Stage 5 of the method: the final segment of every point.
-
-  The labels are the part regions (every region that is not a boundary region; if there are
-  none, all regions). Boundary-region points first take the label of the nearest part region
-  along the graph; then the points of a band of `band_rings` rings along every border between
-  labels are relabelled by an alpha expansion (the moves of `CGAL::alpha_expansion_graphcut()`,
-  each a max-flow of Boost's `boykov_kolmogorov_max_flow()`) over the symmetric kNN graph
-  restricted to the band, with
-  - a data term: the squared Sampson distance of the point to the label's `Quadric_proxy`,
-    in squared mean spacings, capped at `data_cap`, plus, when `sdf` is given, a thickness term
-    (`Graph_cut_options::sdf_weight`) that grows with the ratio of the point's shape diameter to
-    the label's; labels absent from the point's 2-ring are forbidden;
-  - a smoothness term on each cut edge: `smoothness * exp(-(max(0, -c_ij)/concavity_scale)^2)`,
-    cheap across concave edges and dear across convex or planar ones (the minima rule); an
-    edge to a point outside the band adds its cost to the data term.
-
-  Afterwards segments split into connected components (small ones join a neighbor, see
-  `Graph_cut_options::minimum_segment_size`) and ids are made contiguous `0..K-1`.
-  \param points the positions (indexed like the graph), as `CGAL::Simple_cartesian<double>::Point_3`.
-  \param graph the neighborhood graph (stage 0).
-  \param features the concave-convex features over `graph` (stage 1), for the smoothness term.
-  \param regions the regions after stage 4 (or any earlier stage), with their kinds.
-  \param options the parameters.
-  \param sdf optional: one shape diameter per point (stage 4; `no_sdf_value`, or any value that
-         is not finite and positive, where there is none), for the thickness term.
-  \pre `points`, `features` and `regions.region_of_point` have `graph.number_of_points()` entries,
-       and every point has a region.
-  \throws Invalid_input_error if `sdf` is given and its size is not the number of points.
-
-  \return the segment of every point.
-*/
-inline std::vector<std::size_t> boundary_graph_cut(const std::vector<internal::Point>& points,
-                                                   const Neighborhood_graph& graph,
+// boundary_graph_cut(), with or without shape diameters (`sdf` may be null).
+inline std::vector<std::size_t> boundary_graph_cut(const Neighborhood_graph& graph,
                                                    const Concave_convex_features& features,
-                                                   const Regions& regions,
-                                                   const Graph_cut_options& options = Graph_cut_options(),
-                                                   const std::vector<double>* sdf = nullptr)
+                                                   const Regions& regions, const Graph_cut_options& options,
+                                                   const std::vector<double>* sdf)
 {
+  const std::vector<Point>& points = graph.points();
   const std::size_t n = graph.number_of_points();
   if(sdf != nullptr && sdf->size() != n)
     throw Invalid_input_error("boundary_graph_cut: " + std::to_string(sdf->size()) + " shape diameters for " +
@@ -796,6 +765,62 @@ inline std::vector<std::size_t> boundary_graph_cut(const std::vector<internal::P
     internal::expand_per_band_component(band, energy, forbidden, label);
   }
   return internal::split_disconnected_segments(graph, label, minimum_size);
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationStage5
+
+  Stage 5 of the method: the final segment of every point.
+
+  The labels are the part regions (every region that is not a boundary region; if there are
+  none, all regions). Boundary-region points first take the label of the nearest part region
+  along the graph; then the points of a band of `band_rings` rings along every border between
+  labels are relabelled by an alpha expansion (the moves of `CGAL::alpha_expansion_graphcut()`,
+  each a max-flow of Boost's `boykov_kolmogorov_max_flow()`) over the symmetric kNN graph
+  restricted to the band, with
+  - a data term: the squared Sampson distance of the point to the label's `Quadric_proxy`,
+    in squared mean spacings, capped at `data_cap`, plus, when `sdf` is given, a thickness term
+    (`Graph_cut_options::sdf_weight`) that grows with the ratio of the point's shape diameter to
+    the label's; labels absent from the point's 2-ring are forbidden;
+  - a smoothness term on each cut edge: `smoothness * exp(-(max(0, -c_ij)/concavity_scale)^2)`,
+    cheap across concave edges and dear across convex or planar ones (the minima rule); an
+    edge to a point outside the band adds its cost to the data term.
+
+  Afterwards segments split into connected components (small ones join a neighbor, see
+  `Graph_cut_options::minimum_segment_size`) and ids are made contiguous `0..K-1`.
+  \param graph the neighborhood graph (stage 0), with the positions.
+  \param features the concave-convex features over `graph` (stage 1), for the smoothness term.
+  \param regions the regions after stage 4 (or any earlier stage), with their kinds.
+  \param sdf one shape diameter per point (stage 4; `no_sdf_value`, or any value that is not
+         finite and positive, where there is none), for the thickness term.
+  \param options the parameters.
+  \pre `features` and `regions.region_of_point` have `graph.number_of_points()` entries, and
+       every point has a region.
+  \throws Invalid_input_error if the size of `sdf` is not the number of points.
+
+  \return the segment of every point.
+*/
+inline std::vector<std::size_t> boundary_graph_cut(const Neighborhood_graph& graph,
+                                                   const Concave_convex_features& features,
+                                                   const Regions& regions, const std::vector<double>& sdf,
+                                                   const Graph_cut_options& options = Graph_cut_options())
+{
+  return internal::boundary_graph_cut(graph, features, regions, options, &sdf);
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationStage5
+  The same without shape diameters: the data term has no thickness term.
+*/
+inline std::vector<std::size_t> boundary_graph_cut(const Neighborhood_graph& graph,
+                                                   const Concave_convex_features& features,
+                                                   const Regions& regions,
+                                                   const Graph_cut_options& options = Graph_cut_options())
+{
+  return internal::boundary_graph_cut(graph, features, regions, options, nullptr);
 }
 
 } // namespace LCCH_segmentation

@@ -237,11 +237,10 @@ Concave_convex_options concave_convex_options(const NamedParameters& np)
 }
 
 template <typename ConcurrencyTag>
-Concave_convex_features compute_features(const std::vector<Point>& points,
-                                         const std::vector<Vector>& normals,
-                                         const Neighborhood_graph& graph,
+Concave_convex_features compute_features(const Neighborhood_graph& graph, const std::vector<Vector>& normals,
                                          const Concave_convex_options& options)
 {
+  const std::vector<Point>& points = graph.points();
   const Relation_thresholds& thresholds = options.thresholds;
   const Relation_normalization normalization = options.normalization;
   const double reference_number_of_points = options.reference_number_of_points;
@@ -306,15 +305,11 @@ Concave_convex_features compute_features(const std::vector<Point>& points,
   \tparam PointRange a model of `ConstRange` whose value type is the key type of the maps.
   \tparam NamedParameters a sequence of named parameters.
 
-  \param points the input points, with unit outward normals (see `estimate_normals()`).
-  \param graph the neighborhood graph of `points` (see `build_neighborhood_graph()`).
+  \param points the input points, with outward normals (see `estimate_normals()`).
+  \param graph the neighborhood graph of `points` (see `build_neighborhood_graph()`), whose
+         positions it reads.
   \param np named parameters among the following ones:
   \cgalNamedParamsBegin
-    \cgalParamNBegin{point_map}
-      \cgalParamDescription{a property map associating points to the elements of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3`}
-      \cgalParamDefault{`CGAL::Identity_property_map`, or the point map of a `CGAL::Point_set_3`}
-    \cgalParamNEnd
     \cgalParamNBegin{normal_map}
       \cgalParamDescription{a property map associating outward normals to the elements of `points`}
       \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Vector_3`}
@@ -340,16 +335,7 @@ Concave_convex_features compute_concave_convex_features(const PointRange& points
   typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
   CGAL_static_assertion_msg(NP_helper::has_normal_map(),
                             "compute_concave_convex_features() needs a normal_map");
-  std::vector<internal::Point> point_copy;
-  std::vector<internal::Vector> normal_copy;
-  internal::copy_points(points, NP_helper::get_const_point_map(points, np), point_copy);
-  if(!internal::range_has_normals(points, internal::has_parameter<NamedParameters, CGAL::internal_np::normal_t>()))
-    throw Invalid_input_error("the point set has no normals; call estimate_normals() first");
-  internal::copy_normals(points, NP_helper::get_normal_map(points, np), normal_copy);
-  if(graph.number_of_points() != point_copy.size())
-    throw Invalid_input_error("the neighborhood graph has " + std::to_string(graph.number_of_points()) +
-                              " points but the range has " + std::to_string(point_copy.size()));
-  return internal::compute_features<ConcurrencyTag>(point_copy, normal_copy, graph,
+  return internal::compute_features<ConcurrencyTag>(graph, internal::normals_of_graph_points(points, graph, np),
                                                     internal::concave_convex_options(np));
 }
 

@@ -13,6 +13,7 @@
 #include <CGAL/LCCH_segmentation/internal/point_cloud.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
 #include <CGAL/LCCH_segmentation/parameters.h>
+#include <CGAL/LCCH_segmentation/region_growing.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Sparse>
@@ -199,9 +200,7 @@ inline double neck_ratio(const std::vector<double>& cut_at, std::size_t prefix)
   if(prefix == 0 || prefix >= m || reach < 2)
     return std::numeric_limits<double>::infinity();
   const auto median = [&](std::size_t lo, std::size_t hi) {
-    std::vector<double> v(cut_at.begin() + std::ptrdiff_t(lo), cut_at.begin() + std::ptrdiff_t(hi) + 1);
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
-    return v[v.size() / 2];
+    return upper_median(std::vector<double>(cut_at.begin() + std::ptrdiff_t(lo), cut_at.begin() + std::ptrdiff_t(hi) + 1));
   };
   const double before = median(prefix - reach, prefix - reach / 2);
   const double after = median(prefix + reach / 2, (std::min)(prefix + reach, m - 1));
@@ -464,15 +463,13 @@ inline bool cut_runs_round_a_neck(const Split_segment& segment, const Concave_co
   coordinate along its principal axis, ties of the sweep are broken by cell order.
 
   \return the labels after splitting: old labels keep their numbers, new parts get `K, K+1, ...`
-  \param points the points (for the grid and the principal axis)
-  \param graph the kNN graph
+  \param graph the kNN graph, with the positions (for the grid and the principal axis)
   \param features the stage-1 features over it
   \param labels one label per point, `0..K-1`
   \param frozen per label, true if it must not be split (may be shorter than `K`, even empty)
   \param options the parameters
 */
-inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal::Point>& points,
-                                                      const Neighborhood_graph& graph,
+inline std::vector<std::size_t> split_at_concave_cuts(const Neighborhood_graph& graph,
                                                       const Concave_convex_features& features,
                                                       std::vector<std::size_t> labels,
                                                       const std::vector<char>& frozen,
@@ -510,7 +507,7 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
     for(std::size_t a = 0; a < m; ++a)
       local[members[a]] = a;
     const internal::Split_segment segment{graph, labels, weight, members, local, label};
-    internal::Split_cells cells = internal::split_cells(points, segment, cell_size);
+    internal::Split_cells cells = internal::split_cells(graph.points(), segment, cell_size);
     const std::vector<double> x =
       internal::fiedler_vector(cells.rows, cells.mass, internal::principal_axis_coordinates(cells, m), options.iterations);
     const internal::Sweep_cut cut = internal::sweep_cut(segment, cells, x, minimum_part);
@@ -525,6 +522,32 @@ inline std::vector<std::size_t> split_at_concave_cuts(const std::vector<internal
     queue.push_back(fresh);
   }
   return labels;
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationStage5
+
+  The same on the regions of stages 2 to 4, as `segment_point_set()` begins stage 5: the part
+  regions are split, the boundary regions are not, and each new region has the kind of the
+  region it was cut from.
+
+  \param graph the kNN graph, with the positions
+  \param features the stage-1 features over it
+  \param regions the regions, split in place
+  \param options the parameters
+*/
+inline void split_at_concave_cuts(const Neighborhood_graph& graph, const Concave_convex_features& features,
+                                  Regions& regions, const Concave_split_options& options = Concave_split_options())
+{
+  std::vector<char> frozen(regions.number_of_regions());
+  for(std::size_t r = 0; r < frozen.size(); ++r)
+    frozen[r] = regions.region_kind[r] == Region_kind::boundary;
+  std::vector<std::size_t> split = split_at_concave_cuts(graph, features, regions.region_of_point, frozen, options);
+  regions.region_kind.resize((std::max)(regions.number_of_regions(), internal::number_of_ids(split)),
+                             Region_kind::unclassified);
+  for(std::size_t i = 0; i < split.size(); ++i)
+    regions.region_kind[split[i]] = regions.region_kind[regions.region_of_point[i]];
+  regions.region_of_point.swap(split);
 }
 
 } // namespace LCCH_segmentation

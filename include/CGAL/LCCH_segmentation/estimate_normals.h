@@ -185,10 +185,11 @@ struct Jet_fitting_qr_traits
 // Jet-fitted normals, oriented along a spanning tree, then outward per component of `graph`.
 // The jet fitting, the long part, reports to `progress`; throws Cancelled when it asks to stop.
 template <typename ConcurrencyTag>
-void estimate_normals(const std::vector<Point>& points, const Neighborhood_graph& graph,
-                      std::size_t k, std::vector<Vector>& normals, const Progress& progress = Progress())
+void estimate_normals(const Neighborhood_graph& graph, std::size_t k, std::vector<Vector>& normals,
+                      const Progress& progress = Progress())
 {
   typedef Neighborhood_graph::Index Index;
+  const std::vector<Point>& points = graph.points();
   typedef Indexed_map<Point> Point_map;
   typedef Indexed_map<Vector> Normal_map;
   const std::size_t n = points.size();
@@ -307,6 +308,18 @@ std::size_t number_of_normal_neighbors(const NamedParameters& np)
     number_of_neighbors(np));
 }
 
+// Writes `normals` to the normal map of `np` (or of a Point_set_3), in the vector type of its
+// geometric traits.
+template <typename PointRange, typename NamedParameters>
+void write_normals(PointRange& points, const std::vector<Vector>& normals, const NamedParameters& np)
+{
+  typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  typedef typename NP_helper::Geom_traits::Vector_3 User_vector;
+  write_per_point(points, NP_helper::get_normal_map(points, np), [&](std::size_t i) {
+    return User_vector(normals[i].x(), normals[i].y(), normals[i].z());
+  });
+}
+
 template <typename PointRange>
 void prepare_normal_map(PointRange&)
 {}
@@ -383,15 +396,43 @@ void estimate_normals(PointRange& points, const NamedParameters& np = parameters
   const std::size_t k = internal::number_of_neighbors(np);
   const std::size_t k_normals = internal::number_of_normal_neighbors(np);
   internal::check_point_count(copy, (std::max)(k, k_normals));
-  const Neighborhood_graph graph = internal::build_neighborhood_graph<ConcurrencyTag>(copy, k);
+  const Neighborhood_graph graph = internal::build_neighborhood_graph<ConcurrencyTag>(std::move(copy), k);
   std::vector<internal::Vector> normals;
-  internal::estimate_normals<ConcurrencyTag>(copy, graph, k_normals, normals);
+  internal::estimate_normals<ConcurrencyTag>(graph, k_normals, normals);
+  internal::write_normals(points, normals, np);
+}
 
-  typedef typename NP_helper::Geom_traits::Vector_3 User_vector;
-  auto normal_map = NP_helper::get_normal_map(points, np);
-  internal::write_per_point(points, normal_map, [&](std::size_t i) {
-    return User_vector(normals[i].x(), normals[i].y(), normals[i].z());
-  });
+/*!
+  \ingroup PkgLCCHSegmentationStage0
+
+  The same on the neighborhood graph of `points` (`build_neighborhood_graph()`), which it uses
+  instead of building its own, as `segment_point_set()` does.
+
+  \param points the points of `graph`, in the same order; for a `CGAL::Point_set_3` without
+         normals a normal map is added.
+  \param graph their neighborhood graph.
+  \param np named parameters: `normal_map` and `segmentation_options`, as above.
+
+  \throws Invalid_input_error if `graph` does not have as many points as the range, or if
+          `Segmentation_options::number_of_normal_neighbors` is below 6.
+*/
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PointRange,
+          typename NamedParameters = parameters::Default_named_parameters>
+void estimate_normals(PointRange& points, const Neighborhood_graph& graph,
+                      const NamedParameters& np = parameters::default_values())
+{
+  typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  CGAL_static_assertion_msg(NP_helper::has_normal_map(), "estimate_normals() needs a normal_map");
+  internal::check_graph_of_range(graph, std::size_t(std::distance(points.begin(), points.end())));
+  internal::prepare_normal_map(points);
+  const std::size_t k_normals = internal::number_of_normal_neighbors(
+    internal::stage_options(np, [](const auto& options) { return options.number_of_normal_neighbors; },
+                            std::optional<std::size_t>()),
+    graph.k());
+  internal::check_point_count(graph.points(), k_normals);
+  std::vector<internal::Vector> normals;
+  internal::estimate_normals<ConcurrencyTag>(graph, k_normals, normals);
+  internal::write_normals(points, normals, np);
 }
 
 } // namespace LCCH_segmentation

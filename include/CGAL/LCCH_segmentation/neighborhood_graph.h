@@ -73,6 +73,10 @@ class Neighborhood_graph
 public:
   /// Index of a point.
   typedef std::uint32_t Index;
+  /// The type of the positions the graph holds.
+  typedef CGAL::Simple_cartesian<double>::Point_3 Point_3;
+  /// The type of the normals that the stages over the graph take.
+  typedef CGAL::Simple_cartesian<double>::Vector_3 Vector_3;
   /// The neighbors of one point.
   typedef CGAL::Iterator_range<const Index*> Neighbor_range;
 
@@ -101,15 +105,18 @@ public:
   /// An empty graph.
   Neighborhood_graph() : m_offsets(1, 0), m_upper_offsets(1, 0), m_k(0) {}
 
-  /// Builds the graph from compressed rows (used by `build_neighborhood_graph()`).
-  /// \pre `offsets.size() == spacing.size() + 1`, `offsets.front() == 0`, `offsets.back() == targets.size()`.
+  /// Builds the graph of the positions `points` from compressed rows (used by
+  /// `build_neighborhood_graph()`).
+  /// \pre `offsets.size() == points.size() + 1 == spacing.size() + 1`, `offsets.front() == 0`,
+  ///      `offsets.back() == targets.size()`.
   /// \pre Each row is sorted, without repeats and without its own point, and `j` is in the row
   ///      of `i` exactly when `i` is in the row of `j`.
-  Neighborhood_graph(std::vector<std::size_t> offsets, std::vector<Index> targets,
+  Neighborhood_graph(std::vector<Point_3> points, std::vector<std::size_t> offsets, std::vector<Index> targets,
                      std::vector<double> spacing, std::size_t k)
-    : m_offsets(std::move(offsets)), m_targets(std::move(targets)), m_spacing(std::move(spacing)), m_k(k)
+    : m_points(std::move(points)), m_offsets(std::move(offsets)), m_targets(std::move(targets)),
+      m_spacing(std::move(spacing)), m_k(k)
   {
-    CGAL_precondition(m_offsets.size() == m_spacing.size() + 1);
+    CGAL_precondition(m_offsets.size() == m_spacing.size() + 1 && m_points.size() == m_spacing.size());
     CGAL_precondition(m_offsets.front() == 0 && m_offsets.back() == m_targets.size());
     CGAL_precondition(has_symmetric_sorted_rows());
     // Edges are numbered from their smaller end: the upper part of each row, counted.
@@ -131,6 +138,12 @@ public:
   std::size_t number_of_entries() const { return m_targets.size(); }
   /// The `k` the graph was built with.
   std::size_t k() const { return m_k; }
+
+  /// The position of point `i` in the frame the stages work in: the input's, unless the input
+  /// lies far from the origin or is of extreme size (see `build_neighborhood_graph()`).
+  const Point_3& point(std::size_t i) const { return m_points[i]; }
+  /// The positions of all points, indexed like the graph.
+  const std::vector<Point_3>& points() const { return m_points; }
 
   /// First entry of point `i`.
   std::size_t entry_begin(std::size_t i) const { return m_offsets[i]; }
@@ -198,6 +211,7 @@ private:
     return true;
   }
 
+  std::vector<Point_3> m_points;
   std::vector<std::size_t> m_offsets;
   std::vector<Index> m_targets;
   // m_upper_offsets[i]: number of edges whose smaller end is below i (the edge index base of i).
@@ -499,8 +513,7 @@ inline std::vector<char> isolated_points(const Neighborhood_graph& graph, double
   std::vector<double> spacing(n);
   for(std::size_t i = 0; i < n; ++i)
     spacing[i] = graph.spacing(i);
-  std::nth_element(spacing.begin(), spacing.begin() + std::ptrdiff_t(n / 2), spacing.end());
-  const double limit = factor * spacing[n / 2];
+  const double limit = factor * upper_median(std::move(spacing));
   for(std::size_t i = 0; i < n; ++i)
     isolated[i] = graph.spacing(i) > limit ? 1 : 0;
   return isolated;
@@ -575,7 +588,7 @@ void k_nearest_neighbors(const std::vector<Point>& points, std::size_t k,
 }
 
 // The symmetric graph of a directed k-nearest-neighbor table.
-inline Neighborhood_graph symmetrize(const std::vector<Neighborhood_graph::Index>& knn,
+inline Neighborhood_graph symmetrize(std::vector<Point> points, const std::vector<Neighborhood_graph::Index>& knn,
                                      std::vector<double> spacing, std::size_t k)
 {
   typedef Neighborhood_graph::Index Index;
@@ -616,18 +629,44 @@ inline Neighborhood_graph symmetrize(const std::vector<Neighborhood_graph::Index
   compact[n] = write;
   targets.resize(write);
   targets.shrink_to_fit();
-  return Neighborhood_graph(std::move(compact), std::move(targets), std::move(spacing), k);
+  return Neighborhood_graph(std::move(points), std::move(compact), std::move(targets), std::move(spacing), k);
 }
 
+// An error unless `graph` has `size` points: it must be the graph of the range a stage is given.
+inline void check_graph_of_range(const Neighborhood_graph& graph, std::size_t size)
+{
+  if(graph.number_of_points() != size)
+    throw Invalid_input_error("the neighborhood graph has " + std::to_string(graph.number_of_points()) +
+                              " points but the range has " + std::to_string(size));
+}
+
+// The unit normals of the points of `graph`, from the normal map of `np` (or of a Point_set_3);
+// an error when there are none or the range is not the graph's.
+template <typename PointRange, typename NamedParameters>
+std::vector<Vector> normals_of_graph_points(const PointRange& points, const Neighborhood_graph& graph,
+                                            const NamedParameters& np)
+{
+  typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  if(!range_has_normals(points, has_parameter<NamedParameters, CGAL::internal_np::normal_t>()))
+    throw Invalid_input_error("the point set has no normals; call estimate_normals() first");
+  std::vector<Vector> normals;
+  copy_normals(points, NP_helper::get_normal_map(points, np), normals);
+  check_graph_of_range(graph, normals.size());
+  return normals;
+}
+
+// The graph of `points`, which it keeps in the frame of normalize_positions(): whichever way
+// the stages are called, they see the same positions.
 template <typename ConcurrencyTag>
-Neighborhood_graph build_neighborhood_graph(const std::vector<Point>& points, std::size_t k,
+Neighborhood_graph build_neighborhood_graph(std::vector<Point> points, std::size_t k,
                                             const Progress& progress = Progress())
 {
   check_point_count(points, k);
+  normalize_positions(points);
   std::vector<Neighborhood_graph::Index> knn;
   std::vector<double> spacing;
   k_nearest_neighbors<ConcurrencyTag>(points, k, knn, spacing, progress);
-  return symmetrize(knn, std::move(spacing), k);
+  return symmetrize(std::move(points), knn, std::move(spacing), k);
 }
 
 template <typename NamedParameters>
@@ -658,6 +697,13 @@ Progress progress_from(const NamedParameters& np)
   Builds the symmetric k-nearest-neighbor graph of `points` with CGAL's kd-tree
   (`CGAL::Orthogonal_k_neighbor_search` over indices with `CGAL::Search_traits_adapter`).
   Vertex `i` of the graph is the `i`-th element of the range.
+
+  The graph keeps the positions (`Neighborhood_graph::points()`), which the later stages read.
+  It keeps them as given unless they lie far from the origin (the centre of their bounding box
+  farther from it than the box is long) or the box is longer than 1e50 or shorter than 1e-50:
+  they are then centred on the origin, or scaled by a power of two, so that the stages keep
+  their precision. The segmentation does not depend on either, and `segment_point_set()` works
+  in the same frame.
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
           `CGAL::Parallel_if_available_tag` (the default); the graph is the same whatever the tag.
@@ -700,7 +746,7 @@ Neighborhood_graph build_neighborhood_graph(const PointRange& points,
   internal::copy_points(points, NP_helper::get_const_point_map(points, np), copy);
   try
   {
-    return internal::build_neighborhood_graph<ConcurrencyTag>(copy, internal::number_of_neighbors(np),
+    return internal::build_neighborhood_graph<ConcurrencyTag>(std::move(copy), internal::number_of_neighbors(np),
                                                               internal::progress_from(np));
   }
   catch(const internal::Cancelled&)

@@ -45,6 +45,8 @@ class Quadric_proxy
 public:
   /// The ten coefficients \f$A\f$, in the order of \f$F\f$, in the normalized coordinates.
   typedef Eigen::Matrix<double, 10, 1> Coefficients;
+  /// The type of the points, that of `Neighborhood_graph::points()`.
+  typedef CGAL::Simple_cartesian<double>::Point_3 Point_3;
 
   /// A proxy with all coefficients zero (call `fit()`).
   Quadric_proxy() { m_a.setZero(); }
@@ -54,7 +56,7 @@ public:
   /// \tparam IndexRange a range of indices into `points`.
   /// \pre at least 1 point.
   template <typename IndexRange>
-  void fit(const std::vector<internal::Point>& points, const IndexRange& indices, double plane_preference = 2.)
+  void fit(const std::vector<Point_3>& points, const IndexRange& indices, double plane_preference = 2.)
   {
     // Center and scale.
     double cx = 0., cy = 0., cz = 0.;
@@ -113,10 +115,10 @@ public:
   bool is_plane() const { return m_is_plane; }
 
   /// Value of f at a point, in normalized coordinates (for signs and zero sets).
-  double value(const internal::Point& p) const { return m_a.dot(monomials(normalized(p))); }
+  double value(const Point_3& p) const { return m_a.dot(monomials(normalized(p))); }
 
   /// Squared Sampson distance of `p` to the quadric, in the units of the input squared.
-  double squared_distance(const internal::Point& p) const
+  double squared_distance(const Point_3& p) const
   {
     const Eigen::Vector3d q = normalized(p);
     const double f = m_a.dot(monomials(q));
@@ -129,7 +131,7 @@ public:
 
   /// Mean squared Sampson distance of `points[indices]`.
   template <typename IndexRange>
-  double mean_squared_distance(const std::vector<internal::Point>& points, const IndexRange& indices) const
+  double mean_squared_distance(const std::vector<Point_3>& points, const IndexRange& indices) const
   {
     double sum = 0.;
     std::size_t m = 0;
@@ -165,9 +167,9 @@ public:
   }
 
 private:
-  static Eigen::Vector3d to_eigen(const internal::Point& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); }
+  static Eigen::Vector3d to_eigen(const Point_3& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); }
 
-  Eigen::Vector3d normalized(const internal::Point& p) const { return (to_eigen(p) - m_center) / m_scale; }
+  Eigen::Vector3d normalized(const Point_3& p) const { return (to_eigen(p) - m_center) / m_scale; }
 
   static Coefficients monomials(const Eigen::Vector3d& q)
   {
@@ -186,7 +188,7 @@ private:
   }
 
   template <typename IndexRange>
-  double normalized_mean_error(const std::vector<internal::Point>& points, const IndexRange& indices) const
+  double normalized_mean_error(const std::vector<Point_3>& points, const IndexRange& indices) const
   {
     return mean_squared_distance(points, indices) / (m_scale * m_scale);
   }

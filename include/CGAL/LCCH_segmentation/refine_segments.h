@@ -13,6 +13,7 @@
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
 #include <CGAL/LCCH_segmentation/parameters.h>
 #include <CGAL/LCCH_segmentation/region_growing.h>
+#include <CGAL/LCCH_segmentation/segmentation_options.h>
 #include <CGAL/LCCH_segmentation/weak_cut_merging.h>
 
 #include <cstddef>
@@ -23,45 +24,17 @@
 namespace CGAL {
 namespace LCCH_segmentation {
 
-/*!
-  \ingroup PkgLCCHSegmentationStage5
+/// \cond SKIP_IN_MANUAL
+namespace internal {
 
-  The graph cut and the merging of stage 5, in `Graph_cut_options::rounds` rounds (the first
-  concave splitting, which `segment_point_set()` runs before, is not part of it). Each round is
-  `boundary_graph_cut()` followed by `merge_across_weak_cuts()`. The first round's labels are
-  `regions`; each later round's labels are the segments of the round before, all of them parts
-  (`Region_kind::unclassified`). Those that its merging made (holding more than one label of its
-  cut) are first split again by `split_at_concave_cuts()`, unless `split_options.enabled` or
-  `split_options.between_rounds` is false: this cuts a limb that the merging joined to its body
-  together with a patch round its root. The graph cut then places the borders again with the
-  quadric proxies and the median thicknesses of the merged segments, within a band around the
-  borders of the round before, and the merging sees those borders.
-
-  \param points the positions (indexed like the graph).
-  \param graph the neighborhood graph (stage 0).
-  \param features the concave-convex features over `graph` (stage 1).
-  \param regions the regions of the first round, with their kinds (as for `boundary_graph_cut()`).
-  \param cut_options the parameters of the graph cuts, and the number of rounds.
-  \param merge_options the parameters of the merging.
-  \param sdf optional: one shape diameter per point (stage 4), for both.
-  \param split_options the parameters of the splitting between rounds; the default splits
-         (`Concave_split_options::between_rounds`), pass `between_rounds = false` for rounds of
-         graph cut and merging alone.
-  \pre as for `boundary_graph_cut()`.
-  \throws Invalid_input_error if `cut_options.rounds` is 0, or `sdf` is given and its size is not
-          the number of points.
-
-  \return the segment of every point, ids `0..K-1`.
-*/
-inline std::vector<std::size_t> refine_segments(const std::vector<internal::Point>& points,
-                                                const Neighborhood_graph& graph,
-                                                const Concave_convex_features& features,
-                                                Regions regions,
-                                                const Graph_cut_options& cut_options = Graph_cut_options(),
-                                                const Weak_cut_merging_options& merge_options = Weak_cut_merging_options(),
-                                                const std::vector<double>* sdf = nullptr,
-                                                const Concave_split_options& split_options = Concave_split_options())
+// refine_segments(), with or without shape diameters (`sdf` may be null).
+inline std::vector<std::size_t> refine_segments(const Neighborhood_graph& graph,
+                                                const Concave_convex_features& features, Regions regions,
+                                                const Segmentation_options& options, const std::vector<double>* sdf)
 {
+  const Graph_cut_options& cut_options = options.graph_cut;
+  const Concave_split_options& split_options = options.splitting;
+  check_segmentation_options(options);
   if(cut_options.rounds == 0)
     throw Invalid_input_error("refine_segments: Graph_cut_options::rounds must be at least 1");
   std::vector<std::size_t> segment, cut;
@@ -85,17 +58,67 @@ inline std::vector<std::size_t> refine_segments(const std::vector<internal::Poin
           else if(first != cut[i])
             unmerged[segment[i]] = 0;
         }
-        segment = split_at_concave_cuts(points, graph, features, std::move(segment), unmerged, split_options);
+        segment = split_at_concave_cuts(graph, features, std::move(segment), unmerged, split_options);
       }
       const std::size_t count = internal::number_of_ids(segment);
       regions.region_of_point = std::move(segment);
       regions.region_kind.assign(count, Region_kind::unclassified);
     }
-    cut = boundary_graph_cut(points, graph, features, regions, cut_options, sdf);
+    cut = boundary_graph_cut(graph, features, regions, cut_options, sdf);
     // Merging across weak cuts: the converse of the splitting, once the borders lie on the creases.
-    segment = merge_across_weak_cuts(graph, features, cut, merge_options, sdf);
+    segment = merge_across_weak_cuts(graph, features, cut, options.weak_cut_merging, sdf);
   }
   return segment;
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationStage5
+
+  The graph cut and the merging of stage 5, in `Graph_cut_options::rounds` rounds (the first
+  concave splitting, which `segment_point_set()` runs before, is not part of it). Each round is
+  `boundary_graph_cut()` followed by `merge_across_weak_cuts()`. The first round's labels are
+  `regions`; each later round's labels are the segments of the round before, all of them parts
+  (`Region_kind::unclassified`). Those that its merging made (holding more than one label of its
+  cut) are first split again by `split_at_concave_cuts()`, unless `Concave_split_options::enabled` or
+  `Concave_split_options::between_rounds` is false: this cuts a limb that the merging joined to its body
+  together with a patch round its root. The graph cut then places the borders again with the
+  quadric proxies and the median thicknesses of the merged segments, within a band around the
+  borders of the round before, and the merging sees those borders.
+
+  \param graph the neighborhood graph (stage 0), with the positions.
+  \param features the concave-convex features over `graph` (stage 1).
+  \param regions the regions of the first round, with their kinds (as for `boundary_graph_cut()`).
+  \param sdf one shape diameter per point (stage 4), for the graph cuts and the merging.
+  \param options the settings: this function reads `Segmentation_options::graph_cut` (the graph
+         cuts, and the number of rounds), `Segmentation_options::weak_cut_merging` and
+         `Segmentation_options::splitting` (the splitting between rounds; set its
+         `between_rounds` to false for rounds of graph cut and merging alone).
+  \pre as for `boundary_graph_cut()`.
+  \throws Invalid_input_error if a setting is out of its range, or the size of `sdf` is not the
+          number of points.
+
+  \return the segment of every point, ids `0..K-1`.
+*/
+inline std::vector<std::size_t> refine_segments(const Neighborhood_graph& graph,
+                                                const Concave_convex_features& features, Regions regions,
+                                                const std::vector<double>& sdf,
+                                                const Segmentation_options& options = Segmentation_options())
+{
+  return internal::refine_segments(graph, features, std::move(regions), options, &sdf);
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationStage5
+  The same without shape diameters.
+*/
+inline std::vector<std::size_t> refine_segments(const Neighborhood_graph& graph,
+                                                const Concave_convex_features& features, Regions regions,
+                                                const Segmentation_options& options = Segmentation_options())
+{
+  return internal::refine_segments(graph, features, std::move(regions), options, nullptr);
 }
 
 } // namespace LCCH_segmentation

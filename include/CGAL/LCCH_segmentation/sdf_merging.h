@@ -12,7 +12,10 @@
 #include <CGAL/LCCH_segmentation/internal/point_cloud.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
 #include <CGAL/LCCH_segmentation/parameters.h>
+#include <CGAL/LCCH_segmentation/region_growing.h>
 #include <CGAL/LCCH_segmentation/shape_diameter_function.h>
+
+#include <CGAL/Union_find.h>
 
 #include <algorithm>
 #include <array>
@@ -80,8 +83,7 @@ inline Sdf_histogram_normalization sdf_histogram_normalization_from_string(const
 /*!
   \ingroup PkgLCCHSegmentationStage4
 
-  The parameters of the SDF remerging of stage 4 (see `internal::merge_regions_by_sdf()`,
-  used by the segmentation pipeline).
+  The parameters of the SDF remerging of stage 4 (see `merge_regions_by_sdf()`).
 
   The distance of two regions is the earth mover's distance of their normalized histograms:
   in one dimension, the L1 distance between the cumulative histograms divided by the number
@@ -119,7 +121,7 @@ struct Sdf_merging_options
   /// below minus the planar threshold) do not merge, whatever their SDF: a concave border is a
   /// part boundary by the minima rule, and two parts of equal thickness (a table leg as thick
   /// as the top) would otherwise merge. A value above 1 turns the veto off (the paper's stage 4). Used only
-  /// when the features are given to merge_regions_by_sdf().
+  /// when the features are given to the merging.
   double maximum_concave_border_share = 0.5;
 
   /// Pairs whose common border has at least this share of convex relations (values at or above
@@ -129,7 +131,7 @@ struct Sdf_merging_options
   /// (the top and the side faces of a table's slab, the cap and the wall of a tube, the rim and
   /// the wall of a cup), and their thicknesses differ because the SDF measures across the slab
   /// on one face and along it on the other. A value above 1 turns this off. Used only when the
-  /// features are given to merge_regions_by_sdf().
+  /// features are given to the merging.
   double minimum_convex_border_share = 0.3;
 
   /// The convex-border rule waives the thickness test, not the neck: a pair whose median SDFs
@@ -164,7 +166,7 @@ struct Sdf_merging_options
   /// apart tubes longer than about 2.8 radii. Default 3. On the 95 Princeton models (20,000
   /// points, threshold 0.08) mean 1 - RI was 0.2144 without the neck, 0.2038 at 1.5, 0.2005
   /// at 2, 0.1983 at 3, 0.2020 at 4 and 0.2103 at 6. 0 turns this off (the paper's stage 4).
-  /// Used only when the features are given to merge_regions_by_sdf().
+  /// Used only when the features are given to the merging.
   double minimum_neck = 3.;
 };
 
@@ -243,6 +245,200 @@ inline double earth_movers_distance(const std::vector<double>& cumulative_a,
   return sum / double(cumulative_a.size());
 }
 
+// The SDF values of the regions as they merge: per region its values, their upper median and
+// their cumulative histogram, over the global range of the values or the region's own.
+class Sdf_region_histograms
+{
+public:
+  Sdf_region_histograms(const std::vector<std::size_t>& region_of_point, std::size_t R, const std::vector<double>& sdf,
+                        const Sdf_merging_options& options)
+    : m_values(R), m_cumulative(R), m_median(R, 0.), m_options(options)
+  {
+    std::vector<double> all;
+    for(std::size_t i = 0; i < sdf.size(); ++i)
+      if(sdf[i] != no_sdf_value && std::isfinite(sdf[i]))
+      {
+        m_values[region_of_point[i]].push_back(sdf[i]);
+        all.push_back(sdf[i]);
+      }
+    m_empty = all.empty();
+    if(m_empty)
+      return;
+    m_global_range = quantile_range(all, options.range_quantile);
+    for(std::size_t r = 0; r < R; ++r)
+      update(r);
+  }
+
+  // Whether no point has a value.
+  bool empty() const { return m_empty; }
+  bool has_values(std::size_t r) const { return !m_values[r].empty(); }
+  double distance(std::size_t a, std::size_t b) const { return earth_movers_distance(m_cumulative[a], m_cumulative[b]); }
+  // Whether the median SDFs of a pair (both with values) differ by more than `ratio`.
+  bool unlike(std::size_t a, std::size_t b, double ratio) const
+  {
+    return (std::max)(m_median[a], m_median[b]) > ratio * (std::min)(m_median[a], m_median[b]);
+  }
+  // The values of b join those of a.
+  void merge(std::size_t a, std::size_t b)
+  {
+    m_values[a].insert(m_values[a].end(), m_values[b].begin(), m_values[b].end());
+    std::vector<double>().swap(m_values[b]);
+    update(a);
+  }
+
+private:
+  void update(std::size_t r)
+  {
+    if(m_values[r].empty())
+      return;
+    m_median[r] = upper_median(m_values[r]);
+    std::pair<double, double> range = m_global_range;
+    if(m_options.normalization == Sdf_histogram_normalization::per_region)
+    {
+      std::vector<double> copy = m_values[r];
+      range = quantile_range(copy, m_options.range_quantile);
+    }
+    m_cumulative[r] = cumulative_sdf_histogram(m_values[r], range.first, range.second, m_options.number_of_bins);
+  }
+
+  std::vector<std::vector<double> > m_values, m_cumulative;
+  std::vector<double> m_median;
+  std::pair<double, double> m_global_range;
+  bool m_empty = true;
+  const Sdf_merging_options& m_options;
+};
+
+// The adjacency of the regions through graph edges as they merge, with, when the features are
+// given, per pair the number of border entries, of concave ones and of convex ones, and the
+// points on each side of the border.
+class Sdf_region_borders
+{
+public:
+  Sdf_region_borders(const Neighborhood_graph& graph, const std::vector<std::size_t>& region_of_point, std::size_t R,
+                     const Concave_convex_features* features)
+    : m_adjacent(R), m_size(R, 0), m_features(features)
+  {
+    for(std::size_t r : region_of_point)
+      ++m_size[r];
+    for(std::size_t i = 0; i < region_of_point.size(); ++i)
+      for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
+      {
+        const std::size_t a = region_of_point[i], b = region_of_point[graph.target(e)];
+        if(a == b)
+          continue;
+        m_adjacent[a].insert(b);
+        m_adjacent[b].insert(a);
+        if(features == nullptr)
+          continue;
+        Count& count = m_border[key(a, b)];
+        ++count.total;
+        std::vector<std::size_t>& side = count.side[a < b ? 0 : 1];
+        if(side.empty() || side.back() != i)
+          side.push_back(i);
+        const double c = features->relation(e);
+        if(c <= -features->thresholds().planar)
+          ++count.concave;
+        else if(c >= features->thresholds().planar)
+          ++count.convex;
+      }
+  }
+
+  const std::set<std::size_t>& adjacent(std::size_t r) const { return m_adjacent[r]; }
+
+  // At least `share` of the border entries are concave (never without the features).
+  bool concave(std::size_t a, std::size_t b, double share) const
+  {
+    const Count* c = count(a, b);
+    return c != nullptr && c->total > 0 && double(c->concave) >= share * double(c->total);
+  }
+  // At least `share` of the border entries are convex, and ten times more than concave ones.
+  bool convex(std::size_t a, std::size_t b, double share) const
+  {
+    const Count* c = count(a, b);
+    return c != nullptr && c->total > 0 && double(c->convex) >= share * double(c->total) &&
+           10. * double(c->concave) <= double(c->convex);
+  }
+  // The border has fewer points on its smaller side than `minimum_neck` times the square root of
+  // the smaller region's size (never without the features or with `minimum_neck` 0).
+  bool narrow_neck(std::size_t a, std::size_t b, double minimum_neck) const
+  {
+    if(m_features == nullptr || minimum_neck <= 0.)
+      return false;
+    const Count* c = count(a, b);
+    if(c == nullptr)
+      return true;
+    const double side = double((std::min)(c->side[0].size(), c->side[1].size()));
+    return side < minimum_neck * std::sqrt(double((std::min)(m_size[a], m_size[b])));
+  }
+
+  // Region b goes into a: its borders become a's.
+  void merge(std::size_t a, std::size_t b)
+  {
+    for(std::size_t x : m_adjacent[b])
+    {
+      if(m_features != nullptr && x != a)
+        move_border(a, b, x);
+      m_adjacent[x].erase(b);
+      if(x != a)
+      {
+        m_adjacent[x].insert(a);
+        m_adjacent[a].insert(x);
+      }
+    }
+    m_adjacent[a].erase(b);
+    m_adjacent[b].clear();
+    m_size[a] += m_size[b];
+  }
+
+private:
+  struct Count
+  {
+    std::size_t concave = 0, convex = 0, total = 0;
+    // The points of the smaller and of the larger id that have a neighbor across the border.
+    std::vector<std::size_t> side[2];
+  };
+  static std::pair<std::size_t, std::size_t> key(std::size_t a, std::size_t b)
+  {
+    return std::make_pair((std::min)(a, b), (std::max)(a, b));
+  }
+  const Count* count(std::size_t a, std::size_t b) const
+  {
+    if(m_features == nullptr)
+      return nullptr;
+    const auto it = m_border.find(key(a, b));
+    return it == m_border.end() ? nullptr : &it->second;
+  }
+  // The border (b, x) joins (a, x).
+  void move_border(std::size_t a, std::size_t b, std::size_t x)
+  {
+    const auto from = m_border.find(key(b, x));
+    if(from == m_border.end())
+      return;
+    Count& to = m_border[key(a, x)];
+    to.concave += from->second.concave;
+    to.convex += from->second.convex;
+    to.total += from->second.total;
+    // b's side of (b, x) joins a's side of (a, x); x's sides are merged as sets, as a point of x
+    // may have neighbors in both a and b.
+    const std::vector<std::size_t>& from_b = from->second.side[b < x ? 0 : 1];
+    const std::vector<std::size_t>& from_x = from->second.side[b < x ? 1 : 0];
+    std::vector<std::size_t>& to_a = to.side[a < x ? 0 : 1];
+    std::vector<std::size_t>& to_x = to.side[a < x ? 1 : 0];
+    std::vector<std::size_t> joined;
+    std::merge(to_a.begin(), to_a.end(), from_b.begin(), from_b.end(), std::back_inserter(joined));
+    to_a.swap(joined);
+    joined.clear();
+    std::set_union(to_x.begin(), to_x.end(), from_x.begin(), from_x.end(), std::back_inserter(joined));
+    to_x.swap(joined);
+    m_border.erase(from);
+  }
+
+  std::vector<std::set<std::size_t> > m_adjacent;
+  std::map<std::pair<std::size_t, std::size_t>, Count> m_border;
+  std::vector<std::size_t> m_size;
+  const Concave_convex_features* m_features;
+};
+
 // Stage 4 remerging. `region_of_point[i]` in 0..number_of_regions-1; `mergeable[r] == 0` for
 // regions that never merge (the boundary regions); `sdf` may hold `no_sdf_value`. Repeatedly
 // merges the adjacent pair of mergeable regions (adjacent: some graph edge joins them) whose
@@ -263,130 +459,29 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
   CGAL_precondition(graph.number_of_points() == n && sdf.size() == n && mergeable.size() == R);
   for(std::size_t r : region_of_point)
     CGAL_precondition(r < R);
-
-  const auto is_value = [](double s) { return s != no_sdf_value && std::isfinite(s); };
-  std::vector<std::vector<double>> values(R);
-  std::vector<double> all;
-  for(std::size_t i = 0; i < n; ++i)
-    if(is_value(sdf[i]))
-    {
-      values[region_of_point[i]].push_back(sdf[i]);
-      all.push_back(sdf[i]);
-    }
-  if(all.empty())
+  Sdf_region_histograms histograms(region_of_point, R, sdf, options);
+  if(histograms.empty())
     return relabel_by_first_appearance(region_of_point, R);
-  const std::pair<double, double> global_range = quantile_range(all, options.range_quantile);
+  Sdf_region_borders borders(graph, region_of_point, R, features);
 
-  const std::size_t bins = options.number_of_bins;
-  std::vector<std::vector<double>> cumulative(R);
-  // The median SDF of each region with values, for the thickness ratio of a convex border.
-  std::vector<double> median(R, 0.);
-  const auto update_histogram = [&](std::size_t r) {
-    if(values[r].empty())
-      return;
-    median[r] = upper_median(values[r]);
-    std::pair<double, double> range = global_range;
-    if(options.normalization == Sdf_histogram_normalization::per_region)
-    {
-      std::vector<double> copy = values[r];
-      range = quantile_range(copy, options.range_quantile);
-    }
-    cumulative[r] = cumulative_sdf_histogram(values[r], range.first, range.second, bins);
-  };
-  for(std::size_t r = 0; r < R; ++r)
-    update_histogram(r);
-
-  // Region adjacency through graph edges, and per pair (smaller id first) the number of
-  // border entries, of concave ones and of convex ones.
-  struct Border_count
-  {
-    std::size_t concave = 0, convex = 0, total = 0;
-    // The points of the smaller and of the larger id that have a neighbor across the border.
-    std::vector<std::size_t> side[2];
-  };
-  std::vector<std::set<std::size_t>> adjacent(R);
-  std::map<std::pair<std::size_t, std::size_t>, Border_count> border;
-  for(std::size_t i = 0; i < n; ++i)
-    for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
-    {
-      const std::size_t a = region_of_point[i], b = region_of_point[graph.target(e)];
-      if(a != b)
-      {
-        adjacent[a].insert(b);
-        adjacent[b].insert(a);
-        if(features != nullptr)
-        {
-          Border_count& count = border[std::make_pair((std::min)(a, b), (std::max)(a, b))];
-          ++count.total;
-          std::vector<std::size_t>& side = count.side[a < b ? 0 : 1];
-          if(side.empty() || side.back() != i)
-            side.push_back(i);
-          const double c = features->relation(e);
-          if(c <= -features->thresholds().planar)
-            ++count.concave;
-          else if(c >= features->thresholds().planar)
-            ++count.convex;
-        }
-      }
-    }
-  // The border count of a pair, either order.
-  const auto find_border = [&](std::size_t a, std::size_t b) {
-    return border.find(std::make_pair((std::min)(a, b), (std::max)(a, b)));
-  };
-  const auto concave_border = [&](std::size_t a, std::size_t b) {
-    if(features == nullptr)
-      return false;
-    const auto it = find_border(a, b);
-    return it != border.end() && it->second.total > 0 &&
-           double(it->second.concave) >= options.maximum_concave_border_share * double(it->second.total);
-  };
-  const auto convex_border = [&](std::size_t a, std::size_t b) {
-    if(features == nullptr)
-      return false;
-    const auto it = find_border(a, b);
-    if(it == border.end() || it->second.total == 0)
-      return false;
-    const double total = double(it->second.total);
-    return double(it->second.convex) >= options.minimum_convex_border_share * total &&
-           10. * double(it->second.concave) <= double(it->second.convex);
-  };
-
-  std::vector<std::size_t> size(R, 0);
-  for(std::size_t r : region_of_point)
-    ++size[r];
-  const auto narrow_neck = [&](std::size_t a, std::size_t b) {
-    if(features == nullptr || options.minimum_neck <= 0.)
-      return false;
-    const auto it = find_border(a, b);
-    if(it == border.end())
-      return true;
-    const double side = double((std::min)(it->second.side[0].size(), it->second.side[1].size()));
-    return side < options.minimum_neck * std::sqrt(double((std::min)(size[a], size[b])));
-  };
-  // Whether the median SDFs of a pair (both with values) differ by more than
-  // `maximum_convex_thickness_ratio`.
-  const auto unlike_thickness = [&](std::size_t a, std::size_t b) {
-    const double low = (std::min)(median[a], median[b]), high = (std::max)(median[a], median[b]);
-    return high > options.maximum_convex_thickness_ratio * low;
-  };
-
-  const auto candidate = [&](std::size_t r) { return mergeable[r] != 0 && !values[r].empty(); };
+  const auto candidate = [&](std::size_t r) { return mergeable[r] != 0 && histograms.has_values(r); };
   typedef std::tuple<double, std::size_t, std::size_t> Entry; // (distance, smaller id, larger id)
   std::set<Entry> queue;
   std::map<std::pair<std::size_t, std::size_t>, double> distance_of;
   const auto push = [&](std::size_t a, std::size_t b) {
     if(a > b)
       std::swap(a, b);
-    if(concave_border(a, b))
+    if(borders.concave(a, b, options.maximum_concave_border_share))
       return;
     // A convex border merges first (distance -1, below any threshold), unless it joins parts of
     // unlike thickness through a narrow neck; other pairs merge on their SDF, if their border
     // is not a narrow neck.
-    const bool narrow = narrow_neck(a, b);
-    const bool convex = convex_border(a, b) && !(narrow && unlike_thickness(a, b));
+    const bool narrow = borders.narrow_neck(a, b, options.minimum_neck);
+    const bool convex = borders.convex(a, b, options.minimum_convex_border_share) &&
+                        !(narrow && histograms.unlike(a, b, options.maximum_convex_thickness_ratio));
     if(!convex && narrow)
       return;
-    const double d = convex ? -1. : earth_movers_distance(cumulative[a], cumulative[b]);
+    const double d = convex ? -1. : histograms.distance(a, b);
     queue.insert(Entry(d, a, b));
     distance_of[std::make_pair(a, b)] = d;
   };
@@ -401,73 +496,35 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
   };
   for(std::size_t a = 0; a < R; ++a)
     if(candidate(a))
-      for(std::size_t b : adjacent[a])
+      for(std::size_t b : borders.adjacent(a))
         if(b > a && candidate(b))
           push(a, b);
 
-  std::vector<std::size_t> merged_into(R);
+  CGAL::Union_find<std::size_t> sets;
+  std::vector<CGAL::Union_find<std::size_t>::handle> set_of(R);
   for(std::size_t r = 0; r < R; ++r)
-    merged_into[r] = r;
+    set_of[r] = sets.make_set(r);
   while(!queue.empty() && std::get<0>(*queue.begin()) < options.threshold)
   {
     const std::size_t a = std::get<1>(*queue.begin()), b = std::get<2>(*queue.begin());
     // b goes into a: a's pairs and b's pairs are stale.
-    for(std::size_t x : adjacent[a])
+    for(std::size_t x : borders.adjacent(a))
       erase(a, x);
-    for(std::size_t x : adjacent[b])
-    {
+    for(std::size_t x : borders.adjacent(b))
       erase(b, x);
-      if(features != nullptr && x != a)
-      {
-        const auto from = find_border(b, x);
-        if(from != border.end())
-        {
-          Border_count& to = border[std::make_pair((std::min)(a, x), (std::max)(a, x))];
-          to.concave += from->second.concave;
-          to.convex += from->second.convex;
-          to.total += from->second.total;
-          // b's side of (b, x) joins a's side of (a, x); x's sides are merged as sets, as a
-          // point of x may have neighbors in both a and b.
-          const std::vector<std::size_t>& from_b = from->second.side[b < x ? 0 : 1];
-          const std::vector<std::size_t>& from_x = from->second.side[b < x ? 1 : 0];
-          std::vector<std::size_t>& to_a = to.side[a < x ? 0 : 1];
-          std::vector<std::size_t>& to_x = to.side[a < x ? 1 : 0];
-          std::vector<std::size_t> joined;
-          std::merge(to_a.begin(), to_a.end(), from_b.begin(), from_b.end(), std::back_inserter(joined));
-          to_a.swap(joined);
-          joined.clear();
-          std::set_union(to_x.begin(), to_x.end(), from_x.begin(), from_x.end(), std::back_inserter(joined));
-          to_x.swap(joined);
-          border.erase(from);
-        }
-      }
-      adjacent[x].erase(b);
-      if(x != a)
-      {
-        adjacent[x].insert(a);
-        adjacent[a].insert(x);
-      }
-    }
-    adjacent[a].erase(b);
-    adjacent[b].clear();
-    size[a] += size[b];
-    values[a].insert(values[a].end(), values[b].begin(), values[b].end());
-    std::vector<double>().swap(values[b]);
-    update_histogram(a);
-    merged_into[b] = a;
-    for(std::size_t x : adjacent[a])
+    borders.merge(a, b);
+    histograms.merge(a, b);
+    sets.unify_sets(set_of[a], set_of[b]);
+    for(std::size_t x : borders.adjacent(a))
       if(candidate(x))
         push(a, x);
   }
 
+  // The output numbers the merged regions by first appearance, so which region of a set is its
+  // representative does not matter.
   std::vector<std::size_t> result(n);
   for(std::size_t i = 0; i < n; ++i)
-  {
-    std::size_t r = region_of_point[i];
-    while(merged_into[r] != r)
-      r = merged_into[r];
-    result[i] = r;
-  }
+    result[i] = *sets.find(set_of[region_of_point[i]]);
   return relabel_by_first_appearance(result, R);
 }
 
@@ -482,6 +539,50 @@ Sdf_merging_options sdf_merging_options(const NamedParameters& np)
 
 } // namespace internal
 /// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationStage4
+
+  Stage 4's remerging of the regions by their shape diameters: adjacent regions (a graph edge
+  joins them) that are not boundary regions merge, the pair whose SDF histograms are closest
+  first, while that distance is below `Sdf_merging_options::threshold`. A merged region is a
+  boundary region only if all its parts were; ids stay contiguous, in order of first appearance
+  by point index. Regions without any SDF value never merge.
+
+  \param graph the neighborhood graph (stage 0).
+  \param features the concave-convex features over `graph` (stage 1), for the kinds of the
+         borders (see `Sdf_merging_options`).
+  \param sdf one shape diameter per point, `no_sdf_value` where there is none (see
+         `compute_shape_diameter_function()`).
+  \param regions the regions of stage 3, merged in place.
+  \param options the parameters.
+  \throws Invalid_input_error if a setting is out of its range, or the sizes of `sdf` or
+          `regions.region_of_point` are not the number of points.
+*/
+inline void merge_regions_by_sdf(const Neighborhood_graph& graph, const Concave_convex_features& features,
+                                 const std::vector<double>& sdf, Regions& regions,
+                                 const Sdf_merging_options& options = Sdf_merging_options())
+{
+  const std::size_t n = graph.number_of_points();
+  if(sdf.size() != n || regions.region_of_point.size() != n)
+    throw Invalid_input_error("merge_regions_by_sdf: " + std::to_string(sdf.size()) + " shape diameters and " +
+                              std::to_string(regions.region_of_point.size()) + " region ids for " +
+                              std::to_string(n) + " points");
+  std::vector<char> mergeable(regions.number_of_regions());
+  for(std::size_t r = 0; r < mergeable.size(); ++r)
+    mergeable[r] = regions.region_kind[r] != Region_kind::boundary;
+  const std::vector<std::size_t> merged = internal::merge_regions_by_sdf(
+    regions.region_of_point, regions.number_of_regions(), mergeable, graph, sdf, options, &features);
+  std::vector<Region_kind> kinds(internal::number_of_ids(merged), Region_kind::boundary);
+  for(std::size_t i = 0; i < merged.size(); ++i)
+  {
+    const Region_kind old = regions.region_kind[regions.region_of_point[i]];
+    if(kinds[merged[i]] == Region_kind::boundary || old != Region_kind::boundary)
+      kinds[merged[i]] = old;
+  }
+  regions.region_of_point = merged;
+  regions.region_kind = kinds;
+}
 
 } // namespace LCCH_segmentation
 } // namespace CGAL

@@ -286,46 +286,6 @@ Working_cloud working_cloud(const std::vector<Point>& all_points, const std::vec
   return cloud;
 }
 
-// Stage 4's remerging of `regions` by the shape diameters `sdf`.
-inline void remerge_by_sdf(const Neighborhood_graph& graph, const Concave_convex_features& features,
-                           const std::vector<double>& sdf, const Sdf_merging_options& options, Regions& regions)
-{
-  std::vector<char> mergeable(regions.number_of_regions());
-  for(std::size_t r = 0; r < mergeable.size(); ++r)
-    mergeable[r] = regions.region_kind[r] != Region_kind::boundary;
-  const std::vector<std::size_t> merged =
-    merge_regions_by_sdf(regions.region_of_point, regions.number_of_regions(), mergeable, graph, sdf, options, &features);
-  // Kinds follow: a merged region is a boundary only if all its parts were.
-  std::vector<Region_kind> kinds(number_of_ids(merged), Region_kind::boundary);
-  for(std::size_t i = 0; i < merged.size(); ++i)
-  {
-    const Region_kind old = regions.region_kind[regions.region_of_point[i]];
-    if(kinds[merged[i]] == Region_kind::boundary || old != Region_kind::boundary)
-      kinds[merged[i]] = old;
-  }
-  regions.region_of_point = merged;
-  regions.region_kind = kinds;
-}
-
-// Stage 5: the concave splitting of the part regions, then the rounds of graph cut and merging.
-inline std::vector<std::size_t> graph_cut_boundaries(const std::vector<Point>& points, const Neighborhood_graph& graph,
-                                                     const Concave_convex_features& features,
-                                                     const Segmentation_options& options, Regions regions,
-                                                     const std::vector<double>& sdf)
-{
-  std::vector<char> frozen(regions.number_of_regions());
-  for(std::size_t r = 0; r < frozen.size(); ++r)
-    frozen[r] = regions.region_kind[r] == Region_kind::boundary;
-  std::vector<std::size_t> split =
-    split_at_concave_cuts(points, graph, features, regions.region_of_point, frozen, options.splitting);
-  regions.region_kind.resize((std::max)(regions.number_of_regions(), number_of_ids(split)), Region_kind::unclassified);
-  for(std::size_t i = 0; i < split.size(); ++i)
-    regions.region_kind[split[i]] = regions.region_kind[regions.region_of_point[i]];
-  regions.region_of_point.swap(split);
-  return refine_segments(points, graph, features, std::move(regions), options.graph_cut, options.weak_cut_merging,
-                         sdf.empty() ? nullptr : &sdf, options.splitting);
-}
-
 // What stages 0 to 4 leave for stage 5.
 struct Stages_0_to_4
 {
@@ -359,22 +319,22 @@ Stages_0_to_4 run_stages_0_to_4(const Working_cloud& cloud, std::size_t k, const
   {
     const std::size_t k_normals = number_of_normal_neighbors(options.number_of_normal_neighbors, k);
     check_point_count(pts, k_normals);
-    estimate_normals<ConcurrencyTag>(pts, r.graph, k_normals, r.normals, progress.window(0.1, 0.3));
+    estimate_normals<ConcurrencyTag>(r.graph, k_normals, r.normals, progress.window(0.1, 0.3));
     report.normals_estimated = true;
   }
   end_stage(0, 0, 0.3);
-  r.features = compute_features<ConcurrencyTag>(pts, r.normals, r.graph, options.features);
+  r.features = compute_features<ConcurrencyTag>(r.graph, r.normals, options.features);
   end_stage(1, 0, 0.35);
   r.regions = semantic_clustering(r.graph, r.features, options.clustering);
   end_stage(2, r.regions.number_of_regions(), 0.4);
   if(last_stage < 3)
     return r;
-  variational_merging(pts, r.graph, r.regions, options.variational_merging);
+  variational_merging(r.graph, r.regions, options.variational_merging);
   end_stage(3, r.regions.number_of_regions(), 0.5);
   if(last_stage < 4)
     return r;
-  shape_diameter_function<ConcurrencyTag>(pts, r.normals, r.graph, options.sdf, r.sdf, progress.window(0.5, 0.85));
-  remerge_by_sdf(r.graph, r.features, r.sdf, options.sdf_merging, r.regions);
+  shape_diameter_function<ConcurrencyTag>(r.graph, r.normals, options.sdf, r.sdf, progress.window(0.5, 0.85));
+  LCCH_segmentation::merge_regions_by_sdf(r.graph, r.features, r.sdf, r.regions, options.sdf_merging);
   end_stage(4, r.regions.number_of_regions(), 0.9);
   return r;
 }
@@ -390,8 +350,11 @@ std::vector<std::size_t> run_stages(const Working_cloud& cloud, std::size_t k, c
     return r.regions.region_of_point;
   CGAL::Real_timer timer;
   timer.start();
-  std::vector<std::size_t> segment =
-    graph_cut_boundaries(cloud.points, r.graph, r.features, options, std::move(r.regions), r.sdf);
+  // Stage 5 begins with the concave splitting of the part regions.
+  LCCH_segmentation::split_at_concave_cuts(r.graph, r.features, r.regions, options.splitting);
+  std::vector<std::size_t> segment = r.sdf.empty()
+                                       ? LCCH_segmentation::refine_segments(r.graph, r.features, std::move(r.regions), options)
+                                       : LCCH_segmentation::refine_segments(r.graph, r.features, std::move(r.regions), r.sdf, options);
   report.seconds[5] = timer.time();
   return segment;
 }

@@ -89,16 +89,6 @@ inline Simplification_method simplification_method_from_string(const std::string
   return internal::enum_from_name(internal::simplification_method_names(), name, "simplification method");
 }
 
-/// The default `Sdf_options` of the pipeline: stage 4 needs the histograms of regions, not the
-/// value of every point, so it shoots 10 rays from every 4th point (a function that computes
-/// the values themselves, `compute_shape_diameter_function()`, defaults to `Sdf_options()`).
-inline Sdf_options pipeline_sdf_options()
-{
-  Sdf_options o;
-  o.number_of_rays = 10;
-  o.sample_stride = 4;
-  return o;
-}
 
 /*!
   \ingroup PkgLCCHSegmentationPipeline
@@ -123,8 +113,8 @@ struct Segmentation_options
   Semantic_clustering_options clustering;
   /// Stage 3.
   Variational_merging_options variational_merging;
-  /// Stage 4, the shape diameters: `pipeline_sdf_options()`.
-  Sdf_options sdf = pipeline_sdf_options();
+  /// Stage 4, the shape diameters.
+  Sdf_options sdf;
   /// Stage 4, the remerging.
   Sdf_merging_options sdf_merging;
   /// Stage 5, the concave splitting.

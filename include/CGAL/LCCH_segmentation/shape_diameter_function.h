@@ -111,9 +111,11 @@ struct Sdf_options
   /// \f$1 - \cos^2 10^\circ = 3\%\f$ on a sphere.
   double cone_angle = 2. * 3.14159265358979323846 / 18.;
 
-  /// Number of rays shot per point, at least 1. 30 rays fill the 20-degree cone at about
-  /// 3 degrees apart, enough for the median and the outlier test to be meaningful.
-  std::size_t number_of_rays = 30;
+  /// Number of rays shot per point, at least 1. Default 10, the pipeline's: enough for the
+  /// histograms of regions that stage 4 compares. For the value of single points, 30 rays fill
+  /// the 20-degree cone at about 3 degrees apart, and the median and the outlier test become
+  /// meaningful.
+  std::size_t number_of_rays = 10;
 
   /// How the kept rays are combined.
   Sdf_weighting weighting = Sdf_weighting::order_relation;
@@ -157,9 +159,9 @@ struct Sdf_options
   bool keep_opposite_neighbors = true;
 
   /// Compute the SDF of every `sample_stride`-th point only (indices `0, s, 2s, ...`); the
-  /// others get `no_sdf_value`. Default 1: every point. Region histograms need far fewer
-  /// samples than there are points, so the pipeline may trade accuracy for speed here.
-  std::size_t sample_stride = 1;
+  /// others get `no_sdf_value`. Default 4, the pipeline's: region histograms need far fewer
+  /// samples than there are points. Set 1 for a value at every point.
+  std::size_t sample_stride = 4;
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -406,10 +408,11 @@ inline double combine_rays(std::vector<Sdf_ray>& rays, const Sdf_options& option
 // against a tree built beforehand, so the result does not depend on the concurrency tag.
 // Throws Cancelled when `progress.report()` returns false.
 template <typename ConcurrencyTag>
-void shape_diameter_function(const std::vector<Point>& points, const std::vector<Vector>& normals,
-                             const Neighborhood_graph& graph, const Sdf_options& options,
-                             std::vector<double>& sdf, const Progress& progress = Progress())
+void shape_diameter_function(const Neighborhood_graph& graph, const std::vector<Vector>& normals,
+                             const Sdf_options& options, std::vector<double>& sdf,
+                             const Progress& progress = Progress())
 {
+  const std::vector<Point>& points = graph.points();
   check_sdf_options(options);
   const std::size_t n = points.size();
   CGAL_precondition(normals.size() == n && graph.number_of_points() == n);
@@ -484,8 +487,10 @@ void shape_diameter_function(const std::vector<Point>& points, const std::vector
       if(rays.size() >= minimum_valid)
         sdf[i] = combine_rays(rays, options, scratch, weights);
     }
+    // In parallel every 4th chunk reports, and the last one: a cloud of fewer than 4 chunks
+    // must hear its callback too.
     const std::size_t f = ++finished;
-    if(std::is_same<ConcurrencyTag, CGAL::Sequential_tag>::value || f % 4 == 0)
+    if(std::is_same<ConcurrencyTag, CGAL::Sequential_tag>::value || f % 4 == 0 || f == chunks)
       if(!rays_progress.report(double(f) / double(chunks)))
         stop = true;
     return true;
@@ -572,9 +577,9 @@ Sdf_options sdf_options(const NamedParameters& np)
       \cgalParamDescription{the settings of the stages; this function reads `Segmentation_options::sdf`
                             (an `Sdf_options`: the cone, the rays, their weighting, the discs)}
       \cgalParamType{`Segmentation_options`}
-      \cgalParamDefault{`Segmentation_options()`, but with `Sdf_options()`: 30 rays from every
-                        point (the pipeline's 10 rays from every 4th point are enough for region
-                        histograms, not for the values of single points)}
+      \cgalParamDefault{`Segmentation_options()`: as the pipeline, 10 rays from every 4th
+                        point, enough for region histograms; for the value of every point set
+                        `Sdf_options::sample_stride` to 1 (and 30 rays for single values)}
     \cgalParamNEnd
     \cgalParamNBegin{callback}
       \cgalParamDescription{receives the advancement in [0,1]; returning `false` stops the
@@ -610,13 +615,49 @@ std::size_t compute_shape_diameter_function(const PointRange& points, SdfMap sdf
   try
   {
     const Neighborhood_graph graph = internal::build_neighborhood_graph<ConcurrencyTag>(
-      point_copy, internal::number_of_neighbors(np), progress.window(0., 0.2));
-    internal::shape_diameter_function<ConcurrencyTag>(point_copy, normal_copy, graph, options, sdf,
-                                                      progress.window(0.2, 1.));
+      std::move(point_copy), internal::number_of_neighbors(np), progress.window(0., 0.2));
+    internal::shape_diameter_function<ConcurrencyTag>(graph, normal_copy, options, sdf, progress.window(0.2, 1.));
   }
   catch(const internal::Cancelled&)
   {
-    sdf.assign(point_copy.size(), no_sdf_value);
+    sdf.assign(normal_copy.size(), no_sdf_value);
+  }
+  internal::write_per_point(points, sdf_map, [&](std::size_t i) { return sdf[i]; });
+  return std::size_t(std::count_if(sdf.begin(), sdf.end(), [](double s) { return s != no_sdf_value; }));
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationStage4
+
+  The same on the neighborhood graph of `points` (`build_neighborhood_graph()`), which gives
+  the positions, the spacing and the neighbors, as `segment_point_set()` does. The named
+  parameters are those above but `point_map` and `number_of_neighbors`, which the graph fixes.
+
+  \param points the points of `graph`, in the same order, with outward normals.
+  \param graph their neighborhood graph.
+  \param sdf_map the property map that receives the SDF value of every point.
+  \param np `normal_map`, `segmentation_options` and `callback`, as above.
+  \return the number of points that got a value.
+  \throws Invalid_input_error if `graph` does not have as many points as the range, or as above.
+*/
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PointRange,
+          typename SdfMap, typename NamedParameters = parameters::Default_named_parameters>
+std::size_t compute_shape_diameter_function(const PointRange& points, const Neighborhood_graph& graph, SdfMap sdf_map,
+                                            const NamedParameters& np = parameters::default_values())
+{
+  typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  CGAL_static_assertion_msg(NP_helper::has_normal_map(),
+                            "compute_shape_diameter_function() needs a normal_map");
+  const Sdf_options options = internal::sdf_options(np);
+  const std::vector<internal::Vector> normal_copy = internal::normals_of_graph_points(points, graph, np);
+  std::vector<double> sdf;
+  try
+  {
+    internal::shape_diameter_function<ConcurrencyTag>(graph, normal_copy, options, sdf, internal::progress_from(np));
+  }
+  catch(const internal::Cancelled&)
+  {
+    sdf.assign(normal_copy.size(), no_sdf_value);
   }
   internal::write_per_point(points, sdf_map, [&](std::size_t i) { return sdf[i]; });
   return std::size_t(std::count_if(sdf.begin(), sdf.end(), [](double s) { return s != no_sdf_value; }));

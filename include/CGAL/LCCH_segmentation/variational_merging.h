@@ -163,11 +163,140 @@ inline double squared_noise_level(const std::vector<Point>& points, const Neighb
     plane.fit(points, local, 1e30); // a plane preference so large that the plane is kept
     residuals.push_back(plane.mean_squared_distance(points, local));
   }
-  if(residuals.empty())
-    return 0.;
-  std::nth_element(residuals.begin(), residuals.begin() + std::ptrdiff_t(residuals.size() / 2), residuals.end());
-  return residuals[residuals.size() / 2];
+  return upper_median(std::move(residuals));
 }
+
+// The regions of stage 3 as they merge: their points, their proxies and their adjacency, as
+// sorted lists that follow the merges.
+class Merged_regions
+{
+public:
+  // A far outlier joins the region of its nearest points, but it must not shape that region's
+  // proxy: a single point 1,000 sizes away makes the fit's RMS size, by which pair costs are
+  // divided, a thousand times too large, and every pair of that region then merges. Points whose
+  // spacing exceeds 20 times the median spacing are left out of the fits and of the errors (they
+  // keep their region); a sampling never varies that much between neighbors.
+  Merged_regions(const Neighborhood_graph& graph, Regions& regions, Merging_pair_cost pair_cost,
+                 Variational_merging_report& report)
+    : m_points(graph.points()), m_kind(regions.region_kind), m_pair_cost(pair_cost), m_report(report)
+  {
+    const std::size_t R = regions.number_of_regions();
+    const std::vector<char> isolated = isolated_points(graph, 20.);
+    // members: the points of a region, all of them (sorted); fitted: those not isolated. A
+    // region of isolated points only is fitted on all its points, but they never enter another
+    // region's fit: fitted[] stays free of isolated points through the merges.
+    m_members.resize(R);
+    m_fitted.resize(R);
+    for(std::size_t i = 0; i < regions.region_of_point.size(); ++i)
+    {
+      m_members[regions.region_of_point[i]].push_back(i);
+      if(!isolated[i])
+        m_fitted[regions.region_of_point[i]].push_back(i);
+    }
+    m_proxy.resize(R);
+    for(std::size_t r = 0; r < R; ++r)
+      if(mergeable(r))
+        fit(r);
+    const Region_adjacency_graph adjacency(graph, regions.region_of_point, R);
+    m_neighbors.resize(R);
+    for(std::size_t r = 0; r < R; ++r)
+      for(const auto& nb : adjacency.neighbors(r))
+        m_neighbors[r].push_back(nb.first);
+    m_version.assign(R, 0);
+    m_alive.assign(R, 1);
+  }
+
+  std::size_t size() const { return m_members.size(); }
+  bool mergeable(std::size_t r) const { return m_kind[r] != Region_kind::boundary; }
+  const std::vector<std::size_t>& neighbors(std::size_t r) const { return m_neighbors[r]; }
+  std::size_t version(std::size_t r) const { return m_version[r]; }
+  // Whether region r is alive and has not changed since `version`.
+  bool current(std::size_t r, std::size_t version) const { return m_alive[r] && m_version[r] == version; }
+
+  // The cost of merging a and b: the mean squared error relative to the squared size of the union.
+  double price(std::size_t a, std::size_t b)
+  {
+    m_union.assign(m_fitted[a].begin(), m_fitted[a].end());
+    m_union.insert(m_union.end(), m_fitted[b].begin(), m_fitted[b].end());
+    if(m_union.empty())
+    {
+      m_union.assign(m_members[a].begin(), m_members[a].end());
+      m_union.insert(m_union.end(), m_members[b].begin(), m_members[b].end());
+    }
+    Quadric_proxy q;
+    q.fit(m_points, m_union);
+    ++m_report.proxy_fits;
+    const double size2 = q.scale() * q.scale();
+    if(m_pair_cost == Merging_pair_cost::cross_error)
+      return (std::max)(m_proxy[a].mean_squared_distance(m_points, fit_points(b)),
+                        m_proxy[b].mean_squared_distance(m_points, fit_points(a))) / size2;
+    return q.mean_squared_distance(m_points, m_union) / size2;
+  }
+
+  // Merges b into a (the larger of the two gives its kind) and returns the living neighbors of
+  // the merged region, whose pairs with it are to be priced again.
+  const std::vector<std::size_t>& merge(std::size_t a, std::size_t b)
+  {
+    if(m_members[b].size() > m_members[a].size())
+      m_kind[a] = m_kind[b];
+    for(auto* lists : {&m_members, &m_fitted})
+    {
+      std::vector<std::size_t>& into = (*lists)[a];
+      into.insert(into.end(), (*lists)[b].begin(), (*lists)[b].end());
+      std::sort(into.begin(), into.end());
+      std::vector<std::size_t>().swap((*lists)[b]);
+    }
+    m_alive[b] = 0;
+    ++m_version[a];
+    fit(a);
+    std::vector<std::size_t> joined;
+    std::set_union(m_neighbors[a].begin(), m_neighbors[a].end(), m_neighbors[b].begin(), m_neighbors[b].end(),
+                   std::back_inserter(joined));
+    joined.erase(std::remove_if(joined.begin(), joined.end(),
+                                [&](std::size_t r) { return r == a || r == b || !m_alive[r]; }),
+                 joined.end());
+    m_neighbors[a] = joined;
+    for(std::size_t r : joined)
+    {
+      std::vector<std::size_t>& row = m_neighbors[r];
+      row.erase(std::remove(row.begin(), row.end(), b), row.end());
+      if(!std::binary_search(row.begin(), row.end(), a))
+        row.insert(std::lower_bound(row.begin(), row.end(), a), a);
+    }
+    return m_neighbors[a];
+  }
+
+  // The merged regions, ids made contiguous.
+  void write(Regions& regions) const
+  {
+    for(std::size_t r = 0; r < size(); ++r)
+      for(std::size_t i : m_members[r])
+        regions.region_of_point[i] = r;
+    regions.region_kind = m_kind;
+    compact_regions(regions);
+  }
+
+private:
+  const std::vector<std::size_t>& fit_points(std::size_t r) const
+  {
+    return m_fitted[r].empty() ? m_members[r] : m_fitted[r];
+  }
+  void fit(std::size_t r)
+  {
+    m_proxy[r].fit(m_points, fit_points(r));
+    ++m_report.proxy_fits;
+  }
+
+  const std::vector<Point>& m_points;
+  std::vector<Region_kind> m_kind;
+  Merging_pair_cost m_pair_cost;
+  Variational_merging_report& m_report;
+  std::vector<std::vector<std::size_t> > m_members, m_fitted, m_neighbors;
+  std::vector<Quadric_proxy> m_proxy;
+  std::vector<std::size_t> m_version;
+  std::vector<char> m_alive;
+  std::vector<std::size_t> m_union;
+};
 
 } // namespace internal
 /// \endcond
@@ -190,93 +319,32 @@ inline double squared_noise_level(const std::vector<Point>& points, const Neighb
 
   Boundary (saddle) regions separate parts and are never merged here.
 
-  \param points the positions (indexed like the graph), as `CGAL::Simple_cartesian<double>::Point_3`.
-  \param graph the neighborhood graph.
+  \param graph the neighborhood graph, with the positions.
   \param regions the regions of stage 2, merged in place; ids stay contiguous.
   \param options the parameters.
   \return what was done.
   \throws Invalid_input_error if a setting is out of its range.
 */
-inline Variational_merging_report variational_merging(const std::vector<internal::Point>& points,
-                                                      const Neighborhood_graph& graph, Regions& regions,
+inline Variational_merging_report variational_merging(const Neighborhood_graph& graph, Regions& regions,
                                                       const Variational_merging_options& options =
                                                         Variational_merging_options())
 {
   internal::check_variational_merging_options(options);
   Variational_merging_report report;
-  const std::size_t R = regions.number_of_regions();
-  if(R < 2)
+  if(regions.number_of_regions() < 2)
     return report;
-
-  // A far outlier joins the region of its nearest points, but it must not shape that region's
-  // proxy: a single point 1,000 sizes away makes the fit's RMS size, by which pair costs are
-  // divided, a thousand times too large, and every pair of that region then merges. Points whose
-  // spacing exceeds 20 times the median spacing are left out of the fits and of
-  // the errors (they keep their region); a sampling never varies that much between neighbors.
-  const std::size_t n = regions.region_of_point.size();
-  const std::vector<char> isolated = internal::isolated_points(graph, 20.);
-  // members: the points of a region, all of them (sorted); fitted: those not isolated. A region
-  // of isolated points only is fitted on all its points, but they never enter another region's
-  // fit: fitted[] stays free of isolated points through the merges.
-  std::vector<std::vector<std::size_t> > members(R), fitted(R);
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    members[regions.region_of_point[i]].push_back(i);
-    if(!isolated[i])
-      fitted[regions.region_of_point[i]].push_back(i);
-  }
-  const auto fit_points = [&](std::size_t r) -> const std::vector<std::size_t>& {
-    return fitted[r].empty() ? members[r] : fitted[r];
-  };
-  const auto mergeable = [&](std::size_t r) { return regions.region_kind[r] != Region_kind::boundary; };
-
-  std::vector<Quadric_proxy> proxy(R);
-  for(std::size_t r = 0; r < R; ++r)
-    if(mergeable(r))
-    {
-      proxy[r].fit(points, fit_points(r));
-      ++report.proxy_fits;
-    }
-  report.noise = std::sqrt(internal::squared_noise_level(points, graph));
-
-  // Region adjacency as sorted lists that follow the merges.
-  const Region_adjacency_graph adjacency(graph, regions.region_of_point, R);
-  std::vector<std::vector<std::size_t> > neighbors(R);
-  for(std::size_t r = 0; r < R; ++r)
-    for(const auto& nb : adjacency.neighbors(r))
-      neighbors[r].push_back(nb.first);
-
-  // The cost of a pair is its mean squared error relative to the squared size of the union.
-  std::vector<std::size_t> merged_members;
-  const auto price = [&](std::size_t a, std::size_t b) -> double {
-    merged_members.assign(fitted[a].begin(), fitted[a].end());
-    merged_members.insert(merged_members.end(), fitted[b].begin(), fitted[b].end());
-    if(merged_members.empty())
-    {
-      merged_members.assign(members[a].begin(), members[a].end());
-      merged_members.insert(merged_members.end(), members[b].begin(), members[b].end());
-    }
-    Quadric_proxy q;
-    q.fit(points, merged_members);
-    ++report.proxy_fits;
-    const double size2 = q.scale() * q.scale();
-    if(options.pair_cost == Merging_pair_cost::cross_error)
-      return (std::max)(proxy[a].mean_squared_distance(points, fit_points(b)),
-                        proxy[b].mean_squared_distance(points, fit_points(a))) / size2;
-    return q.mean_squared_distance(points, merged_members) / size2;
-  };
+  internal::Merged_regions merged(graph, regions, options.pair_cost, report);
+  report.noise = std::sqrt(internal::squared_noise_level(graph.points(), graph));
 
   // cost, a, b, version of a, version of b
   typedef std::tuple<double, std::size_t, std::size_t, std::size_t, std::size_t> Entry;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-  std::vector<std::size_t> version(R, 0);
-  std::vector<char> alive(R, 1);
   std::vector<double> initial_costs;
-  for(std::size_t a = 0; a < R; ++a)
-    for(std::size_t b : neighbors[a])
-      if(a < b && mergeable(a) && mergeable(b))
+  for(std::size_t a = 0; a < merged.size(); ++a)
+    for(std::size_t b : merged.neighbors(a))
+      if(a < b && merged.mergeable(a) && merged.mergeable(b))
       {
-        const double c = price(a, b);
+        const double c = merged.price(a, b);
         initial_costs.push_back(c);
         queue.emplace(c, a, b, 0, 0);
       }
@@ -294,51 +362,18 @@ inline Variational_merging_report variational_merging(const std::vector<internal
   {
     const Entry top = queue.top();
     queue.pop();
-    const double cost = std::get<0>(top);
     const std::size_t a = std::get<1>(top), b = std::get<2>(top);
-    if(!alive[a] || !alive[b] || version[a] != std::get<3>(top) || version[b] != std::get<4>(top))
+    if(!merged.current(a, std::get<3>(top)) || !merged.current(b, std::get<4>(top)) || std::get<0>(top) > threshold2)
       continue;
-    if(cost > threshold2)
-      continue;
-    // Merge b into a; the larger region gives its kind.
-    if(members[b].size() > members[a].size())
-      regions.region_kind[a] = regions.region_kind[b];
-    members[a].insert(members[a].end(), members[b].begin(), members[b].end());
-    std::sort(members[a].begin(), members[a].end());
-    std::vector<std::size_t>().swap(members[b]);
-    fitted[a].insert(fitted[a].end(), fitted[b].begin(), fitted[b].end());
-    std::sort(fitted[a].begin(), fitted[a].end());
-    std::vector<std::size_t>().swap(fitted[b]);
-    alive[b] = 0;
-    ++version[a];
     ++report.merges;
-    proxy[a].fit(points, fit_points(a));
-    ++report.proxy_fits;
-    std::vector<std::size_t> joined;
-    std::set_union(neighbors[a].begin(), neighbors[a].end(), neighbors[b].begin(), neighbors[b].end(),
-                   std::back_inserter(joined));
-    joined.erase(std::remove_if(joined.begin(), joined.end(),
-                                [&](std::size_t r) { return r == a || r == b || !alive[r]; }),
-                 joined.end());
-    neighbors[a] = joined;
-    for(std::size_t r : joined)
-    {
-      auto& row = neighbors[r];
-      row.erase(std::remove(row.begin(), row.end(), b), row.end());
-      if(!std::binary_search(row.begin(), row.end(), a))
-        row.insert(std::lower_bound(row.begin(), row.end(), a), a);
-      if(mergeable(r))
+    for(std::size_t r : merged.merge(a, b))
+      if(merged.mergeable(r))
       {
         const std::size_t lo = (std::min)(a, r), hi = (std::max)(a, r);
-        queue.emplace(price(lo, hi), lo, hi, version[lo], version[hi]);
+        queue.emplace(merged.price(lo, hi), lo, hi, merged.version(lo), merged.version(hi));
       }
-    }
   }
-
-  for(std::size_t r = 0; r < R; ++r)
-    for(std::size_t i : members[r])
-      regions.region_of_point[i] = r;
-  internal::compact_regions(regions);
+  merged.write(regions);
   return report;
 }
 
@@ -346,8 +381,7 @@ inline Variational_merging_report variational_merging(const std::vector<internal
   \ingroup PkgLCCHSegmentationStage3
   The same with the settings as named parameters.
   \tparam NamedParameters a sequence of named parameters.
-  \param points the positions (indexed like the graph), as `CGAL::Simple_cartesian<double>::Point_3`.
-  \param graph the neighborhood graph.
+  \param graph the neighborhood graph, with the positions.
   \param regions the regions of stage 2, merged in place; ids stay contiguous.
   \param np named parameters among the following ones:
   \cgalNamedParamsBegin
@@ -360,11 +394,10 @@ inline Variational_merging_report variational_merging(const std::vector<internal
   \throws Invalid_input_error if a setting is out of its range.
 */
 template <typename NamedParameters>
-Variational_merging_report variational_merging(const std::vector<internal::Point>& points,
-                                               const Neighborhood_graph& graph, Regions& regions,
+Variational_merging_report variational_merging(const Neighborhood_graph& graph, Regions& regions,
                                                const NamedParameters& np)
 {
-  return variational_merging(points, graph, regions, internal::variational_merging_options(np));
+  return variational_merging(graph, regions, internal::variational_merging_options(np));
 }
 
 } // namespace LCCH_segmentation

@@ -244,37 +244,15 @@ private:
 
 /// \endcond
 
-/*!
-  \ingroup PkgLCCHSegmentationStage5
+/// \cond SKIP_IN_MANUAL
+namespace internal {
 
-  Merges adjacent segments whose border is not a cheap cut: the converse of
-  `split_at_concave_cuts()`. For two adjacent segments `A` and `B`, with `W` the summed weight of
-  the kNN edges between them and `vol(A)`, `vol(B)` those of the edges of each within `A` and
-  `B`, the score is `sqrt(n) (W / vol(A) + W / vol(B))`. A pair qualifies when its score is at
-  least `minimum_normalized_cut`; the pair that exceeds it by the largest factor merges, the
-  scores of the merged segment are updated, and so on, until no pair qualifies: a small patch,
-  or a patch cut off along a line that is hardly concave, joins its neighbor; parts separated
-  by a concave crease or a neck stay apart. When `sdf` is given, a pair whose median shape
-  diameters (over the points with a value; the medians of merged segments are taken again)
-  differ by at most `like_thickness_ratio` also qualifies when `sqrt(m)` times its normalized
-  cut is at least `like_minimum_part_normalized_cut`, `m` the points of the smaller segment.
-
-  Deterministic: ties are broken by the smaller labels.
-
-  \return the labels after merging, contiguous `0..K'-1` in order of first appearance
-  \param graph the kNN graph
-  \param features the stage-1 features over it
-  \param labels one label per point
-  \param options the parameters
-  \param sdf optional: one shape diameter per point (`no_sdf_value`, or any value that is not
-         finite and positive, where there is none), as `shape_diameter_function()` computes it
-  \throws Invalid_input_error if `sdf` is given and its size is not the number of points
-*/
+// merge_across_weak_cuts(), with or without shape diameters (`sdf` may be null).
 inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph& graph,
                                                        const Concave_convex_features& features,
                                                        std::vector<std::size_t> labels,
-                                                       const Weak_cut_merging_options& options = Weak_cut_merging_options(),
-                                                       const std::vector<double>* sdf = nullptr)
+                                                       const Weak_cut_merging_options& options,
+                                                       const std::vector<double>* sdf)
 {
   internal::check_weak_cut_merging_options(options);
   const std::size_t n = graph.number_of_points();
@@ -331,6 +309,55 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
   for(std::size_t& l : labels)
     l = *sets.find(set_of[l]);
   return internal::relabel_by_first_appearance(labels, K);
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgLCCHSegmentationStage5
+
+  Merges adjacent segments whose border is not a cheap cut: the converse of
+  `split_at_concave_cuts()`. For two adjacent segments `A` and `B`, with `W` the summed weight of
+  the kNN edges between them and `vol(A)`, `vol(B)` those of the edges of each within `A` and
+  `B`, the score is `sqrt(n) (W / vol(A) + W / vol(B))`. A pair qualifies when its score is at
+  least `minimum_normalized_cut`; the pair that exceeds it by the largest factor merges, the
+  scores of the merged segment are updated, and so on, until no pair qualifies: a small patch,
+  or a patch cut off along a line that is hardly concave, joins its neighbor; parts separated
+  by a concave crease or a neck stay apart. When `sdf` is given, a pair whose median shape
+  diameters (over the points with a value; the medians of merged segments are taken again)
+  differ by at most `like_thickness_ratio` also qualifies when `sqrt(m)` times its normalized
+  cut is at least `like_minimum_part_normalized_cut`, `m` the points of the smaller segment.
+
+  Deterministic: ties are broken by the smaller labels.
+
+  \return the labels after merging, contiguous `0..K'-1` in order of first appearance
+  \param graph the kNN graph
+  \param features the stage-1 features over it
+  \param labels one label per point
+  \param sdf one shape diameter per point (`no_sdf_value`, or any value that is not finite and
+         positive, where there is none), as `compute_shape_diameter_function()` computes it
+  \param options the parameters
+  \throws Invalid_input_error if the size of `sdf` is not the number of points
+*/
+inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph& graph,
+                                                       const Concave_convex_features& features,
+                                                       std::vector<std::size_t> labels, const std::vector<double>& sdf,
+                                                       const Weak_cut_merging_options& options = Weak_cut_merging_options())
+{
+  return internal::merge_across_weak_cuts(graph, features, std::move(labels), options, &sdf);
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationStage5
+  The same without shape diameters: only the normalized cut decides.
+*/
+inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph& graph,
+                                                       const Concave_convex_features& features,
+                                                       std::vector<std::size_t> labels,
+                                                       const Weak_cut_merging_options& options = Weak_cut_merging_options())
+{
+  return internal::merge_across_weak_cuts(graph, features, std::move(labels), options, nullptr);
 }
 
 } // namespace LCCH_segmentation

@@ -95,7 +95,9 @@ inline std::vector<std::size_t> relabel_by_first_appearance(const std::vector<st
 }
 
 // The upper median of a set of values, the value at index size / 2 once sorted (0 for none):
-// the thickness of a region in stage 4 and in the merging across weak cuts.
+// the thickness of a region in stages 4 and 5, the typical spacing, residual or cut. (The SDF
+// of a point takes the mean of the two middle ray lengths instead, as the MAD test it feeds is
+// defined.)
 inline double upper_median(std::vector<double> values)
 {
   if(values.empty())
