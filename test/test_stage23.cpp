@@ -267,6 +267,23 @@ TEST_CASE("Region growing engine: seeds by priority, joins by the kind, dissolve
     CHECK(regions.region_of_point[i] == 0);
 }
 
+namespace {
+
+// The regions after the competition over `pts` (12 neighbors) when only point 0 holds a region,
+// a planar one.
+LS::Regions compete_from_point_0(const std::vector<Point>& pts)
+{
+  const auto graph = LI::build_neighborhood_graph<CGAL::Sequential_tag>(pts, 12);
+  LS::Regions regions;
+  regions.region_of_point.assign(pts.size(), LS::no_region);
+  regions.region_of_point[0] = 0;
+  regions.region_kind.push_back(LS::Region_kind::planar);
+  LS::compete_for_unassigned_points(graph, regions);
+  return regions;
+}
+
+} // namespace
+
 TEST_CASE("Competition makes unreached components regions of their own", "[stage2][engine]")
 {
   const auto a = LS::generate_sample_shape<K>(LS::Sample_shape::sphere, 800, 1);
@@ -275,12 +292,7 @@ TEST_CASE("Competition makes unreached components regions of their own", "[stage
     pts.push_back(LI::to_internal_point(p));
   for(const auto& p : a.points)
     pts.push_back(LI::to_internal_point(p) + Vector(5., 0., 0.));
-  const auto graph = LI::build_neighborhood_graph<CGAL::Sequential_tag>(pts, 12);
-  LS::Regions regions;
-  regions.region_of_point.assign(pts.size(), LS::no_region);
-  regions.region_of_point[0] = 0;
-  regions.region_kind.push_back(LS::Region_kind::planar);
-  LS::compete_for_unassigned_points(graph, regions);
+  const LS::Regions regions = compete_from_point_0(pts);
   REQUIRE(regions.number_of_regions() == 2);
   CHECK(regions.region_kind[1] == LS::Region_kind::unclassified);
   for(std::size_t i = 0; i < pts.size(); ++i)
@@ -306,12 +318,7 @@ TEST_CASE("Unreached components become regions in order of their smallest point"
     pts.push_back(LI::to_internal_point(a.points[i]) + Vector(5., 0., 0.)); // B
     expected.push_back(2);
   }
-  const auto graph = LI::build_neighborhood_graph<CGAL::Sequential_tag>(pts, 12);
-  LS::Regions regions;
-  regions.region_of_point.assign(pts.size(), LS::no_region);
-  regions.region_of_point[0] = 0;
-  regions.region_kind.push_back(LS::Region_kind::planar);
-  LS::compete_for_unassigned_points(graph, regions);
+  const LS::Regions regions = compete_from_point_0(pts);
   REQUIRE(regions.number_of_regions() == 3);
   CHECK(regions.region_kind[1] == LS::Region_kind::unclassified);
   CHECK(regions.region_kind[2] == LS::Region_kind::unclassified);
