@@ -729,12 +729,6 @@ inline void expand_per_band_component(const Band& band, const Band_energy& energ
   }
 }
 
-} // namespace internal
-/// \endcond
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-
 // boundary_graph_cut(), with or without shape diameters (`sdf` may be null).
 inline std::vector<std::size_t> boundary_graph_cut(const Neighborhood_graph& graph,
                                                    const Concave_convex_features& features,

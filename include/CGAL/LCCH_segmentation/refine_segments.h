@@ -34,9 +34,7 @@ inline std::vector<std::size_t> refine_segments(const Neighborhood_graph& graph,
 {
   const Graph_cut_options& cut_options = options.graph_cut;
   const Concave_split_options& split_options = options.splitting;
-  check_segmentation_options(options);
-  if(cut_options.rounds == 0)
-    throw Invalid_input_error("refine_segments: Graph_cut_options::rounds must be at least 1");
+  check_segmentation_options(options); // rounds at least 1, among the others
   std::vector<std::size_t> segment, cut;
   for(std::size_t round = 0; round < cut_options.rounds; ++round)
   {

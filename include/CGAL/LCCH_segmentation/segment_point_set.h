@@ -225,12 +225,6 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
   return representative;
 }
 
-} // namespace internal
-/// \endcond
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-
 // The points the stages run on: the distinct input points (duplicates collapsed), simplified
 // when there are more than `simplification_size`, normalized in position; `representative[i]`
 // is the working point of input point `i`; `normals` is empty when the input has none.
@@ -352,9 +346,9 @@ std::vector<std::size_t> run_stages(const Working_cloud& cloud, std::size_t k, c
   timer.start();
   // Stage 5 begins with the concave splitting of the part regions.
   LCCH_segmentation::split_at_concave_cuts(r.graph, r.features, r.regions, options.splitting);
-  std::vector<std::size_t> segment = r.sdf.empty()
-                                       ? LCCH_segmentation::refine_segments(r.graph, r.features, std::move(r.regions), options)
-                                       : LCCH_segmentation::refine_segments(r.graph, r.features, std::move(r.regions), r.sdf, options);
+  // Stage 4 ran, so every point has its entry in r.sdf.
+  std::vector<std::size_t> segment =
+    LCCH_segmentation::refine_segments(r.graph, r.features, std::move(r.regions), r.sdf, options);
   report.seconds[5] = timer.time();
   return segment;
 }

@@ -70,12 +70,6 @@ inline void check_weak_cut_merging_options(const Weak_cut_merging_options& o)
                               std::to_string(o.concavity_scale));
 }
 
-} // namespace internal
-/// \endcond
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-
 // How far `value` exceeds `bound`: at least 1 when it reaches it (a bound of 0 is always
 // exceeded, an infinite one never).
 inline double exceeds(double value, double bound)
@@ -239,13 +233,6 @@ private:
   std::vector<std::vector<double> > m_values;
   std::vector<double> m_median;
 };
-
-} // namespace internal
-
-/// \endcond
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
 
 // merge_across_weak_cuts(), with or without shape diameters (`sdf` may be null).
 inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph& graph,
