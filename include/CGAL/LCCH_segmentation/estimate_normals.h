@@ -299,13 +299,14 @@ inline std::size_t number_of_normal_neighbors(const std::optional<std::size_t>& 
   return k_normals;
 }
 
+// The same with the setting read from `np`, for a graph of `k` neighbors.
 template <typename NamedParameters>
-std::size_t number_of_normal_neighbors(const NamedParameters& np)
+std::size_t number_of_normal_neighbors(const NamedParameters& np, std::size_t k)
 {
   return number_of_normal_neighbors(
     stage_options(np, [](const auto& options) { return options.number_of_normal_neighbors; },
                   std::optional<std::size_t>()),
-    number_of_neighbors(np));
+    k);
 }
 
 // Writes `normals` to the normal map of `np` (or of a Point_set_3), in the vector type of its
@@ -394,7 +395,7 @@ void estimate_normals(PointRange& points, const NamedParameters& np = parameters
   std::vector<internal::Point> copy;
   internal::copy_points(points, NP_helper::get_const_point_map(points, np), copy);
   const std::size_t k = internal::number_of_neighbors(np);
-  const std::size_t k_normals = internal::number_of_normal_neighbors(np);
+  const std::size_t k_normals = internal::number_of_normal_neighbors(np, k);
   internal::check_point_count(copy, (std::max)(k, k_normals));
   const Neighborhood_graph graph = internal::build_neighborhood_graph<ConcurrencyTag>(std::move(copy), k);
   std::vector<internal::Vector> normals;
@@ -425,10 +426,7 @@ void estimate_normals(PointRange& points, const Neighborhood_graph& graph,
   CGAL_static_assertion_msg(NP_helper::has_normal_map(), "estimate_normals() needs a normal_map");
   internal::check_graph_of_range(graph, std::size_t(std::distance(points.begin(), points.end())));
   internal::prepare_normal_map(points);
-  const std::size_t k_normals = internal::number_of_normal_neighbors(
-    internal::stage_options(np, [](const auto& options) { return options.number_of_normal_neighbors; },
-                            std::optional<std::size_t>()),
-    graph.k());
+  const std::size_t k_normals = internal::number_of_normal_neighbors(np, graph.k());
   internal::check_point_count(graph.points(), k_normals);
   std::vector<internal::Vector> normals;
   internal::estimate_normals<ConcurrencyTag>(graph, k_normals, normals);
