@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <random>
 #include <set>
@@ -329,7 +330,7 @@ TEST_CASE("Region adjacency counts the kNN edges between regions", "[stage2]")
 {
   const auto p = stages_01(LS::Sample_shape::snowman, 4000, true);
   std::vector<std::size_t> truth(p.truth.begin(), p.truth.end());
-  const LS::Region_adjacency_graph rag(p.graph, truth, 3);
+  const LS::Region_adjacency_graph<> rag(p.graph, truth, 3);
   CHECK(rag.edges_between(0, 1) > 0);
   CHECK(rag.edges_between(1, 2) > 0);
   CHECK(rag.edges_between(0, 2) == 0);
@@ -340,6 +341,110 @@ TEST_CASE("Region adjacency counts the kNN edges between regions", "[stage2]")
       cross += truth[i] == 0 && truth[j] == 1; // each undirected edge once, from its end in part 0
   CHECK(rag.edges_between(0, 1) == cross);
   CHECK(rag.number_of_adjacencies() == 2);
+}
+
+namespace {
+
+// A border side that remembers its entries, to see what the adjacency hands it.
+struct Entry_list
+{
+  std::vector<std::size_t> entries; // sorted
+  void add(std::size_t, std::size_t e) { entries.push_back(e); }
+  void absorb(const Entry_list& other)
+  {
+    std::vector<std::size_t> joined;
+    std::merge(entries.begin(), entries.end(), other.entries.begin(), other.entries.end(), std::back_inserter(joined));
+    entries.swap(joined);
+  }
+};
+
+// A sphere cut into `cells` x `cells` cells of latitude and longitude, some left out.
+std::vector<std::size_t> sphere_cells(const std::vector<Point>& points, std::size_t cells)
+{
+  std::vector<std::size_t> region(points.size());
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Point& q = points[i];
+    const std::size_t a = std::min(cells - 1, std::size_t((std::atan2(q.y(), q.x()) + CGAL_PI) / (2. * CGAL_PI) * cells));
+    const std::size_t b = std::min(cells - 1, std::size_t((q.z() + 1.) / 2. * cells));
+    region[i] = (a + b) % 7 == 3 ? LS::no_region : a * cells + b;
+  }
+  return region;
+}
+
+} // namespace
+
+TEST_CASE("Region adjacency gives every entry across a border to its side once, in graph order", "[stage2]")
+{
+  const auto p = stages_01(LS::Sample_shape::sphere, 6000, true);
+  const std::vector<std::size_t> region = sphere_cells(p.points, 8);
+  const LS::Region_adjacency_graph<Entry_list> rag(p.graph, region, 64);
+  std::size_t crossing = 0;
+  for(std::size_t i = 0; i < p.points.size(); ++i)
+    for(std::size_t e = p.graph.entry_begin(i); e < p.graph.entry_end(i); ++e)
+    {
+      const std::size_t a = region[i], b = region[p.graph.target(e)];
+      if(a == LS::no_region || b == LS::no_region || a == b)
+        continue;
+      ++crossing;
+      const Entry_list* side = rag.border(a, b);
+      REQUIRE(side != nullptr);
+      CHECK(std::binary_search(side->entries.begin(), side->entries.end(), e));
+      REQUIRE(rag.border(b, a) != nullptr);
+    }
+  std::size_t handed = 0;
+  for(std::size_t a = 0; a < 64; ++a)
+    for(const auto& nb : rag.neighbors(a))
+    {
+      CHECK(nb.region != a);
+      CHECK(std::is_sorted(nb.border.entries.begin(), nb.border.entries.end()));
+      handed += nb.border.entries.size();
+    }
+  CHECK(crossing > 0);
+  CHECK(handed == crossing);
+}
+
+TEST_CASE("Merging regions in the adjacency gives the borders of the merged partition", "[stage2]")
+{
+  const auto p = stages_01(LS::Sample_shape::sphere, 6000, true);
+  std::vector<std::size_t> region = sphere_cells(p.points, 8);
+  LS::Region_adjacency_graph<Entry_list> merged(p.graph, region, 64);
+  // Merge cells pairwise along a fixed random order, into the smaller or the larger id.
+  std::mt19937 random(7);
+  std::vector<std::size_t> into(64);
+  for(std::size_t r = 0; r < 64; ++r)
+    into[r] = r;
+  const auto find = [&](std::size_t r) {
+    while(into[r] != r)
+      r = into[r];
+    return r;
+  };
+  std::size_t merges = 0;
+  for(int step = 0; step < 40; ++step)
+  {
+    const std::size_t a = find(random() % 64);
+    if(merged.neighbors(a).empty())
+      continue;
+    const std::size_t b = merged.neighbors(a)[random() % merged.neighbors(a).size()].region;
+    merged.merge(a, b);
+    into[b] = a;
+    ++merges;
+  }
+  REQUIRE(merges > 20);
+  for(std::size_t& r : region)
+    if(r != LS::no_region)
+      r = find(r);
+  const LS::Region_adjacency_graph<Entry_list> rebuilt(p.graph, region, 64);
+  for(std::size_t a = 0; a < 64; ++a)
+  {
+    REQUIRE(merged.neighbors(a).size() == rebuilt.neighbors(a).size());
+    for(std::size_t t = 0; t < merged.neighbors(a).size(); ++t)
+    {
+      CHECK(merged.neighbors(a)[t].region == rebuilt.neighbors(a)[t].region);
+      CHECK(merged.neighbors(a)[t].border.entries == rebuilt.neighbors(a)[t].border.entries);
+    }
+  }
+  CHECK(merged.number_of_adjacencies() == rebuilt.number_of_adjacencies());
 }
 
 TEST_CASE("Semantic clustering labels every point, with kinds, deterministically", "[stage2]")
@@ -498,7 +603,7 @@ TEST_CASE("Variational merging prices adjacent pairs only: fits grow with region
   LI::compact_regions(regions);
   const std::size_t r_num = regions.number_of_regions();
   REQUIRE(r_num == 400);
-  const LS::Region_adjacency_graph rag(p.graph, regions.region_of_point, r_num);
+  const LS::Region_adjacency_graph<> rag(p.graph, regions.region_of_point, r_num);
   const std::size_t pairs = rag.number_of_adjacencies();
   const auto report = LS::variational_merging(p.graph, regions);
   INFO("pairs " << pairs << ", fits " << report.proxy_fits << ", merges " << report.merges);

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -77,74 +78,167 @@ struct Regions
 
 /*!
   \ingroup PkgLCCHSegmentationStage2
-  The region adjacency graph: regions `a != b` are adjacent when a graph edge joins a point
-  of `a` to a point of `b`; the weight of the pair is the number of such edges.
+  The default border statistics of `Region_adjacency_graph`: the number of graph entries from the
+  points of one region to the points of the other.
 */
+struct Border_entry_count
+{
+  std::size_t entries = 0; ///< entries from this side of the border to the other
+
+  /// Counts one more entry, from point `point` (entry `entry` of the graph).
+  void add(std::size_t /* point */, std::size_t /* entry */) { ++entries; }
+  /// Takes in the entries of another side when regions merge.
+  void absorb(const Border_entry_count& other) { entries += other.entries; }
+};
+
+/*!
+  \ingroup PkgLCCHSegmentationStage2
+  The region adjacency graph: regions `a != b` are adjacent when a graph edge joins a point of
+  `a` to a point of `b`. Every side of a border carries statistics of the graph entries from its
+  region's points across the border, and the graph stays up to date as regions merge. Stages 2
+  to 5 keep their borders in it, each with the statistics it needs.
+
+  \tparam Border the statistics of one side of a border: default constructible (no entries),
+          with `absorb(const Border&)` that takes in the statistics of another side of the same
+          region when regions merge. `Border_entry_count` counts the entries.
+*/
+template <typename Border = Border_entry_count>
 class Region_adjacency_graph
 {
 public:
-  /// A neighbor region and the number of kNN edges between the two.
-  typedef std::pair<std::size_t, std::size_t> Neighbor;
+  /// A neighbor region, and the statistics of the entries from this region's points to it.
+  struct Neighbor
+  {
+    std::size_t region; ///< the neighbor region
+    Border border;      ///< this region's side of the border
+  };
 
   Region_adjacency_graph() = default;
 
   /// Builds the adjacency of the regions `region_of_point` (ids below `number_of_regions`, or
-  /// `no_region` for points left out) over the edges of `graph`.
+  /// `no_region` for points left out) over the entries of `graph`, with `add_entry(border,
+  /// point, entry)` called for every entry from a point of a region to a point of another one,
+  /// by increasing point and entry, on the border side of the point's region.
+  template <typename AddEntry>
   Region_adjacency_graph(const Neighborhood_graph& graph, const std::vector<std::size_t>& region_of_point,
-                         std::size_t number_of_regions)
-    : m_neighbors(number_of_regions)
+                         std::size_t number_of_regions, const AddEntry& add_entry)
+    : m_rows(number_of_regions)
   {
-    std::vector<std::pair<std::size_t, std::size_t> > pairs;
+    CGAL_precondition(region_of_point.size() == graph.number_of_points());
+    struct Crossing
+    {
+      std::size_t from, to, point, entry;
+      bool operator<(const Crossing& c) const
+      {
+        return std::tie(from, to, point, entry) < std::tie(c.from, c.to, c.point, c.entry);
+      }
+    };
+    std::vector<Crossing> crossings;
     for(std::size_t i = 0; i < graph.number_of_points(); ++i)
     {
       const std::size_t a = region_of_point[i];
       if(a == no_region)
         continue;
-      for(auto j : graph.neighbors(i))
+      for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
       {
-        const std::size_t b = region_of_point[j];
-        if(b != no_region && a < b)
-          pairs.emplace_back(a, b);
+        const std::size_t b = region_of_point[graph.target(e)];
+        if(b != no_region && b != a)
+          crossings.push_back(Crossing{a, b, i, e});
       }
     }
-    std::sort(pairs.begin(), pairs.end());
-    for(std::size_t p = 0; p < pairs.size();)
+    // Sorted by (region, neighbor), each side of a border sees its entries in graph order.
+    std::sort(crossings.begin(), crossings.end());
+    for(const Crossing& c : crossings)
     {
-      std::size_t q = p;
-      while(q < pairs.size() && pairs[q] == pairs[p])
-        ++q;
-      // Each undirected kNN edge is counted once, from its end in the smaller region.
-      const std::size_t count = q - p;
-      m_neighbors[pairs[p].first].emplace_back(pairs[p].second, count);
-      m_neighbors[pairs[p].second].emplace_back(pairs[p].first, count);
-      p = q;
+      std::vector<Neighbor>& row = m_rows[c.from];
+      if(row.empty() || row.back().region != c.to)
+        row.push_back(Neighbor{c.to, Border()});
+      add_entry(row.back().border, c.point, c.entry);
     }
-    for(auto& row : m_neighbors)
-      std::sort(row.begin(), row.end());
   }
 
-  /// Number of regions.
-  std::size_t number_of_regions() const { return m_neighbors.size(); }
-  /// The neighbors of region `r` with their edge counts, by increasing region id.
-  const std::vector<Neighbor>& neighbors(std::size_t r) const { return m_neighbors[r]; }
-  /// Number of kNN edges between regions `a` and `b` (0 if they are not adjacent).
+  /// Builds the adjacency with `Border::add(point, entry)` for every entry across a border.
+  Region_adjacency_graph(const Neighborhood_graph& graph, const std::vector<std::size_t>& region_of_point,
+                         std::size_t number_of_regions)
+    : Region_adjacency_graph(graph, region_of_point, number_of_regions,
+                             [](Border& border, std::size_t point, std::size_t entry) { border.add(point, entry); })
+  {}
+
+  /// Number of regions, merged ones included.
+  std::size_t number_of_regions() const { return m_rows.size(); }
+  /// The neighbors of region `r`, by increasing region id; none once `r` merged into another.
+  const std::vector<Neighbor>& neighbors(std::size_t r) const { return m_rows[r]; }
+  /// Region `a`'s side of its border with `b`, or `nullptr` if they are not adjacent.
+  const Border* border(std::size_t a, std::size_t b) const
+  {
+    const auto it = find(m_rows[a], b);
+    return it != m_rows[a].end() && it->region == b ? &it->border : nullptr;
+  }
+  /// Number of kNN edges between regions `a` and `b` (0 if they are not adjacent); the graph is
+  /// symmetric, so either side counts them all. Only with `Border_entry_count`.
   std::size_t edges_between(std::size_t a, std::size_t b) const
   {
-    const auto& row = m_neighbors[a];
-    auto it = std::lower_bound(row.begin(), row.end(), Neighbor(b, 0));
-    return it != row.end() && it->first == b ? it->second : 0;
+    const Border* side = border(a, b);
+    return side != nullptr ? side->entries : 0;
   }
   /// Number of adjacent region pairs.
   std::size_t number_of_adjacencies() const
   {
     std::size_t count = 0;
-    for(const auto& row : m_neighbors)
+    for(const auto& row : m_rows)
       count += row.size();
     return count / 2;
   }
 
+  /// Region `b` goes into region `a`: their common border disappears, and each border of `b`
+  /// joins `a`'s border with the same neighbor, on both sides.
+  void merge(std::size_t a, std::size_t b)
+  {
+    CGAL_precondition(a != b);
+    std::vector<Neighbor> row_b;
+    row_b.swap(m_rows[b]);
+    erase(m_rows[a], b);
+    for(Neighbor& nb : row_b)
+    {
+      if(nb.region == a)
+        continue;
+      side(m_rows[a], nb.region).absorb(nb.border);
+      std::vector<Neighbor>& row_x = m_rows[nb.region];
+      const auto from = find(row_x, b);
+      const Border moved = std::move(from->border);
+      row_x.erase(from);
+      side(row_x, a).absorb(moved);
+    }
+  }
+
 private:
-  std::vector<std::vector<Neighbor> > m_neighbors;
+  typedef typename std::vector<Neighbor>::iterator Row_iterator;
+  typedef typename std::vector<Neighbor>::const_iterator Row_const_iterator;
+
+  static Row_const_iterator find(const std::vector<Neighbor>& row, std::size_t r)
+  {
+    return std::lower_bound(row.begin(), row.end(), r, [](const Neighbor& nb, std::size_t x) { return nb.region < x; });
+  }
+  static Row_iterator find(std::vector<Neighbor>& row, std::size_t r)
+  {
+    return std::lower_bound(row.begin(), row.end(), r, [](const Neighbor& nb, std::size_t x) { return nb.region < x; });
+  }
+  static void erase(std::vector<Neighbor>& row, std::size_t r)
+  {
+    const auto it = find(row, r);
+    if(it != row.end() && it->region == r)
+      row.erase(it);
+  }
+  // The side toward `r` in `row`, inserted empty if `r` is not there yet.
+  static Border& side(std::vector<Neighbor>& row, std::size_t r)
+  {
+    auto it = find(row, r);
+    if(it == row.end() || it->region != r)
+      it = row.insert(it, Neighbor{r, Border()});
+    return it->border;
+  }
+
+  std::vector<std::vector<Neighbor> > m_rows;
 };
 
 /// \cond SKIP_IN_MANUAL

@@ -308,55 +308,67 @@ private:
   const Sdf_merging_options& m_options;
 };
 
-// The adjacency of the regions through graph edges as they merge, with, when the features are
-// given, per pair the number of border entries, of concave ones and of convex ones, and the
-// points on each side of the border.
+// One side of a border between regions: the graph entries from its points across the border,
+// concave and convex ones among them, and the points that have such an entry.
+struct Sdf_border_side
+{
+  std::size_t total = 0, concave = 0, convex = 0;
+  std::vector<std::size_t> points; // sorted
+
+  void absorb(const Sdf_border_side& other)
+  {
+    total += other.total;
+    concave += other.concave;
+    convex += other.convex;
+    // A point may have neighbors in both merging regions: its sides join as sets.
+    std::vector<std::size_t> joined;
+    std::set_union(points.begin(), points.end(), other.points.begin(), other.points.end(), std::back_inserter(joined));
+    points.swap(joined);
+  }
+};
+
+// The borders of the regions as they merge, with, when the features are given, the kinds of
+// their entries and the points on each side.
 class Sdf_region_borders
 {
 public:
   Sdf_region_borders(const Neighborhood_graph& graph, const std::vector<std::size_t>& region_of_point, std::size_t R,
                      const Concave_convex_features* features)
-    : m_adjacent(R), m_size(R, 0), m_features(features)
+    : m_size(R, 0), m_features(features)
   {
     for(std::size_t r : region_of_point)
       ++m_size[r];
-    for(std::size_t i = 0; i < region_of_point.size(); ++i)
-      for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
-      {
-        const std::size_t a = region_of_point[i], b = region_of_point[graph.target(e)];
-        if(a == b)
-          continue;
-        m_adjacent[a].insert(b);
-        m_adjacent[b].insert(a);
+    m_adjacency = Region_adjacency_graph<Sdf_border_side>(
+      graph, region_of_point, R, [features](Sdf_border_side& side, std::size_t i, std::size_t e) {
         if(features == nullptr)
-          continue;
-        Count& count = m_border[key(a, b)];
-        ++count.total;
-        std::vector<std::size_t>& side = count.side[a < b ? 0 : 1];
-        if(side.empty() || side.back() != i)
-          side.push_back(i);
+          return;
+        ++side.total;
+        if(side.points.empty() || side.points.back() != i)
+          side.points.push_back(i);
         const double c = features->relation(e);
         if(c <= -features->thresholds().planar)
-          ++count.concave;
+          ++side.concave;
         else if(c >= features->thresholds().planar)
-          ++count.convex;
-      }
+          ++side.convex;
+      });
   }
 
-  const std::set<std::size_t>& adjacent(std::size_t r) const { return m_adjacent[r]; }
+  const std::vector<Region_adjacency_graph<Sdf_border_side>::Neighbor>& adjacent(std::size_t r) const
+  {
+    return m_adjacency.neighbors(r);
+  }
 
   // At least `share` of the border entries are concave (never without the features).
   bool concave(std::size_t a, std::size_t b, double share) const
   {
-    const Count* c = count(a, b);
-    return c != nullptr && c->total > 0 && double(c->concave) >= share * double(c->total);
+    const Sdf_border_side c = both_sides(a, b);
+    return c.total > 0 && double(c.concave) >= share * double(c.total);
   }
   // At least `share` of the border entries are convex, and ten times more than concave ones.
   bool convex(std::size_t a, std::size_t b, double share) const
   {
-    const Count* c = count(a, b);
-    return c != nullptr && c->total > 0 && double(c->convex) >= share * double(c->total) &&
-           10. * double(c->concave) <= double(c->convex);
+    const Sdf_border_side c = both_sides(a, b);
+    return c.total > 0 && double(c.convex) >= share * double(c.total) && 10. * double(c.concave) <= double(c.convex);
   }
   // The border has fewer points on its smaller side than `minimum_neck` times the square root of
   // the smaller region's size (never without the features or with `minimum_neck` 0).
@@ -364,77 +376,37 @@ public:
   {
     if(m_features == nullptr || minimum_neck <= 0.)
       return false;
-    const Count* c = count(a, b);
-    if(c == nullptr)
+    const Sdf_border_side* ab = m_adjacency.border(a, b);
+    const Sdf_border_side* ba = m_adjacency.border(b, a);
+    if(ab == nullptr || ba == nullptr)
       return true;
-    const double side = double((std::min)(c->side[0].size(), c->side[1].size()));
+    const double side = double((std::min)(ab->points.size(), ba->points.size()));
     return side < minimum_neck * std::sqrt(double((std::min)(m_size[a], m_size[b])));
   }
 
   // Region b goes into a: its borders become a's.
   void merge(std::size_t a, std::size_t b)
   {
-    for(std::size_t x : m_adjacent[b])
-    {
-      if(m_features != nullptr && x != a)
-        move_border(a, b, x);
-      m_adjacent[x].erase(b);
-      if(x != a)
-      {
-        m_adjacent[x].insert(a);
-        m_adjacent[a].insert(x);
-      }
-    }
-    m_adjacent[a].erase(b);
-    m_adjacent[b].clear();
+    m_adjacency.merge(a, b);
     m_size[a] += m_size[b];
   }
 
 private:
-  struct Count
+  // The counts of the entries across the border, from both sides (none if not adjacent).
+  Sdf_border_side both_sides(std::size_t a, std::size_t b) const
   {
-    std::size_t concave = 0, convex = 0, total = 0;
-    // The points of the smaller and of the larger id that have a neighbor across the border.
-    std::vector<std::size_t> side[2];
-  };
-  static std::pair<std::size_t, std::size_t> key(std::size_t a, std::size_t b)
-  {
-    return std::make_pair((std::min)(a, b), (std::max)(a, b));
-  }
-  const Count* count(std::size_t a, std::size_t b) const
-  {
-    if(m_features == nullptr)
-      return nullptr;
-    const auto it = m_border.find(key(a, b));
-    return it == m_border.end() ? nullptr : &it->second;
-  }
-  // The border (b, x) joins (a, x).
-  void move_border(std::size_t a, std::size_t b, std::size_t x)
-  {
-    const auto from = m_border.find(key(b, x));
-    if(from == m_border.end())
-      return;
-    Count& to = m_border[key(a, x)];
-    to.concave += from->second.concave;
-    to.convex += from->second.convex;
-    to.total += from->second.total;
-    // b's side of (b, x) joins a's side of (a, x); x's sides are merged as sets, as a point of x
-    // may have neighbors in both a and b.
-    const std::vector<std::size_t>& from_b = from->second.side[b < x ? 0 : 1];
-    const std::vector<std::size_t>& from_x = from->second.side[b < x ? 1 : 0];
-    std::vector<std::size_t>& to_a = to.side[a < x ? 0 : 1];
-    std::vector<std::size_t>& to_x = to.side[a < x ? 1 : 0];
-    std::vector<std::size_t> joined;
-    std::merge(to_a.begin(), to_a.end(), from_b.begin(), from_b.end(), std::back_inserter(joined));
-    to_a.swap(joined);
-    joined.clear();
-    std::set_union(to_x.begin(), to_x.end(), from_x.begin(), from_x.end(), std::back_inserter(joined));
-    to_x.swap(joined);
-    m_border.erase(from);
+    Sdf_border_side c;
+    for(const Sdf_border_side* side : {m_adjacency.border(a, b), m_adjacency.border(b, a)})
+      if(side != nullptr)
+      {
+        c.total += side->total;
+        c.concave += side->concave;
+        c.convex += side->convex;
+      }
+    return c;
   }
 
-  std::vector<std::set<std::size_t> > m_adjacent;
-  std::map<std::pair<std::size_t, std::size_t>, Count> m_border;
+  Region_adjacency_graph<Sdf_border_side> m_adjacency;
   std::vector<std::size_t> m_size;
   const Concave_convex_features* m_features;
 };
@@ -496,9 +468,9 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
   };
   for(std::size_t a = 0; a < R; ++a)
     if(candidate(a))
-      for(std::size_t b : borders.adjacent(a))
-        if(b > a && candidate(b))
-          push(a, b);
+      for(const auto& nb : borders.adjacent(a))
+        if(nb.region > a && candidate(nb.region))
+          push(a, nb.region);
 
   CGAL::Union_find<std::size_t> sets;
   std::vector<CGAL::Union_find<std::size_t>::handle> set_of(R);
@@ -508,16 +480,16 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
   {
     const std::size_t a = std::get<1>(*queue.begin()), b = std::get<2>(*queue.begin());
     // b goes into a: a's pairs and b's pairs are stale.
-    for(std::size_t x : borders.adjacent(a))
-      erase(a, x);
-    for(std::size_t x : borders.adjacent(b))
-      erase(b, x);
+    for(const auto& nb : borders.adjacent(a))
+      erase(a, nb.region);
+    for(const auto& nb : borders.adjacent(b))
+      erase(b, nb.region);
     borders.merge(a, b);
     histograms.merge(a, b);
     sets.unify_sets(set_of[a], set_of[b]);
-    for(std::size_t x : borders.adjacent(a))
-      if(candidate(x))
-        push(a, x);
+    for(const auto& nb : borders.adjacent(a))
+      if(candidate(nb.region))
+        push(a, nb.region);
   }
 
   // The output numbers the merged regions by first appearance, so which region of a set is its

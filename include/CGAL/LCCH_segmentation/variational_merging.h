@@ -197,18 +197,16 @@ public:
     for(std::size_t r = 0; r < R; ++r)
       if(mergeable(r))
         fit(r);
-    const Region_adjacency_graph adjacency(graph, regions.region_of_point, R);
-    m_neighbors.resize(R);
-    for(std::size_t r = 0; r < R; ++r)
-      for(const auto& nb : adjacency.neighbors(r))
-        m_neighbors[r].push_back(nb.first);
+    m_adjacency = Region_adjacency_graph<>(graph, regions.region_of_point, R);
     m_version.assign(R, 0);
     m_alive.assign(R, 1);
   }
 
   std::size_t size() const { return m_members.size(); }
   bool mergeable(std::size_t r) const { return m_kind[r] != Region_kind::boundary; }
-  const std::vector<std::size_t>& neighbors(std::size_t r) const { return m_neighbors[r]; }
+  typedef std::vector<Region_adjacency_graph<>::Neighbor> Neighbors;
+  // The neighbors of a living region, by increasing id.
+  const Neighbors& neighbors(std::size_t r) const { return m_adjacency.neighbors(r); }
   std::size_t version(std::size_t r) const { return m_version[r]; }
   // Whether region r is alive and has not changed since `version`.
   bool current(std::size_t r, std::size_t version) const { return m_alive[r] && m_version[r] == version; }
@@ -233,9 +231,9 @@ public:
     return q.mean_squared_distance(m_points, m_union) / size2;
   }
 
-  // Merges b into a (the larger of the two gives its kind) and returns the living neighbors of
-  // the merged region, whose pairs with it are to be priced again.
-  const std::vector<std::size_t>& merge(std::size_t a, std::size_t b)
+  // Merges b into a (the larger of the two gives its kind) and returns the neighbors of the
+  // merged region, whose pairs with it are to be priced again.
+  const Neighbors& merge(std::size_t a, std::size_t b)
   {
     if(m_members[b].size() > m_members[a].size())
       m_kind[a] = m_kind[b];
@@ -249,21 +247,8 @@ public:
     m_alive[b] = 0;
     ++m_version[a];
     fit(a);
-    std::vector<std::size_t> joined;
-    std::set_union(m_neighbors[a].begin(), m_neighbors[a].end(), m_neighbors[b].begin(), m_neighbors[b].end(),
-                   std::back_inserter(joined));
-    joined.erase(std::remove_if(joined.begin(), joined.end(),
-                                [&](std::size_t r) { return r == a || r == b || !m_alive[r]; }),
-                 joined.end());
-    m_neighbors[a] = joined;
-    for(std::size_t r : joined)
-    {
-      std::vector<std::size_t>& row = m_neighbors[r];
-      row.erase(std::remove(row.begin(), row.end(), b), row.end());
-      if(!std::binary_search(row.begin(), row.end(), a))
-        row.insert(std::lower_bound(row.begin(), row.end(), a), a);
-    }
-    return m_neighbors[a];
+    m_adjacency.merge(a, b);
+    return m_adjacency.neighbors(a);
   }
 
   // The merged regions, ids made contiguous.
@@ -291,7 +276,8 @@ private:
   std::vector<Region_kind> m_kind;
   Merging_pair_cost m_pair_cost;
   Variational_merging_report& m_report;
-  std::vector<std::vector<std::size_t> > m_members, m_fitted, m_neighbors;
+  std::vector<std::vector<std::size_t> > m_members, m_fitted;
+  Region_adjacency_graph<> m_adjacency;
   std::vector<Quadric_proxy> m_proxy;
   std::vector<std::size_t> m_version;
   std::vector<char> m_alive;
@@ -341,8 +327,8 @@ inline Variational_merging_report variational_merging(const Neighborhood_graph& 
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
   std::vector<double> initial_costs;
   for(std::size_t a = 0; a < merged.size(); ++a)
-    for(std::size_t b : merged.neighbors(a))
-      if(a < b && merged.mergeable(a) && merged.mergeable(b))
+    for(const auto& nb : merged.neighbors(a))
+      if(const std::size_t b = nb.region; a < b && merged.mergeable(a) && merged.mergeable(b))
       {
         const double c = merged.price(a, b);
         initial_costs.push_back(c);
@@ -366,8 +352,8 @@ inline Variational_merging_report variational_merging(const Neighborhood_graph& 
     if(!merged.current(a, std::get<3>(top)) || !merged.current(b, std::get<4>(top)) || std::get<0>(top) > threshold2)
       continue;
     ++report.merges;
-    for(std::size_t r : merged.merge(a, b))
-      if(merged.mergeable(r))
+    for(const auto& nb : merged.merge(a, b))
+      if(const std::size_t r = nb.region; merged.mergeable(r))
       {
         const std::size_t lo = (std::min)(a, r), hi = (std::max)(a, r);
         queue.emplace(merged.price(lo, hi), lo, hi, merged.version(lo), merged.version(hi));

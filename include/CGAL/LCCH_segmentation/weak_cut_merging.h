@@ -12,6 +12,7 @@
 #include <CGAL/LCCH_segmentation/internal/point_cloud.h>
 #include <CGAL/LCCH_segmentation/neighborhood_graph.h>
 #include <CGAL/LCCH_segmentation/parameters.h>
+#include <CGAL/LCCH_segmentation/region_growing.h>
 
 #include <CGAL/Union_find.h>
 
@@ -77,44 +78,38 @@ inline double exceeds(double value, double bound)
   return bound > 0. ? value / bound : std::numeric_limits<double>::infinity();
 }
 
+// The weight of the entries from one side of a border across it.
+struct Border_weight
+{
+  double weight = 0.;
+  void absorb(const Border_weight& other) { weight += other.weight; }
+};
+
 // The adjacency of segments with the weights of the kNN entries within and between them, kept
 // up to date as segments merge. Weights come from `weight(entry)`.
 class Segment_borders
 {
 public:
-  struct Border
-  {
-    std::size_t neighbor;
-    double weight; // of the entries from this segment to `neighbor`
-  };
+  typedef Region_adjacency_graph<Border_weight>::Neighbor Neighbor;
 
   template <typename EntryWeight>
   Segment_borders(const Neighborhood_graph& graph, const std::vector<std::size_t>& labels, std::size_t K,
                   const EntryWeight& weight)
-    : m_inside(K, 0.), m_size(K, 0.), m_borders(K), m_alive(K, 1)
+    : m_inside(K, 0.), m_size(K, 0.)
   {
     for(std::size_t i = 0; i < labels.size(); ++i)
     {
       m_size[labels[i]] += 1.;
       for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
-      {
-        const std::size_t j = graph.target(e);
-        if(j == i)
-          continue;
-        const double w = weight(e);
-        const std::size_t a = labels[i], b = labels[j];
-        if(a == b)
-          m_inside[a] += w;
-        else
-          m_borders[a].push_back(Border{b, w});
-      }
+        if(graph.target(e) != i && labels[graph.target(e)] == labels[i])
+          m_inside[labels[i]] += weight(e);
     }
-    for(auto& row : m_borders)
-      normalize(row);
+    m_adjacency = Region_adjacency_graph<Border_weight>(
+      graph, labels, K, [&](Border_weight& side, std::size_t, std::size_t e) { side.weight += weight(e); });
   }
 
-  // The borders of a segment, by increasing neighbor; empty once it merged into another.
-  const std::vector<Border>& borders(std::size_t a) const { return m_borders[a]; }
+  // The neighbors of a segment, by increasing id; none once it merged into another.
+  const std::vector<Neighbor>& borders(std::size_t a) const { return m_adjacency.neighbors(a); }
   double size(std::size_t a) const { return m_size[a]; }
 
   // The weight of the entries between a and b. The graph is symmetric, so the two directions
@@ -122,12 +117,9 @@ public:
   double weight_between(std::size_t a, std::size_t b) const
   {
     double between = 0.;
-    for(const Border& e : m_borders[a])
-      if(e.neighbor == b)
-        between += 0.5 * e.weight;
-    for(const Border& e : m_borders[b])
-      if(e.neighbor == a)
-        between += 0.5 * e.weight;
+    for(const Border_weight* side : {m_adjacency.border(a, b), m_adjacency.border(b, a)})
+      if(side != nullptr)
+        between += 0.5 * side->weight;
     return between;
   }
 
@@ -144,53 +136,13 @@ public:
   {
     m_inside[a] += m_inside[b] + weight_between(a, b) * 2.;
     m_size[a] += m_size[b];
-    std::vector<Border> row;
-    for(const Border& e : m_borders[a])
-      if(e.neighbor != b)
-        row.push_back(e);
-    for(const Border& e : m_borders[b])
-      if(e.neighbor != a)
-        row.push_back(e);
-    normalize(row);
-    m_borders[a] = std::move(row);
-    m_borders[b].clear();
-    m_alive[b] = 0;
-    for(std::size_t c = 0; c < m_borders.size(); ++c)
-    {
-      if(!m_alive[c] || c == a)
-        continue;
-      bool touched = false;
-      for(Border& e : m_borders[c])
-        if(e.neighbor == b)
-        {
-          e.neighbor = a;
-          touched = true;
-        }
-      if(touched)
-        normalize(m_borders[c]);
-    }
+    m_adjacency.merge(a, b);
   }
 
 private:
-  // Sorted by neighbor, with the weights of one neighbor summed.
-  static void normalize(std::vector<Border>& row)
-  {
-    std::sort(row.begin(), row.end(), [](const Border& x, const Border& y) { return x.neighbor < y.neighbor; });
-    std::size_t out = 0;
-    for(std::size_t t = 0; t < row.size(); ++t)
-    {
-      if(out > 0 && row[out - 1].neighbor == row[t].neighbor)
-        row[out - 1].weight += row[t].weight;
-      else
-        row[out++] = row[t];
-    }
-    row.resize(out);
-  }
-
   std::vector<double> m_inside; // weight of the entries within a segment (both directions)
   std::vector<double> m_size;   // points
-  std::vector<std::vector<Border> > m_borders;
-  std::vector<char> m_alive;
+  Region_adjacency_graph<Border_weight> m_adjacency;
 };
 
 // The median shape diameter of every segment (over its points with a value), taken again when
@@ -274,15 +226,15 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
     double best = -1.;
     std::size_t best_a = 0, best_b = 0;
     for(std::size_t a = 0; a < K; ++a)
-      for(const internal::Segment_borders::Border& e : borders.borders(a))
-        if(e.neighbor > a)
+      for(const internal::Segment_borders::Neighbor& nb : borders.borders(a))
+        if(nb.region > a)
         {
-          const double s = priority(a, e.neighbor);
+          const double s = priority(a, nb.region);
           if(s > best)
           {
             best = s;
             best_a = a;
-            best_b = e.neighbor;
+            best_b = nb.region;
           }
         }
     if(!(best >= 1.))
