@@ -33,8 +33,8 @@ public:
   /// entry `entry` (`graph.target(entry) == j`), joins the region grown from `seed`.
   bool may_join(std::size_t seed, std::size_t i, std::size_t j, std::size_t entry) const;
 
-  /// Regions with fewer points are dissolved: their points return to the pool and are not tried
-  /// as seeds again by the same call.
+  /// Regions with fewer points are dissolved: their points become unassigned again, and for the
+  /// rest of the same call they neither seed a region nor join one.
   std::size_t minimum_region_size() const;
 
   /// The kind given to the regions grown.

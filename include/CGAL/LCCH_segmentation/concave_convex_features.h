@@ -302,8 +302,9 @@ Concave_convex_features compute_features(const Neighborhood_graph& graph, const 
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
           `CGAL::Parallel_if_available_tag` (the default); the result does not depend on it.
-  \tparam PointRange a model of `ConstRange` whose value type is the key type of the maps.
-  \tparam NamedParameters a sequence of named parameters.
+  \tparam PointRange a model of `ConstRange`; the value type of its iterator is the key type of
+          `normal_map`.
+  \tparam NamedParameters a sequence of \ref PkgLCCHSegmentationNamedParameters "named parameters".
 
   \param points the input points, with outward normals (see `estimate_normals()`).
   \param graph the neighborhood graph of `points` (see `build_neighborhood_graph()`), whose
@@ -312,7 +313,8 @@ Concave_convex_features compute_features(const Neighborhood_graph& graph, const 
   \cgalNamedParamsBegin
     \cgalParamNBegin{normal_map}
       \cgalParamDescription{a property map associating outward normals to the elements of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Vector_3`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the
+                     iterator of `PointRange` and whose value type is the `Vector_3` of a CGAL kernel}
       \cgalParamDefault{the normal map of a `CGAL::Point_set_3`; required for other ranges}
       \cgalParamExtra{normals need not be unit: they are normalized; a zero normal is an error}
     \cgalParamNEnd
@@ -320,11 +322,22 @@ Concave_convex_features compute_features(const Neighborhood_graph& graph, const 
       \cgalParamDescription{the settings of the stages; this function reads `Segmentation_options::features`}
       \cgalParamType{`Segmentation_options`} \cgalParamDefault{`Segmentation_options()`}
     \cgalParamNEnd
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{unused: the features are computed in double precision; only the type
+                            matters (see \ref PkgLCCHSegmentationNamedParameters)}
+      \cgalParamType{a model of `Kernel`}
+      \cgalParamDefault{the kernel of the value type of `point_map`, a named parameter that this
+                        function does not otherwise read}
+      \cgalParamExtra{over a range whose elements are not CGAL points (indices), give
+                      `point_map` or `geom_traits`, or the default does not exist}
+    \cgalParamNEnd
   \cgalNamedParamsEnd
   \return the relation value and class of every entry of `graph` and the histogram of every point.
 
-  \throws Invalid_input_error if the graph does not match the range, a coordinate is not
-          finite, a normal is zero or not finite, or the thresholds are inconsistent.
+  \throws Invalid_input_error if a `CGAL::Point_set_3` has no normal map, a normal is zero or
+          not finite, the graph does not have as many points as the range, or a setting of
+          `Concave_convex_options` is out of its range (thresholds that do not order the classes,
+          a reference number of points below 1).
 */
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PointRange,
           typename NamedParameters = parameters::Default_named_parameters>

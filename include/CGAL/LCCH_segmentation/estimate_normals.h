@@ -349,40 +349,56 @@ void prepare_normal_map(CGAL::Point_set_3<P, V>& points)
   centroid lies outside them (a torus, a "C"). On an open surface the flip is a majority vote
   with no guarantee.
 
+  This function does not report progress: it reads no `callback`.
+
   \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
           `CGAL::Parallel_if_available_tag` (the default).
-  \tparam PointRange a model of `Range` whose value type is the key type of the maps.
-  \tparam NamedParameters a sequence of named parameters.
+  \tparam PointRange a model of `Range`; the value type of its iterator is the key type of
+          `point_map` and `normal_map`.
+  \tparam NamedParameters a sequence of \ref PkgLCCHSegmentationNamedParameters "named parameters".
 
   \param points the input points; for a `CGAL::Point_set_3` without normals a normal map is added.
   \param np named parameters among the following ones:
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map}
       \cgalParamDescription{a property map associating points to the elements of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the
+                     iterator of `PointRange` and whose value type is the `Point_3` of a CGAL kernel}
       \cgalParamDefault{`CGAL::Identity_property_map`, or the point map of a `CGAL::Point_set_3`}
     \cgalParamNEnd
     \cgalParamNBegin{normal_map}
-      \cgalParamDescription{the property map that receives the normals}
-      \cgalParamType{a model of `WritablePropertyMap` whose value type is a `Vector_3`}
-      \cgalParamDefault{the normal map of a `CGAL::Point_set_3`; required for other ranges}
+      \cgalParamDescription{the property map that receives the unit outward normals}
+      \cgalParamType{a model of `WritablePropertyMap` whose key type is the value type of the
+                     iterator of `PointRange` and whose value type is `geom_traits::Vector_3`}
+      \cgalParamDefault{the normal map of a `CGAL::Point_set_3`, added if it has none; required for
+                        other ranges (a compile-time error without it)}
+    \cgalParamNEnd
+    \cgalParamNBegin{number_of_neighbors}
+      \cgalParamDescription{the k of the neighborhood graph, along which the normals are oriented
+                            and whose connected components are flipped outward}
+      \cgalParamType{`int`, at least 3}
+      \cgalParamDefault{16}
     \cgalParamNEnd
     \cgalParamNBegin{segmentation_options}
       \cgalParamDescription{the settings of the stages; this function reads
                             `Segmentation_options::number_of_normal_neighbors`, the neighbors of
-                            the jet fitting and of the orientation graph}
+                            the jet fitting}
       \cgalParamType{`Segmentation_options`}
       \cgalParamDefault{`Segmentation_options()`: as many neighbors as `number_of_neighbors`, at least 6}
     \cgalParamNEnd
-    \cgalParamNBegin{number_of_neighbors}
-      \cgalParamDescription{the k of the neighborhood graph whose components are oriented outward}
-      \cgalParamType{`int`, at least 3}
-      \cgalParamDefault{16}
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{the kernel whose `Vector_3` is the type of the normals written to
+                            `normal_map`; nothing is computed with it: the normals are computed in
+                            double precision}
+      \cgalParamType{a model of `Kernel`}
+      \cgalParamDefault{the kernel of the value type of `point_map`}
     \cgalParamNEnd
   \cgalNamedParamsEnd
 
-  \throws Invalid_input_error on an empty range, too few points, a non-finite coordinate,
-          or points that all coincide.
+  \throws Invalid_input_error on an empty range, too few points (at most the larger of k and
+          the number of jet neighbors), a non-finite coordinate or one of magnitude above 1e100,
+          points that all coincide, `number_of_neighbors` below 3 or
+          `Segmentation_options::number_of_normal_neighbors` below 6.
 */
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PointRange,
           typename NamedParameters = parameters::Default_named_parameters>
@@ -407,14 +423,49 @@ void estimate_normals(PointRange& points, const NamedParameters& np = parameters
   \ingroup PkgLCCHSegmentationStage0
 
   The same on the neighborhood graph of `points` (`build_neighborhood_graph()`), which it uses
-  instead of building its own, as `segment_point_set()` does.
+  instead of building its own, as `segment_point_set()` does: the positions are the graph's, and
+  the normals are oriented along it.
+
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+          `CGAL::Parallel_if_available_tag` (the default).
+  \tparam PointRange a model of `Range`; the value type of its iterator is the key type of
+          `normal_map`.
+  \tparam NamedParameters a sequence of \ref PkgLCCHSegmentationNamedParameters "named parameters".
 
   \param points the points of `graph`, in the same order; for a `CGAL::Point_set_3` without
          normals a normal map is added.
   \param graph their neighborhood graph.
-  \param np named parameters: `normal_map` and `segmentation_options`, as above.
+  \param np named parameters among the following ones:
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{normal_map}
+      \cgalParamDescription{the property map that receives the unit outward normals}
+      \cgalParamType{a model of `WritablePropertyMap` whose key type is the value type of the
+                     iterator of `PointRange` and whose value type is `geom_traits::Vector_3`}
+      \cgalParamDefault{the normal map of a `CGAL::Point_set_3`, added if it has none; required for
+                        other ranges (a compile-time error without it)}
+    \cgalParamNEnd
+    \cgalParamNBegin{segmentation_options}
+      \cgalParamDescription{the settings of the stages; this function reads
+                            `Segmentation_options::number_of_normal_neighbors`, the neighbors of
+                            the jet fitting}
+      \cgalParamType{`Segmentation_options`}
+      \cgalParamDefault{`Segmentation_options()`: as many neighbors as the graph's `k`, at least 6}
+      \cgalParamExtra{up to the graph's `k` the jet fitting takes its neighbors from the graph;
+                      above it, `CGAL::jet_estimate_normals()` searches them}
+    \cgalParamNEnd
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{the kernel whose `Vector_3` is the type of the normals written to
+                            `normal_map`; nothing is computed with it}
+      \cgalParamType{a model of `Kernel`}
+      \cgalParamDefault{the kernel of the value type of `point_map`, a named parameter that this
+                        function does not otherwise read}
+      \cgalParamExtra{over a range whose elements are not CGAL points (indices), give
+                      `point_map` or `geom_traits`, or the default does not exist}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
 
-  \throws Invalid_input_error if `graph` does not have as many points as the range, or if
+  \throws Invalid_input_error if `graph` does not have as many points as the range, has at most
+          as many points as the jet fitting takes neighbors, or all its points coincide, or if
           `Segmentation_options::number_of_normal_neighbors` is below 6.
 */
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PointRange,

@@ -520,8 +520,8 @@ inline long long off_declared_vertices(const std::string& filename)
 
   A normal map that the file declares but fills with zeros everywhere is removed, so that
   callers estimate normals instead of dividing by zero.
-  \tparam Point the point type of the point set, a CGAL `Point_3`.
-  \tparam Vector the vector type of the point set, a CGAL `Vector_3`.
+  \tparam Point the point type of the point set, `Kernel::Point_3` for a model of `Kernel`.
+  \tparam Vector the vector type of the point set, `Kernel::Vector_3` of the same kernel.
   \param filename the file; its extension (`.ply`, `.xyz`, `.off`, `.pwn`, in any case) gives the format.
   \param point_set receives the points, their normals when the file has them, and its other PLY properties.
 

@@ -707,15 +707,17 @@ Progress progress_from(const NamedParameters& np)
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
           `CGAL::Parallel_if_available_tag` (the default); the graph is the same whatever the tag.
-  \tparam PointRange a model of `ConstRange` whose value type is the key type of `point_map`.
-  \tparam NamedParameters a sequence of named parameters.
+  \tparam PointRange a model of `ConstRange`; the value type of its iterator is the key type of
+          `point_map`.
+  \tparam NamedParameters a sequence of \ref PkgLCCHSegmentationNamedParameters "named parameters".
 
   \param points the input points.
   \param np optional named parameters among the following ones:
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map}
       \cgalParamDescription{a property map associating points to the elements of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the
+                     iterator of `PointRange` and whose value type is the `Point_3` of a CGAL kernel}
       \cgalParamDefault{`CGAL::Identity_property_map`, or the point map of a `CGAL::Point_set_3`}
     \cgalParamNEnd
     \cgalParamNBegin{number_of_neighbors}
@@ -730,11 +732,18 @@ Progress progress_from(const NamedParameters& np)
       \cgalParamType{`std::function<bool(double)>`}
       \cgalParamDefault{none}
     \cgalParamNEnd
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{unused: the graph is computed in double precision on a copy of the
+                            positions; only the type matters (see \ref PkgLCCHSegmentationNamedParameters)}
+      \cgalParamType{a model of `Kernel`}
+      \cgalParamDefault{the kernel of the value type of `point_map`}
+    \cgalParamNEnd
   \cgalNamedParamsEnd
 
   \return the graph, or an empty graph if the callback asked to stop.
   \throws Invalid_input_error if the range is empty, has at most k points, holds a
-          non-finite coordinate, or if all its points coincide.
+          non-finite coordinate or one of magnitude above 1e100, if all its points coincide, or
+          if `number_of_neighbors` is below 3.
 */
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PointRange,
           typename NamedParameters = parameters::Default_named_parameters>

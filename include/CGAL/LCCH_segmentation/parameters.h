@@ -158,7 +158,8 @@ auto append(const NPA& a, const CGAL::Named_function_parameters<T, Tag, Base>& b
                         LP::number_of_neighbors(16), LP::granularity(0.6));
   \endcode
   When a tag appears twice, the later occurrence wins.
-  \tparam NP a named-parameter chain (the other overload takes any number of chains).
+  \tparam NP a sequence of named parameters, CGAL's or the package's (the other overload takes
+          any number of them).
   \param np the chain (with several: the chains, in order).
   \return one chain holding the parameters of all.
 */
@@ -190,7 +191,8 @@ auto combine(const NP1& np1, const NP2& np2, const NPs&... nps)
 /// Number k of nearest neighbors of each point in the neighborhood graph (default 16).
 CGAL_LCCH_ADD_NAMED_PARAMETER(number_of_neighbors)
 /// The settings of every stage, a `Segmentation_options` (default: `Segmentation_options()`,
-/// the defaults the benchmark chose). Each stage function reads its own part.
+/// the defaults the benchmark chose). Each stage function that takes named parameters reads its
+/// own part.
 CGAL_LCCH_ADD_NAMED_PARAMETER(segmentation_options)
 /// How fine the parts are, in [0, 1]: 0.5 (the default) gives the defaults, lower values coarser
 /// parts, higher values finer ones (see `segment_point_set()`).

@@ -53,7 +53,8 @@ public:
 
   /// Fits the proxy to `points[indices]`, keeping the least-squares plane when its RMS
   /// distance is within `plane_preference` times the quadric's.
-  /// \tparam IndexRange a range of indices into `points`.
+  /// \tparam IndexRange a model of `ConstRange` whose value type is an integer type: indices
+  ///         into `points`.
   /// \pre at least 1 point.
   template <typename IndexRange>
   void fit(const std::vector<Point_3>& points, const IndexRange& indices, double plane_preference = 2.)
@@ -130,6 +131,7 @@ public:
   }
 
   /// Mean squared Sampson distance of `points[indices]`.
+  /// \tparam IndexRange as for `fit()`.
   template <typename IndexRange>
   double mean_squared_distance(const std::vector<Point_3>& points, const IndexRange& indices) const
   {

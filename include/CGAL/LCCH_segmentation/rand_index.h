@@ -24,7 +24,8 @@ namespace LCCH_segmentation {
   pairs on which they agree (both put the pair in one segment, or both in different ones).
   1 means identical partitions up to relabelling. Computed in O(n log n) from the contingency
   table. Labels may be any integers. Returns 1 for fewer than two points.
-  \tparam LabelA, LabelB label types, ordered by `operator<` (integers).
+  \tparam LabelA, LabelB models of `LessThanComparable` and `CopyConstructible`: integer types,
+          or any other label type ordered by `operator<`.
   \param a, b the two labellings, entry `i` of each for point `i`.
   \pre `a.size() == b.size()`
   \return the Rand index, in [0, 1].

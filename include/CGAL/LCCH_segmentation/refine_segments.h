@@ -95,8 +95,9 @@ inline std::vector<std::size_t> refine_segments(const Neighborhood_graph& graph,
          `Segmentation_options::splitting` (the splitting between rounds; set its
          `between_rounds` to false for rounds of graph cut and merging alone).
   \pre as for `boundary_graph_cut()`.
-  \throws Invalid_input_error if a setting is out of its range, or the size of `sdf` is not the
-          number of points.
+  \throws Invalid_input_error if a setting of `options` is out of its range (those of every
+          stage are checked, not only the ones read), or the size of `sdf` is not the number of
+          points.
 
   \return the segment of every point, ids `0..K-1`.
 */

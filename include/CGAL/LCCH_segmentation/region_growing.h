@@ -189,8 +189,8 @@ struct Is_unassigned
   holds, taken in decreasing order of `kind.seed_priority(i)` (ties by index, so the result is
   deterministic). From a seed `s`, a region grows breadth-first through graph entries `e` from
   a region point `i` to an unassigned neighbor `j` with `kind.may_join(s, i, j, e)`. A region with
-  fewer than `kind.minimum_region_size()` points is dissolved: its points return to the pool,
-  and they are not tried as seeds again by this call.
+  fewer than `kind.minimum_region_size()` points is dissolved: its points become unassigned
+  again, and for the rest of this call they neither seed a region nor join one.
 
   \tparam RegionKind a model of the `RegionKind` concept: `is_seed(i)`, `seed_priority(i)`,
           `may_join(seed, i, j, entry)`, `minimum_region_size()` and `kind()`.

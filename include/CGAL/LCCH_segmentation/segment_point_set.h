@@ -385,10 +385,10 @@ Segmentation_options segmentation_options(const NamedParameters& np)
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
           `CGAL::Parallel_if_available_tag` (the default).
-  \tparam PointRange a model of `ConstRange` whose value type is the key type of the maps.
-  \tparam LabelMap a model of `WritablePropertyMap` with the range's value type as key and an
-          integer type as value.
-  \tparam NamedParameters a sequence of named parameters.
+  \tparam PointRange a model of `ConstRange`; the value type of its iterator is the key type of
+          `point_map`, `normal_map` and `label_map`.
+  \tparam LabelMap a model of `LabelMap`.
+  \tparam NamedParameters a sequence of \ref PkgLCCHSegmentationNamedParameters "named parameters".
 
   \param points the input points.
   \param label_map receives the segment of every point; left untouched when the callback stops
@@ -401,12 +401,14 @@ Segmentation_options segmentation_options(const NamedParameters& np)
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map}
       \cgalParamDescription{a property map associating points to the elements of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the
+                     iterator of `PointRange` and whose value type is the `Point_3` of a CGAL kernel}
       \cgalParamDefault{`CGAL::Identity_property_map`, or the point map of a `CGAL::Point_set_3`}
     \cgalParamNEnd
     \cgalParamNBegin{normal_map}
       \cgalParamDescription{a property map associating outward normals to the elements of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Vector_3`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the
+                     iterator of `PointRange` and whose value type is the `Vector_3` of a CGAL kernel}
       \cgalParamDefault{the normal map of a `CGAL::Point_set_3` if it has one; otherwise none, and
                         normals are estimated as `estimate_normals()` does}
       \cgalParamExtra{normals need not be unit; a zero normal is an error}
@@ -450,6 +452,12 @@ Segmentation_options segmentation_options(const NamedParameters& np)
     \cgalParamNBegin{segmentation_report}
       \cgalParamDescription{receives the time and the number of regions of every stage}
       \cgalParamType{`Segmentation_report*`} \cgalParamDefault{`nullptr`: no report}
+    \cgalParamNEnd
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{unused: every stage runs in double precision on a copy of the positions
+                            and normals; only the type matters (see \ref PkgLCCHSegmentationNamedParameters)}
+      \cgalParamType{a model of `Kernel`}
+      \cgalParamDefault{the kernel of the value type of `point_map`}
     \cgalParamNEnd
   \cgalNamedParamsEnd
 

@@ -95,8 +95,10 @@ inline Simplification_method simplification_method_from_string(const std::string
 
   The settings of every stage of the method, one member per stage. The defaults are those
   chosen on the Princeton benchmark (see the manual's parameter study); `segment_point_set()`
-  takes them through the named parameter `segmentation_options`, and so does every stage
-  function, each reading its own member. `granularity` moves a few of them together.
+  takes them through the named parameter `segmentation_options`, and so do the stage functions
+  that take named parameters, each reading its own member (see
+  \ref PkgLCCHSegmentationNamedParameters); the others take their member as an option struct.
+  `granularity` moves a few of them together.
 
   Every setting has a name, `"member.field"` (`"graph_cut.smoothness"`), or `"field"` for the
   pipeline's own (`"simplification_method"`): `option_names()` lists them, `set_option()` sets
@@ -104,8 +106,9 @@ inline Simplification_method simplification_method_from_string(const std::string
 */
 struct Segmentation_options
 {
-  /// The neighbors of the jet fitting and of the orientation of normals (stage 0). Default:
-  /// none given, `number_of_neighbors`, at least 6.
+  /// The neighbors of the jet fitting of normals (stage 0); the normals are oriented along the
+  /// neighborhood graph of `number_of_neighbors`. Default: none given, `number_of_neighbors`,
+  /// at least 6.
   std::optional<std::size_t> number_of_normal_neighbors;
   /// Stage 1.
   Concave_convex_options features;

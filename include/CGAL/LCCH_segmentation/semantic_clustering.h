@@ -300,7 +300,7 @@ inline Regions semantic_clustering(const Neighborhood_graph& graph, const Concav
 /*!
   \ingroup PkgLCCHSegmentationStage2
   The same, with the settings given as named parameters.
-  \tparam NamedParameters a sequence of named parameters.
+  \tparam NamedParameters a sequence of \ref PkgLCCHSegmentationNamedParameters "named parameters".
   \param graph the neighborhood graph (stage 0).
   \param features the concave-convex features over `graph` (stage 1).
   \param np named parameters among the following ones:

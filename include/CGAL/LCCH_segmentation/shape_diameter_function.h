@@ -547,24 +547,27 @@ Sdf_options sdf_options(const NamedParameters& np)
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
           `CGAL::Parallel_if_available_tag` (the default).
-  \tparam PointRange a model of `ConstRange` whose value type is the key type of the maps.
-  \tparam SdfMap a model of `WritablePropertyMap` whose key type is the value type of
-          `PointRange` and whose value type is `double` (or constructible from it).
-  \tparam NamedParameters a sequence of named parameters.
+  \tparam PointRange a model of `ConstRange`; the value type of its iterator is the key type of
+          `point_map`, `normal_map` and `sdf_map`.
+  \tparam SdfMap a model of `ShapeDiameterMap`.
+  \tparam NamedParameters a sequence of \ref PkgLCCHSegmentationNamedParameters "named parameters".
 
   \param points the input points, with unit outward normals (see `estimate_normals()`).
   \param sdf_map the property map that receives the SDF value of every point, `no_sdf_value`
          for the points that get none.
+         \pre `sdf_map` accepts every element of `points` as a key (its size is not checked).
   \param np named parameters among the following ones:
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map}
       \cgalParamDescription{a property map associating points to the elements of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the
+                     iterator of `PointRange` and whose value type is the `Point_3` of a CGAL kernel}
       \cgalParamDefault{`CGAL::Identity_property_map`, or the point map of a `CGAL::Point_set_3`}
     \cgalParamNEnd
     \cgalParamNBegin{normal_map}
       \cgalParamDescription{a property map associating outward normals to the elements of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Vector_3`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the
+                     iterator of `PointRange` and whose value type is the `Vector_3` of a CGAL kernel}
       \cgalParamDefault{the normal map of a `CGAL::Point_set_3`; required for other ranges}
       \cgalParamExtra{normals need not be unit: they are normalized; a zero normal is an error}
     \cgalParamNEnd
@@ -587,12 +590,19 @@ Sdf_options sdf_options(const NamedParameters& np)
                             returns 0}
       \cgalParamType{`std::function<bool(double)>`} \cgalParamDefault{none}
     \cgalParamNEnd
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{unused: the rays are shot in double precision on a copy of the
+                            positions and normals; only the type matters (see
+                            \ref PkgLCCHSegmentationNamedParameters)}
+      \cgalParamType{a model of `Kernel`}
+      \cgalParamDefault{the kernel of the value type of `point_map`}
+    \cgalParamNEnd
   \cgalNamedParamsEnd
 
   \return the number of points that got a value.
   \throws Invalid_input_error if the range is empty or has at most k points, a coordinate is
-          not finite, a `CGAL::Point_set_3` has no normal map, a normal is zero or not finite,
-          all points coincide, or a parameter is out of range.
+          not finite or of magnitude above 1e100, a `CGAL::Point_set_3` has no normal map, a
+          normal is zero or not finite, all points coincide, or a parameter is out of range.
 */
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PointRange,
           typename SdfMap, typename NamedParameters = parameters::Default_named_parameters>
@@ -633,12 +643,56 @@ std::size_t compute_shape_diameter_function(const PointRange& points, SdfMap sdf
   the positions, the spacing and the neighbors, as `segment_point_set()` does. The named
   parameters are those above but `point_map` and `number_of_neighbors`, which the graph fixes.
 
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+          `CGAL::Parallel_if_available_tag` (the default).
+  \tparam PointRange a model of `ConstRange`; the value type of its iterator is the key type of
+          `normal_map` and `sdf_map`.
+  \tparam SdfMap a model of `ShapeDiameterMap`.
+  \tparam NamedParameters a sequence of \ref PkgLCCHSegmentationNamedParameters "named parameters".
+
   \param points the points of `graph`, in the same order, with outward normals.
   \param graph their neighborhood graph.
-  \param sdf_map the property map that receives the SDF value of every point.
-  \param np `normal_map`, `segmentation_options` and `callback`, as above.
+  \param sdf_map the property map that receives the SDF value of every point, `no_sdf_value`
+         for the points that get none.
+         \pre `sdf_map` accepts every element of `points` as a key (its size is not checked).
+  \param np named parameters among the following ones:
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{normal_map}
+      \cgalParamDescription{a property map associating outward normals to the elements of `points`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the
+                     iterator of `PointRange` and whose value type is the `Vector_3` of a CGAL kernel}
+      \cgalParamDefault{the normal map of a `CGAL::Point_set_3`; required for other ranges}
+      \cgalParamExtra{normals need not be unit: they are normalized; a zero normal is an error}
+    \cgalParamNEnd
+    \cgalParamNBegin{segmentation_options}
+      \cgalParamDescription{the settings of the stages; this function reads `Segmentation_options::sdf`
+                            (an `Sdf_options`: the cone, the rays, their weighting, the discs)}
+      \cgalParamType{`Segmentation_options`}
+      \cgalParamDefault{`Segmentation_options()`: as the pipeline, 10 rays from every 4th
+                        point, enough for region histograms; for the value of every point set
+                        `Sdf_options::sample_stride` to 1 (and 30 rays for single values)}
+    \cgalParamNEnd
+    \cgalParamNBegin{callback}
+      \cgalParamDescription{receives the advancement in [0,1]; returning `false` stops the
+                            computation: every point then gets `no_sdf_value` and the function
+                            returns 0}
+      \cgalParamType{`std::function<bool(double)>`} \cgalParamDefault{none}
+    \cgalParamNEnd
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{unused: the rays are shot in double precision; only the type matters
+                            (see \ref PkgLCCHSegmentationNamedParameters)}
+      \cgalParamType{a model of `Kernel`}
+      \cgalParamDefault{the kernel of the value type of `point_map`, a named parameter that this
+                        function does not otherwise read}
+      \cgalParamExtra{over a range whose elements are not CGAL points (indices), give
+                      `point_map` or `geom_traits`, or the default does not exist}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
   \return the number of points that got a value.
-  \throws Invalid_input_error if `graph` does not have as many points as the range, or as above.
+  \throws Invalid_input_error if a `CGAL::Point_set_3` has no normal map, a normal is zero or
+          not finite, `graph` does not have as many points as the range, or a setting of
+          `Sdf_options` is out of its range.
 */
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PointRange,
           typename SdfMap, typename NamedParameters = parameters::Default_named_parameters>

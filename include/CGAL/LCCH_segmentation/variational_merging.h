@@ -380,7 +380,7 @@ inline Variational_merging_report variational_merging(const Neighborhood_graph& 
 /*!
   \ingroup PkgLCCHSegmentationStage3
   The same with the settings as named parameters.
-  \tparam NamedParameters a sequence of named parameters.
+  \tparam NamedParameters a sequence of \ref PkgLCCHSegmentationNamedParameters "named parameters".
   \param graph the neighborhood graph, with the positions.
   \param regions the regions of stage 2, merged in place; ids stay contiguous.
   \param np named parameters among the following ones:
