@@ -674,14 +674,20 @@ TEST_CASE("earth mover's distance of SDF histograms", "[stage4][merging]")
   CHECK(LI::earth_movers_distance(low, half) == Approx(0.25));
 }
 
-TEST_CASE("the thickness of a region is the upper median of its SDF values", "[stage4][merging]")
+TEST_CASE("the thickness of a region is the upper median of its SDF values; a point's SDF takes the mean of the middle rays",
+          "[stage4][merging]")
 {
-  CHECK(LI::upper_median({}) == 0.);
-  CHECK(LI::upper_median({0.3}) == 0.3);
-  CHECK(LI::upper_median({0.5, 0.1, 0.3}) == 0.3);
+  CHECK(LI::median({}) == 0.);
+  CHECK(LI::median({0.3}) == 0.3);
+  CHECK(LI::median({0.5, 0.1, 0.3}) == 0.3);
   // Of an even count, the larger middle value, not their mean.
-  CHECK(LI::upper_median({0.4, 0.1, 0.2, 0.3}) == 0.3);
-  CHECK(LI::upper_median({0.2, 0.2, 0.9, 0.9}) == 0.9);
+  CHECK(LI::median({0.4, 0.1, 0.2, 0.3}) == 0.3);
+  CHECK(LI::median({0.2, 0.2, 0.9, 0.9}) == 0.9);
+  // The SDF's rule differs only for an even count.
+  CHECK(LI::median({0.5, 0.1, 0.3}, LI::Even_median::mean) == 0.3);
+  CHECK(LI::median({0.4, 0.1, 0.2, 0.3}, LI::Even_median::mean) == Approx(0.25));
+  CHECK(LI::median({0.2, 0.2, 0.9, 0.9}, LI::Even_median::mean) == Approx(0.55));
+  CHECK(LI::median({}, LI::Even_median::mean) == 0.);
 }
 
 TEST_CASE("SDF merging: equal thickness merges, different thickness does not", "[stage4][merging]")
@@ -911,5 +917,5 @@ TEST_CASE("SDF merging: a convex border through a narrow neck does not join part
   // The option's name reaches the options.
   LS::Segmentation_options all;
   LS::set_option(all, "sdf_merging.maximum_convex_thickness_ratio", "3");
-  CHECK(LI::sdf_merging_options(LP::segmentation_options(all)).maximum_convex_thickness_ratio == 3.);
+  CHECK(all.sdf_merging.maximum_convex_thickness_ratio == 3.);
 }

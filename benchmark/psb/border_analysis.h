@@ -120,7 +120,7 @@ inline std::vector<Border_pair> border_pairs(const std::vector<CGAL::LCCH_segmen
   }
   std::vector<double> median(k, 0.);
   for (std::size_t a = 0; a < k; ++a)
-    if (!thickness[a].empty()) median[a] = LI::upper_median(thickness[a]);
+    if (!thickness[a].empty()) median[a] = LI::median(thickness[a]);
   std::vector<Border_pair> out;
   for (const auto& [ab, x] : across) {
     Border_pair p;

@@ -590,7 +590,7 @@ public:
           break;
       }
       if(!values.empty())
-        m_label_log_sdf[l] = upper_median(values);
+        m_label_log_sdf[l] = median(values);
     }
   }
 

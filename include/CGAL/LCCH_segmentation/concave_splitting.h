@@ -199,11 +199,11 @@ inline double neck_ratio(const std::vector<double>& cut_at, std::size_t prefix)
   const std::size_t reach = (std::min)(prefix, m - prefix) / 2;
   if(prefix == 0 || prefix >= m || reach < 2)
     return std::numeric_limits<double>::infinity();
-  const auto median = [&](std::size_t lo, std::size_t hi) {
-    return upper_median(std::vector<double>(cut_at.begin() + std::ptrdiff_t(lo), cut_at.begin() + std::ptrdiff_t(hi) + 1));
+  const auto median_cut = [&](std::size_t lo, std::size_t hi) {
+    return median(std::vector<double>(cut_at.begin() + std::ptrdiff_t(lo), cut_at.begin() + std::ptrdiff_t(hi) + 1));
   };
-  const double before = median(prefix - reach, prefix - reach / 2);
-  const double after = median(prefix + reach / 2, (std::min)(prefix + reach, m - 1));
+  const double before = median_cut(prefix - reach, prefix - reach / 2);
+  const double after = median_cut(prefix + reach / 2, (std::min)(prefix + reach, m - 1));
   const double around = (std::min)(before, after);
   return around > 0. ? cut_at[prefix] / around : std::numeric_limits<double>::infinity();
 }

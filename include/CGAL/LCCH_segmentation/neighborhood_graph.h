@@ -513,7 +513,7 @@ inline std::vector<char> isolated_points(const Neighborhood_graph& graph, double
   std::vector<double> spacing(n);
   for(std::size_t i = 0; i < n; ++i)
     spacing[i] = graph.spacing(i);
-  const double limit = factor * upper_median(std::move(spacing));
+  const double limit = factor * median(std::move(spacing));
   for(std::size_t i = 0; i < n; ++i)
     isolated[i] = graph.spacing(i) > limit ? 1 : 0;
   return isolated;

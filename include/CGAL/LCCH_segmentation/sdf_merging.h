@@ -291,7 +291,7 @@ private:
   {
     if(m_values[r].empty())
       return;
-    m_median[r] = upper_median(m_values[r]);
+    m_median[r] = median(m_values[r]);
     std::pair<double, double> range = m_global_range;
     if(m_options.normalization == Sdf_histogram_normalization::per_region)
     {
@@ -498,15 +498,6 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
   for(std::size_t i = 0; i < n; ++i)
     result[i] = *sets.find(set_of[region_of_point[i]]);
   return relabel_by_first_appearance(result, R);
-}
-
-template <typename NamedParameters>
-Sdf_merging_options sdf_merging_options(const NamedParameters& np)
-{
-  const Sdf_merging_options o =
-    stage_options(np, [](const auto& options) { return options.sdf_merging; }, Sdf_merging_options());
-  check_sdf_merging_options(o);
-  return o;
 }
 
 } // namespace internal

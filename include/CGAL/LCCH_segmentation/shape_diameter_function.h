@@ -350,17 +350,6 @@ struct Sdf_ray
   std::size_t index;
 };
 
-// The median of a non-empty vector (reordered).
-inline double median_of(std::vector<double>& values)
-{
-  const std::size_t h = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(h), values.end());
-  double m = values[h];
-  if(values.size() % 2 == 0)
-    m = (m + *std::max_element(values.begin(), values.begin() + std::ptrdiff_t(h))) / 2.;
-  return m;
-}
-
 // Combines the valid rays of one point into its SDF value: outlier rejection on the lengths,
 // then eq. (12) or eq. (13). `rays` is in pattern order; `scratch` and `weights` are reused.
 inline double combine_rays(std::vector<Sdf_ray>& rays, const Sdf_options& options,
@@ -373,10 +362,10 @@ inline double combine_rays(std::vector<Sdf_ray>& rays, const Sdf_options& option
     scratch.clear();
     for(const Sdf_ray& r : rays)
       scratch.push_back(r.length);
-    const double median = median_of(scratch);
+    const double median = internal::median(scratch, Even_median::mean);
     for(double& s : scratch)
       s = std::abs(s - median);
-    const double mad = median_of(scratch);
+    const double mad = internal::median(scratch, Even_median::mean);
     const double tolerance = options.outlier_factor * mad;
     rays.erase(std::remove_if(rays.begin(), rays.end(),
                               [&](const Sdf_ray& r) { return std::abs(r.length - median) > tolerance; }),

@@ -163,7 +163,7 @@ inline double squared_noise_level(const std::vector<Point>& points, const Neighb
     plane.fit(points, local, 1e30); // a plane preference so large that the plane is kept
     residuals.push_back(plane.mean_squared_distance(points, local));
   }
-  return upper_median(std::move(residuals));
+  return median(std::move(residuals));
 }
 
 // The regions of stage 3 as they merge: their points, their proxies and their adjacency, as

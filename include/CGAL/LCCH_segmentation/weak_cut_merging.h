@@ -159,7 +159,7 @@ public:
       if(is_shape_diameter((*sdf)[i]))
         m_values[labels[i]].push_back((*sdf)[i]);
     for(std::size_t a = 0; a < K; ++a)
-      m_median[a] = upper_median(m_values[a]);
+      m_median[a] = median(m_values[a]);
   }
 
   // Whether the medians of a and b differ by at most `ratio`.
@@ -178,7 +178,7 @@ public:
       return;
     m_values[a].insert(m_values[a].end(), m_values[b].begin(), m_values[b].end());
     std::vector<double>().swap(m_values[b]);
-    m_median[a] = upper_median(m_values[a]);
+    m_median[a] = median(m_values[a]);
   }
 
 private:

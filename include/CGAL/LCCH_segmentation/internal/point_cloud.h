@@ -94,17 +94,27 @@ inline std::vector<std::size_t> relabel_by_first_appearance(const std::vector<st
   return out;
 }
 
-// The upper median of a set of values, the value at index size / 2 once sorted (0 for none):
-// the thickness of a region in stages 4 and 5, the typical spacing, residual or cut. (The SDF
-// of a point takes the mean of the two middle ray lengths instead, as the MAD test it feeds is
-// defined.)
-inline double upper_median(std::vector<double> values)
+// How the median of an even number of values is taken.
+enum class Even_median
+{
+  upper, // the upper of the two middle values
+  mean   // their mean
+};
+
+// The median of a set of values (0 for none): the value at index size / 2 once sorted, or for an
+// even count and `Even_median::mean` the mean of the two middle values. The upper median is the
+// thickness of a region in stages 4 and 5, the typical spacing, residual or cut; the SDF of a
+// point takes the mean, as the MAD test it feeds is defined.
+inline double median(std::vector<double> values, Even_median even = Even_median::upper)
 {
   if(values.empty())
     return 0.;
   const std::ptrdiff_t h = std::ptrdiff_t(values.size() / 2);
   std::nth_element(values.begin(), values.begin() + h, values.end());
-  return values[std::size_t(h)];
+  const double m = values[std::size_t(h)];
+  if(even == Even_median::upper || values.size() % 2 != 0)
+    return m;
+  return (m + *std::max_element(values.begin(), values.begin() + h)) / 2.;
 }
 
 // Whether a point's entry in a vector of shape diameters holds one (stage 5 reads
