@@ -1,13 +1,14 @@
 // This file is part of the LCCH_segmentation package.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Deterministic point clouds sampled on analytic solids, with the ground-truth part of every
-// point: the test data of every stage of the segmentation.
+// Deterministic point clouds sampled on analytic solids, or scanned from viewpoints, with the
+// ground-truth part of every point: the test data of every stage of the segmentation.
 
 #ifndef CGAL_LCCH_SEGMENTATION_SAMPLE_SHAPES_H
 #define CGAL_LCCH_SEGMENTATION_SAMPLE_SHAPES_H
 
 #include <CGAL/LCCH_segmentation/internal/enum_names.h>
+#include <CGAL/LCCH_segmentation/parameters.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include <cstdint>
 #include <functional>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -60,8 +62,8 @@ enum class Sample_shape { sphere, ellipsoid, torus, c_shape, table, snowman, dum
 /*!
   \ingroup PkgLCCHSegmentationUtilities
   A point cloud with exact normals and the ground-truth part of every point, as produced by
-  `generate_sample_shape()`. The three vectors have the same size; entry `i` of each describes
-  point `i`.
+  `generate_sample_shape()` and `scan_sample_shape()`. The three vectors have the same size;
+  entry `i` of each describes point `i`.
 
   \tparam Kernel a model of `Kernel`
 */
@@ -95,6 +97,11 @@ inline Vec operator+(const Vec& a, const Vec& b) { return {a[0] + b[0], a[1] + b
 inline Vec operator-(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 inline Vec operator*(double s, const Vec& a) { return {s * a[0], s * a[1], s * a[2]}; }
 inline double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec cross(const Vec& a, const Vec& b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline Vec normalized(const Vec& a) { return (1. / std::sqrt(dot(a, a))) * a; }
 
 // Only std::mt19937 raw outputs (whose sequence the standard fixes), +, -, *, / and sqrt go
 // into the positions, so that a seed gives the same cloud on every IEEE-754 platform; std
@@ -174,17 +181,30 @@ struct Surface_sample
   Vec normal;
 };
 
+// A point where a ray origin + t direction (direction of unit length) crosses a patch.
+struct Ray_hit
+{
+  double t;
+  Vec point;
+  Vec normal; // the patch's outward unit normal there
+};
+
+using Ray_intersection = std::function<void(const Vec& origin, const Vec& direction, std::vector<Ray_hit>&)>;
+
 // A surface patch of one solid. `sample` draws a point uniformly from a proposal measure of
 // total mass `proposal_area`, then keeps it with a probability that makes the kept points
 // uniform by area on the patch with density 1 / proposal_area; it returns false when it drops
 // the draw (a rejection, or a portion of the surface that is cut away). Choosing patches in
 // proportion to `proposal_area` thus samples the union of all patches uniformly by area.
+// `intersect` appends every crossing at t > 0 of a ray with the same portion of the surface
+// (exactly: a quadric or a plane in closed form, a torus as the roots of its quartic).
 struct Surface_patch
 {
   double proposal_area;
   int label;
   std::size_t solid;
   std::function<bool(Random_source&, Surface_sample&)> sample;
+  Ray_intersection intersect;
 };
 
 struct Shape_model
@@ -203,15 +223,120 @@ struct Frame
   Vec origin, u, v, w;
   Vec point(double a, double b, double c) const { return origin + a * u + b * v + c * w; }
   Vec direction(double a, double b, double c) const { return a * u + b * v + c * w; }
-  Vec local(const Vec& p) const
-  {
-    const Vec d = p - origin;
-    return {dot(d, u), dot(d, v), dot(d, w)};
-  }
+  Vec local(const Vec& p) const { return local_direction(p - origin); }
+  Vec local_direction(const Vec& d) const { return {dot(d, u), dot(d, v), dot(d, w)}; }
 };
 
 inline Frame frame_z(const Vec& origin) { return {origin, {1., 0., 0.}, {0., 1., 0.}, {0., 0., 1.}}; }
 inline Frame frame_x(const Vec& origin) { return {origin, {0., 1., 0.}, {0., 0., 1.}, {1., 0., 0.}}; }
+
+// The real roots of a t^2 + 2 b t + c, increasing (none when a = 0: the rays that need the
+// degenerate case, along a cylinder's axis, cross the caps instead). The product form avoids
+// the cancellation of the textbook formula.
+inline std::vector<double> quadratic_roots(double a, double b, double c)
+{
+  const double discriminant = b * b - a * c;
+  if(!(a != 0.) || discriminant < 0.)
+    return {};
+  const double q = -(b + (b < 0. ? -1. : 1.) * std::sqrt(discriminant));
+  if(q == 0.)
+    return {0.};
+  const double t0 = q / a, t1 = c / q;
+  return t0 < t1 ? std::vector<double>{t0, t1} : std::vector<double>{t1, t0};
+}
+
+template <std::size_t N>
+double evaluate_polynomial(const std::array<double, N>& c, double x) // c[0] + c[1] x + ...
+{
+  double value = 0.;
+  for(std::size_t i = N; i-- > 0;)
+    value = value * x + c[i];
+  return value;
+}
+
+// The roots in [lo, hi] of the polynomial of degree N - 1 with coefficients c (c[0] first),
+// increasing, each where the polynomial changes sign: between consecutive roots of the
+// derivative it is monotone, so each such interval holds at most one root, found by bisection
+// to the last bit. Roots of even multiplicity (a ray tangent to a surface) are not reported.
+// Only the four operations are used, so the roots are the same on every IEEE-754 platform.
+template <std::size_t N>
+std::vector<double> polynomial_roots(const std::array<double, N>& c, double lo, double hi)
+{
+  static_assert(N >= 2, "a polynomial of degree at least 1");
+  std::vector<double> roots;
+  if constexpr(N == 2)
+  {
+    if(c[1] != 0.)
+    {
+      const double x = -c[0] / c[1];
+      if(x >= lo && x <= hi)
+        roots.push_back(x);
+    }
+  }
+  else
+  {
+    std::array<double, N - 1> derivative;
+    for(std::size_t i = 1; i < N; ++i)
+      derivative[i - 1] = double(i) * c[i];
+    std::vector<double> ends = {lo};
+    for(const double x : polynomial_roots(derivative, lo, hi))
+      if(x > ends.back())
+        ends.push_back(x);
+    if(hi > ends.back())
+      ends.push_back(hi);
+    for(std::size_t k = 0; k + 1 < ends.size(); ++k)
+    {
+      double a = ends[k], b = ends[k + 1];
+      double fa = evaluate_polynomial(c, a);
+      const double fb = evaluate_polynomial(c, b);
+      if(fa == 0. || fb == 0.)
+      {
+        const double x = fa == 0. ? a : b;
+        if(roots.empty() || roots.back() != x)
+          roots.push_back(x);
+        if(fa == 0. && fb == 0.)
+          roots.push_back(b);
+        continue;
+      }
+      if((fa < 0.) == (fb < 0.))
+        continue;
+      for(int iteration = 0; iteration < 200; ++iteration) // about 60 for an interval of unit size
+      {
+        const double m = a + 0.5 * (b - a);
+        if(!(m > a && m < b))
+          break;
+        const double fm = evaluate_polynomial(c, m);
+        if(fm == 0.)
+        {
+          a = b = m;
+          break;
+        }
+        if((fm < 0.) == (fa < 0.))
+        {
+          a = m;
+          fa = fm;
+        }
+        else
+          b = m;
+      }
+      roots.push_back(a);
+    }
+  }
+  return roots;
+}
+
+// The crossings of the ray o + t d (d of unit length) with the sphere.
+inline void intersect_sphere(const Vec& center, double radius, const Vec& o, const Vec& d,
+                             std::vector<Ray_hit>& hits)
+{
+  const Vec q = o - center;
+  for(const double t : quadratic_roots(1., dot(q, d), dot(q, q) - radius * radius))
+    if(t > 0.)
+    {
+      const Vec p = o + t * d;
+      hits.push_back({t, p, normalized(p - center)});
+    }
+}
 
 inline std::function<bool(const Vec&)> sphere_interior(const Vec& center, double radius)
 {
@@ -225,6 +350,9 @@ inline Surface_patch sphere_patch(const Vec& center, double radius, int label, s
             s.normal = random.unit_vector_3();
             s.point = center + radius * s.normal;
             return true;
+          },
+          [=](const Vec& o, const Vec& d, std::vector<Ray_hit>& hits) {
+            intersect_sphere(center, radius, o, d, hits);
           }};
 }
 
@@ -239,6 +367,18 @@ inline Surface_patch cylinder_wall_patch(const Frame& f, double r, double w0, do
             s.point = f.point(r * c[0], r * c[1], random.uniform(w0, w1));
             s.normal = f.direction(outward ? c[0] : -c[0], outward ? c[1] : -c[1], 0.);
             return true;
+          },
+          [=](const Vec& o, const Vec& d, std::vector<Ray_hit>& hits) {
+            const Vec q = f.local(o), e = f.local_direction(d);
+            for(const double t : quadratic_roots(e[0] * e[0] + e[1] * e[1], q[0] * e[0] + q[1] * e[1],
+                                                 q[0] * q[0] + q[1] * q[1] - r * r))
+            {
+              const Vec p = q + t * e;
+              if(!(t > 0. && p[2] >= w0 && p[2] <= w1))
+                continue;
+              const double rho = std::sqrt(p[0] * p[0] + p[1] * p[1]) * (outward ? 1. : -1.);
+              hits.push_back({t, o + t * d, f.direction(p[0] / rho, p[1] / rho, 0.)});
+            }
           }};
 }
 
@@ -255,6 +395,16 @@ inline Surface_patch annulus_patch(const Frame& f, double r0, double r1, double 
             s.point = f.point(r1 * d[0], r1 * d[1], w0);
             s.normal = f.direction(0., 0., normal_up ? 1. : -1.);
             return true;
+          },
+          [=](const Vec& o, const Vec& d, std::vector<Ray_hit>& hits) {
+            const Vec q = f.local(o), e = f.local_direction(d);
+            if(e[2] == 0.)
+              return;
+            const double t = (w0 - q[2]) / e[2];
+            const Vec p = q + t * e;
+            const double rho2 = p[0] * p[0] + p[1] * p[1];
+            if(t > 0. && rho2 >= r0 * r0 && rho2 <= r1 * r1)
+              hits.push_back({t, f.point(p[0], p[1], w0), f.direction(0., 0., normal_up ? 1. : -1.)});
           }};
 }
 
@@ -293,6 +443,39 @@ inline Surface_patch torus_patch(const Frame& f, double R, double r,
               return false;
             s.normal = f.direction(t[0] * a[0], t[0] * a[1], t[1]);
             return true;
+          },
+          [=](const Vec& o, const Vec& d, std::vector<Ray_hit>& hits) {
+            const Vec q = f.local(o), e = f.local_direction(d);
+            // The quartic is solved from where the ray enters the torus' bounding sphere, so
+            // that its coefficients are of the torus' size whatever the distance of o.
+            const double t_closest = -dot(q, e);
+            const Vec m = q + t_closest * e;
+            const double outer2 = (R + r) * (R + r);
+            if(dot(m, m) >= outer2)
+              return;
+            const double half_chord = std::sqrt(outer2 - dot(m, m));
+            const double start = t_closest - half_chord;
+            const Vec s0 = q + start * e;
+            // |s0 + x e|^2 = x^2 + 2 b x + c; the torus is (|p|^2 + R^2 - r^2)^2 = 4 R^2 (p_u^2 + p_v^2).
+            const double b = dot(s0, e), c = dot(s0, s0) + R * R - r * r, R4 = 4. * R * R;
+            const std::array<double, 5> quartic = {c * c - R4 * (s0[0] * s0[0] + s0[1] * s0[1]),
+                                                   4. * b * c - 2. * R4 * (s0[0] * e[0] + s0[1] * e[1]),
+                                                   4. * b * b + 2. * c - R4 * (e[0] * e[0] + e[1] * e[1]), 4. * b, 1.};
+            for(const double x : polynomial_roots(quartic, std::max(0., -start), 2. * half_chord))
+            {
+              const double t = start + x;
+              const Vec p = s0 + x * e;
+              const double rho = std::sqrt(p[0] * p[0] + p[1] * p[1]);
+              if(!(t > 0. && rho > 0.))
+                continue;
+              const std::array<double, 2> around_axis = {p[0] / rho, p[1] / rho};
+              const Vec point = o + t * d;
+              if(keep && !keep(point, around_axis))
+                continue;
+              const Vec n = {p[0] - R * around_axis[0], p[1] - R * around_axis[1], p[2]};
+              const double length = std::sqrt(dot(n, n));
+              hits.push_back({t, point, f.direction(n[0] / length, n[1] / length, n[2] / length)});
+            }
           }};
 }
 
@@ -336,6 +519,19 @@ inline Shape_model ellipsoid_model()
                          s.point = {axes[0] * u[0], axes[1] * u[1], axes[2] * u[2]};
                          s.normal = (1. / l) * g;
                          return true;
+                       },
+                       [=](const Vec& o, const Vec& d, std::vector<Ray_hit>& hits) {
+                         // In the coordinates divided by the semi-axes the ellipsoid is the unit sphere.
+                         const Vec q = {o[0] / axes[0], o[1] / axes[1], o[2] / axes[2]};
+                         const Vec e = {d[0] / axes[0], d[1] / axes[1], d[2] / axes[2]};
+                         for(const double t : quadratic_roots(dot(e, e), dot(q, e), dot(q, q) - 1.))
+                           if(t > 0.)
+                           {
+                             const Vec p = o + t * d;
+                             const Vec gradient = {p[0] / (axes[0] * axes[0]), p[1] / (axes[1] * axes[1]),
+                                                   p[2] / (axes[2] * axes[2])};
+                             hits.push_back({t, p, normalized(gradient)});
+                           }
                        }});
   m.bbox_min = {-axes[0], -axes[1], -axes[2]};
   m.bbox_max = axes;
@@ -406,6 +602,19 @@ inline Shape_model table_model()
                              s.normal = {0., 0., 0.};
                              s.normal[axis] = upper ? 1. : -1.;
                              return true;
+                           },
+                           [=](const Vec& o, const Vec& d, std::vector<Ray_hit>& hits) {
+                             if(d[axis] == 0.)
+                               return;
+                             const double t = ((upper ? top_max[axis] : top_min[axis]) - o[axis]) / d[axis];
+                             Vec p = o + t * d;
+                             p[axis] = upper ? top_max[axis] : top_min[axis];
+                             if(!(t > 0. && p[a] >= top_min[a] && p[a] <= top_max[a] && p[b] >= top_min[b] &&
+                                  p[b] <= top_max[b]))
+                               return;
+                             Vec n = {0., 0., 0.};
+                             n[axis] = upper ? 1. : -1.;
+                             hits.push_back({t, p, n});
                            }});
     }
   const std::array<std::array<double, 2>, 4> legs = {{{-0.5, -0.3}, {0.5, -0.3}, {-0.5, 0.3}, {0.5, 0.3}}};
@@ -490,7 +699,7 @@ inline Shape_model cup_model()
   return m;
 }
 
-inline Shape_model shape_model(Sample_shape shape)
+inline Shape_model shape_model(Sample_shape shape, const char* function = "generate_sample_shape()")
 {
   switch(shape)
   {
@@ -503,7 +712,7 @@ inline Shape_model shape_model(Sample_shape shape)
   case Sample_shape::dumbbell: return dumbbell_model();
   case Sample_shape::cup: return cup_model();
   }
-  throw std::invalid_argument("generate_sample_shape(): unknown Sample_shape value " +
+  throw std::invalid_argument(std::string(function) + ": unknown Sample_shape value " +
                               std::to_string(static_cast<int>(shape)));
 }
 
@@ -515,6 +724,123 @@ inline const std::vector<std::pair<Sample_shape, const char*>>& shape_names()
       {Sample_shape::table, "table"},   {Sample_shape::snowman, "snowman"},
       {Sample_shape::dumbbell, "dumbbell"}, {Sample_shape::cup, "cup"}};
   return names;
+}
+
+// The first point where the ray o + t d enters the solid: the nearest crossing of a patch that
+// is not hidden inside another primitive, the same rule as the sampler's.
+inline bool first_hit(const Shape_model& model, const Vec& o, const Vec& d, std::vector<Ray_hit>& hits,
+                      Ray_hit& hit, int& label)
+{
+  bool found = false;
+  for(const Surface_patch& patch : model.patches)
+  {
+    hits.clear();
+    patch.intersect(o, d, hits);
+    for(const Ray_hit& h : hits)
+    {
+      if(found && !(h.t < hit.t))
+        continue;
+      bool hidden = false;
+      for(std::size_t j = 0; j < model.solid_interiors.size() && !hidden; ++j)
+        hidden = j != patch.solid && model.solid_interiors[j](h.point);
+      if(hidden)
+        continue;
+      found = true;
+      hit = h;
+      label = patch.label;
+    }
+  }
+  return found;
+}
+
+inline std::string point_text(const Vec& p)
+{
+  std::ostringstream text;
+  text << "(" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+  return text.str();
+}
+
+struct Scan_point
+{
+  Vec point, normal;
+  int label;
+};
+
+// The scan of scan_sample_shape(), in double: validates the input, then one pinhole camera per
+// viewpoint.
+inline std::vector<Scan_point> scan(Sample_shape shape, const std::vector<Vec>& viewpoints,
+                                    std::size_t resolution, double noise, std::uint32_t seed, int& number_of_parts)
+{
+  const std::string function = "scan_sample_shape(): ";
+  const Shape_model model = shape_model(shape, "scan_sample_shape()");
+  const std::string name = enum_to_name(shape_names(), shape, "Sample_shape");
+  number_of_parts = model.number_of_parts;
+  if(viewpoints.empty())
+    throw Invalid_input_error(function + "no viewpoint: Scan_options::viewpoints is empty");
+  if(resolution == 0)
+    throw Invalid_input_error(function +
+                              "Scan_options::resolution must be at least 1 (rays per side of the image), got 0");
+  if(!(std::isfinite(noise) && noise >= 0.))
+  {
+    std::ostringstream text;
+    text << noise;
+    throw Invalid_input_error(function + "Scan_options::noise must be finite and non-negative, got " + text.str());
+  }
+  const Vec center = 0.5 * (model.bbox_min + model.bbox_max);
+  const Vec diagonal = model.bbox_max - model.bbox_min;
+  const double radius = 0.5 * std::sqrt(dot(diagonal, diagonal));
+  for(std::size_t i = 0; i < viewpoints.size(); ++i)
+  {
+    const Vec& e = viewpoints[i];
+    const std::string which = function + "viewpoint " + std::to_string(i) + " " + point_text(e);
+    if(!(std::isfinite(e[0]) && std::isfinite(e[1]) && std::isfinite(e[2])))
+      throw Invalid_input_error(which + " is not finite");
+    for(const auto& inside : model.solid_interiors)
+      if(inside(e))
+        throw Invalid_input_error(which + " lies inside the " + name);
+    if(!(dot(e - center, e - center) > radius * radius))
+    {
+      std::ostringstream text;
+      text << which << " lies inside the bounding sphere of the " << name << ", center " << point_text(center)
+           << ", radius " << radius << ": the scanner must see the whole shape";
+      throw Invalid_input_error(text.str());
+    }
+  }
+
+  const double sigma = noise * 2. * radius;
+  Random_source random(seed);
+  Random_source noise_random(seed ^ 0x9e3779b9u);
+  std::vector<Scan_point> points;
+  std::vector<Ray_hit> hits;
+  for(const Vec& e : viewpoints)
+  {
+    // The image plane at distance 1 along the axis toward the center; its square image
+    // [-s, s]^2 holds the disc that the bounding sphere's tangent cone cuts in it.
+    const Vec to_center = center - e;
+    const double distance2 = dot(to_center, to_center);
+    const Vec forward = (1. / std::sqrt(distance2)) * to_center;
+    const double s = radius / std::sqrt(distance2 - radius * radius);
+    // The image's up: z made orthogonal to the view axis, or x when the view is nearly vertical.
+    const Vec reference = std::abs(forward[2]) > 0.9 ? Vec{1., 0., 0.} : Vec{0., 0., 1.};
+    const Vec right = normalized(cross(forward, reference));
+    const Vec up = cross(right, forward);
+    const double pixel = 2. * s / double(resolution);
+    for(std::size_t row = 0; row < resolution; ++row)
+      for(std::size_t column = 0; column < resolution; ++column)
+      {
+        // One ray through a uniform point of each pixel (stratified jitter).
+        const double x = -s + (double(column) + random.uniform()) * pixel;
+        const double y = -s + (double(row) + random.uniform()) * pixel;
+        const Vec d = normalized(forward + x * right + y * up);
+        Ray_hit hit;
+        int label = 0;
+        if(!first_hit(model, e, d, hits, hit, label))
+          continue;
+        const Vec point = sigma > 0. ? hit.point + (sigma * noise_random.gaussian()) * d : hit.point;
+        points.push_back({point, hit.normal, label});
+      }
+  }
+  return points;
 }
 
 } // namespace sample_shapes
@@ -599,6 +925,108 @@ Labeled_point_cloud<Kernel> generate_sample_shape(Sample_shape shape, std::size_
     cloud.points.emplace_back(point[0], point[1], point[2]);
     cloud.normals.emplace_back(s.normal[0], s.normal[1], s.normal[2]);
     cloud.labels.push_back(patch.label);
+  }
+  return cloud;
+}
+
+/*!
+  \ingroup PkgLCCHSegmentationUtilities
+  The scanner of `scan_sample_shape()`: where it stands, how many rays it shoots, how noisy its
+  depths are.
+
+  \tparam Kernel a model of `Kernel`
+*/
+template <typename Kernel = CGAL::Exact_predicates_inexact_constructions_kernel>
+struct Scan_options
+{
+  /// The positions of the scanner, at least one. Each must be finite and lie outside the
+  /// shape's bounding sphere, the sphere circumscribing the axis-aligned box of the dimensions
+  /// given with `Sample_shape` (for the `table`: center (0, 0, 0.4), radius
+  /// \f$\sqrt{0.68} \approx 0.82\f$). No default.
+  std::vector<typename Kernel::Point_3> viewpoints;
+
+  /// Rays per side of each viewpoint's square image, at least 1: each viewpoint shoots
+  /// `resolution`\f$^2\f$ rays, of which those that miss the shape give no point. Default 128.
+  std::size_t resolution = 128;
+
+  /// The standard deviation of a Gaussian displacement of each point along its ray, as a
+  /// fraction of the diagonal of the shape's exact bounding box (the unit of the `noise` of
+  /// `generate_sample_shape()`); finite, non-negative. Default 0: the points lie on the surface.
+  double noise = 0.;
+};
+
+/*!
+  \ingroup PkgLCCHSegmentationUtilities
+  Scans the solid `shape` (see `Sample_shape`) from each of `options.viewpoints` with a virtual
+  depth camera, with the exact outward unit normal and the ground-truth part of each point: a
+  point cloud with occlusions, holes and uneven density, as a scanner sees the solid.
+
+  From each viewpoint \f$e\f$, a pinhole camera looks at the center of the shape's bounding
+  sphere; its square image, at distance 1, just holds the disc that the sphere's tangent cone
+  cuts in it (half-side \f$\tan\alpha = \rho / \sqrt{D^2 - \rho^2}\f$, with \f$\rho\f$ the
+  radius of the sphere and \f$D\f$ the distance of \f$e\f$ to its center), so that the whole
+  shape is in view whatever the distance. The image is cut into `resolution` \f$\times\f$
+  `resolution` square pixels, and one ray is shot from \f$e\f$ through a uniformly random point
+  of each pixel (stratified jitter). Each ray gives the first point where it enters the solid,
+  computed exactly on the analytic surfaces (a quadric or a plane in closed form; a torus as
+  the first root of its quartic, by bisection to the last bit): the surface hidden behind
+  another part, or behind the shape itself, gets no point. That point is moved along the ray by
+  a Gaussian of standard deviation `options.noise` times the bounding-box diagonal; its normal
+  and label are those of the surface where the ray entered.
+
+  There is no dropping of points: the density falls with the distance and the grazing angle
+  because the rays do, as a depth camera's. On the surface, seen from a viewpoint at distance
+  \f$r\f$ under the angle \f$\theta\f$ between the ray and the normal, there are
+  \f[ \frac{\mathtt{resolution}^2}{4 \tan^2\alpha} \; \frac{\cos\theta}{r^2 \cos^3\varphi} \f]
+  points per unit area on average, \f$\varphi\f$ the angle between the ray and the camera's axis
+  (the pinhole's factor \f$1/\cos^3\varphi\f$ is at most \f$(1 + \tan^2\alpha)^{3/2}\f$).
+
+  The scans of several viewpoints are concatenated in their order, each in the order of its
+  pixels; points where scans overlap are kept from each. The result depends only on `shape`,
+  `options` and `seed`, and is the same on every IEEE-754 platform: as for
+  `generate_sample_shape()`, the rays and their hits use only the four operations and
+  `std::sqrt`, the random numbers are converted from `std::mt19937`'s raw outputs, and the noise
+  (one `std::log` per point) has its own random stream, so that the same seed with and without
+  noise gives the same points, displaced or not, with the same normals and labels.
+
+  \tparam Kernel a model of `Kernel`; computations are done in `double` and converted to
+          `Kernel::Point_3` and `Kernel::Vector_3`
+
+  \param shape the solid to scan
+  \param options the viewpoints, the resolution and the noise of the scanner
+  \param seed the seed of the random numbers (the jitter of the rays and the noise)
+
+  \return the cloud: `points`, `normals` the exact outward unit normals at the undisplaced
+          points (they face the viewpoint that saw the point: \f$n \cdot (e - p) \ge 0\f$, the
+          ray entering the solid there), `labels` in `0 .. number_of_parts - 1`. A scan whose
+          rays all miss the shape (possible only at a very low `resolution`) gives an empty cloud
+          whose `number_of_parts` is still set.
+
+  \throws Invalid_input_error naming the problem if `options.viewpoints` is empty, if a
+          viewpoint is not finite, lies inside the solid or inside its bounding sphere, if
+          `options.resolution` is 0, or if `options.noise` is negative or not finite
+  \throws std::invalid_argument if `shape` is not one of the enumerators of `Sample_shape`
+*/
+template <typename Kernel>
+Labeled_point_cloud<Kernel> scan_sample_shape(Sample_shape shape, const Scan_options<Kernel>& options,
+                                              unsigned int seed = 1)
+{
+  namespace ss = internal::sample_shapes;
+  std::vector<ss::Vec> viewpoints;
+  for(const typename Kernel::Point_3& e : options.viewpoints)
+    viewpoints.push_back({CGAL::to_double(e.x()), CGAL::to_double(e.y()), CGAL::to_double(e.z())});
+  Labeled_point_cloud<Kernel> cloud;
+  const std::vector<ss::Scan_point> points =
+      ss::scan(shape, viewpoints, options.resolution, options.noise, static_cast<std::uint32_t>(seed),
+               cloud.number_of_parts);
+  cloud.points.reserve(points.size());
+  cloud.normals.reserve(points.size());
+  cloud.labels.reserve(points.size());
+  for(const ss::Scan_point& p : points)
+  {
+    cloud.points.emplace_back(p.point[0], p.point[1], p.point[2]);
+    cloud.normals.emplace_back(p.normal[0], p.normal[1], p.normal[2]);
+    cloud.labels.push_back(p.label);
   }
   return cloud;
 }
