@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -49,6 +50,8 @@ void usage(std::ostream& out)
          "                          4 SDF merging, 5 graph cut; default 5) and write its regions\n"
          "  --mesh-samples N        points sampled on a mesh input (default 20000)\n"
          "  --estimate-normals      estimate normals even if the input has some\n"
+         "  --viewpoint X,Y,Z       the position a one-sided scan was taken from: estimated normals\n"
+         "                          point toward it (default: outward of a closed surface)\n"
          "  --granularity G         how fine the parts are, in [0, 1]: 0.5 (default) the benchmark's\n"
          "                          defaults, lower coarser, higher finer\n"
          "  --option NAME=VALUE     a setting of the stages by its name (repeatable), e.g.\n"
@@ -73,6 +76,22 @@ double parse_number(const std::string& flag, const char* text)
   if(end == text || *end != '\0' || !std::isfinite(v))
     throw std::invalid_argument(flag + " expects a number, got '" + text + "'");
   return v;
+}
+
+// X,Y,Z: three finite numbers.
+Point_set::Point_3 parse_point(const std::string& flag, const std::string& text)
+{
+  std::array<double, 3> c{};
+  std::size_t from = 0;
+  for(std::size_t a = 0; a < 3; ++a)
+  {
+    const std::size_t comma = a < 2 ? text.find(',', from) : text.size();
+    if(comma == std::string::npos || (a == 2 && text.find(',', from) != std::string::npos))
+      throw std::invalid_argument(flag + " expects X,Y,Z, got '" + text + "'");
+    c[a] = parse_number(flag, text.substr(from, comma - from).c_str());
+    from = comma + 1;
+  }
+  return Point_set::Point_3(c[0], c[1], c[2]);
 }
 
 // An integer option in [low, high]: a cast of an out-of-range double is undefined behaviour.
@@ -168,6 +187,7 @@ int main(int argc, char** argv)
   int simplification_size = int(LS::default_simplification_size);
   LS::Segmentation_options options;
   bool force_normals = false, sequential = false, quiet = false;
+  std::optional<Point_set::Point_3> viewpoint;
   try
   {
     for(int a = 1; a < argc; ++a)
@@ -213,6 +233,8 @@ int main(int argc, char** argv)
         options.simplification_method = LS::simplification_method_from_string(value()); // the error lists the names
       else if(arg == "--seed")
         seed = (unsigned int)(parse_integer(arg, value(), 0., 4294967295.));
+      else if(arg == "--viewpoint")
+        viewpoint = parse_point(arg, value());
       else if(arg == "--estimate-normals")
         force_normals = true;
       else if(arg == "--sequential")
@@ -275,7 +297,8 @@ int main(int argc, char** argv)
     LS::Segmentation_report report;
     const auto np = LP::combine(LP::callback(progress), LP::number_of_neighbors(k), LP::last_stage(last_stage),
                                 LP::segmentation_report(&report), LP::segmentation_options(options),
-                                LP::granularity(granularity), LP::simplification_size(simplification_size));
+                                LP::granularity(granularity), LP::simplification_size(simplification_size),
+                                LP::viewpoint(viewpoint));
     CGAL::Real_timer timer;
     timer.start();
     const std::size_t K = sequential ? LS::segment_point_set<CGAL::Sequential_tag>(points, label, np)

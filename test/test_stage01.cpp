@@ -479,6 +479,59 @@ TEST_CASE("Every disconnected object gets outward normals", "[stage0][normals]")
   CHECK(double(good_b) / double(b.points.size()) >= 0.99);
 }
 
+TEST_CASE("With a viewpoint, the normals of a one-sided scan face the scanner, wherever the cloud lies",
+          "[stage0][normals][scan]")
+{
+  // The table from one side: its top and two sides of each leg, an open surface.
+  LS::Scan_options<K> scan;
+  const Point eye(2.5, -1.5, 1.6);
+  scan.viewpoints = {eye};
+  scan.resolution = 120;
+  const auto cloud = LS::scan_sample_shape(LS::Sample_shape::table, scan, 3);
+  REQUIRE(cloud.points.size() > 2000);
+  const auto normals_from = [&](const Vector& shift, const Point& viewpoint) {
+    Pwn_vector pts;
+    for(const Point& p : cloud.points)
+      pts.emplace_back(p + shift, Vector(0., 0., 0.));
+    LS::estimate_normals(pts, LP::combine(pwn_parameters(), LP::viewpoint(viewpoint)));
+    std::vector<Vector> normals;
+    for(const auto& pn : pts)
+      normals.push_back(pn.second);
+    return normals;
+  };
+  const std::vector<Vector> toward = normals_from(Vector(0., 0., 0.), eye);
+  std::size_t facing = 0;
+  for(std::size_t i = 0; i < toward.size(); ++i)
+    facing += toward[i] * cloud.normals[i] > 0.; // the scan's exact normals face the scanner
+  CHECK(double(facing) / double(toward.size()) >= 0.99);
+  // Far from the origin, the viewpoint moves with the cloud into the stages' frame.
+  const Vector far(1e6, -2e6, 5e5);
+  const std::vector<Vector> moved = normals_from(far, eye + far);
+  std::size_t same_side = 0;
+  for(std::size_t i = 0; i < toward.size(); ++i)
+    same_side += toward[i] * moved[i] > 0.;
+  CHECK(same_side == toward.size());
+  // From the other side of the table the same points are seen from behind: every normal flips.
+  const Point behind = CGAL::ORIGIN + (Point(0., 0., 0.8) - eye);
+  const std::vector<Vector> away = normals_from(Vector(0., 0., 0.), behind);
+  std::size_t flipped = 0;
+  for(std::size_t i = 0; i < toward.size(); ++i)
+    flipped += away[i] == -toward[i];
+  CHECK(flipped == toward.size());
+  // The graph overload reads the viewpoint in the range's frame too.
+  Pwn_vector pts;
+  for(const Point& p : cloud.points)
+    pts.emplace_back(p + far, Vector(0., 0., 0.));
+  const LS::Neighborhood_graph graph = LS::build_neighborhood_graph(pts, pwn_parameters());
+  LS::estimate_normals(pts, graph, LP::combine(pwn_parameters(), LP::viewpoint(eye + far)));
+  for(std::size_t i = 0; i < pts.size(); ++i)
+    REQUIRE(pts[i].second == moved[i]);
+  // A viewpoint that is not finite is an error that names it.
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH(normals_from(Vector(0., 0., 0.), Point(0., inf, 0.)), Catch::Contains("the viewpoint"));
+  CHECK_THROWS_WITH(normals_from(Vector(0., 0., 0.), Point(std::nan(""), 0., 0.)), Catch::Contains("is not finite"));
+}
+
 TEST_CASE("estimate_normals on the graph of stage 0 gives the normals it gives alone", "[stage0][normals]")
 {
   const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::snowman, 3000, 4);

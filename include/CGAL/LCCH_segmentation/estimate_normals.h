@@ -83,6 +83,29 @@ inline void orient_outward(const std::vector<Point>& points, const Neighborhood_
       normals[i] = -normals[i];
 }
 
+// Flips, per connected component of `graph`, all normals when they point away from the
+// `viewpoint` a scan was taken from. Every point the scanner saw faces it, but near the
+// silhouette a fitted normal may lean past the line of sight: each point votes with the cosine
+// between its normal and its line of sight, weighted by its area, so grazing points, whose
+// side is uncertain, weigh least.
+inline void orient_toward(const std::vector<Point>& points, const Neighborhood_graph& graph, const Point& viewpoint,
+                          std::vector<Vector>& normals)
+{
+  std::vector<std::size_t> component;
+  const std::size_t count = graph.connected_components(component);
+  std::vector<double> vote(count, 0.);
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Vector sight = viewpoint - points[i];
+    const double length = std::sqrt(sight.squared_length());
+    if(length > 0.)
+      vote[component[i]] += graph.spacing(i) * graph.spacing(i) * (normals[i] * sight) / length;
+  }
+  for(std::size_t i = 0; i < points.size(); ++i)
+    if(vote[component[i]] < 0.)
+      normals[i] = -normals[i];
+}
+
 // Consistent orientation by propagation along a minimum spanning tree of the kNN graph, as in
 // CGAL::mst_orient_normals() (Hoppe et al. 1992), with one change that CGAL's function does
 // not allow: its Riemannian graph weighs an edge 1 - |n_i . n_j|, which is smallest between
@@ -182,11 +205,12 @@ struct Jet_fitting_qr_traits
   }
 };
 
-// Jet-fitted normals, oriented along a spanning tree, then outward per component of `graph`.
-// The jet fitting, the long part, reports to `progress`; throws Cancelled when it asks to stop.
+// Jet-fitted normals, oriented along a spanning tree, then per component of `graph` outward,
+// or toward `viewpoint` (in the graph's frame) when there is one. The jet fitting, the long
+// part, reports to `progress`; throws Cancelled when it asks to stop.
 template <typename ConcurrencyTag>
 void estimate_normals(const Neighborhood_graph& graph, std::size_t k, std::vector<Vector>& normals,
-                      const Progress& progress = Progress())
+                      const Progress& progress = Progress(), const std::optional<Point>& viewpoint = std::nullopt)
 {
   typedef Neighborhood_graph::Index Index;
   const std::vector<Point>& points = graph.points();
@@ -284,7 +308,10 @@ void estimate_normals(const Neighborhood_graph& graph, std::size_t k, std::vecto
   }
 
   orient_along_spanning_tree(points, graph, normals);
-  orient_outward(points, graph, normals);
+  if(viewpoint)
+    orient_toward(points, graph, *viewpoint, normals);
+  else
+    orient_outward(points, graph, normals);
 }
 
 // The neighbors of the jet fitting: `requested`, or number_of_neighbors but at least 6. A
@@ -300,6 +327,34 @@ inline std::size_t number_of_normal_neighbors(const std::optional<std::size_t>& 
 }
 
 // The same with the setting read from `np`, for a graph of `k` neighbors.
+inline std::optional<Point> viewpoint_in_frame(const CGAL::internal_np::Param_not_found&, const Position_frame&)
+{
+  return std::nullopt;
+}
+
+template <typename P>
+std::optional<Point> viewpoint_in_frame(const P& viewpoint, const Position_frame& frame)
+{
+  const Point v = to_internal_point(viewpoint);
+  if(!(std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z())))
+    throw Invalid_input_error("the viewpoint (" + std::to_string(v.x()) + ", " + std::to_string(v.y()) + ", " +
+                              std::to_string(v.z()) + ") is not finite");
+  return frame(v);
+}
+
+template <typename P>
+std::optional<Point> viewpoint_in_frame(const std::optional<P>& viewpoint, const Position_frame& frame)
+{
+  return viewpoint ? viewpoint_in_frame(*viewpoint, frame) : std::nullopt;
+}
+
+// The `viewpoint` named parameter moved into `frame`, the frame of the points, if there is one.
+template <typename NamedParameters>
+std::optional<Point> viewpoint(const NamedParameters& np, const Position_frame& frame)
+{
+  return viewpoint_in_frame(CGAL::parameters::get_parameter(np, internal_np::viewpoint), frame);
+}
+
 template <typename NamedParameters>
 std::size_t number_of_normal_neighbors(const NamedParameters& np, std::size_t k)
 {
@@ -386,6 +441,12 @@ void prepare_normal_map(CGAL::Point_set_3<P, V>& points)
       \cgalParamType{`Segmentation_options`}
       \cgalParamDefault{`Segmentation_options()`: as many neighbors as `number_of_neighbors`, at least 6}
     \cgalParamNEnd
+    \cgalParamNBegin{viewpoint}
+      \cgalParamDescription{the position a scan was taken from: the normals of each connected part
+                            point toward it instead of outward of a closed surface}
+      \cgalParamType{a `Point_3` of any CGAL kernel, with finite coordinates}
+      \cgalParamDefault{none: outward, by the divergence test}
+    \cgalParamNEnd
     \cgalParamNBegin{geom_traits}
       \cgalParamDescription{the kernel whose `Vector_3` is the type of the normals written to
                             `normal_map`; nothing is computed with it: the normals are computed in
@@ -413,9 +474,10 @@ void estimate_normals(PointRange& points, const NamedParameters& np = parameters
   const std::size_t k = internal::number_of_neighbors(np);
   const std::size_t k_normals = internal::number_of_normal_neighbors(np, k);
   internal::check_point_count(copy, (std::max)(k, k_normals));
+  const std::optional<internal::Point> viewpoint = internal::viewpoint(np, internal::position_frame(copy));
   const Neighborhood_graph graph = internal::build_neighborhood_graph<ConcurrencyTag>(std::move(copy), k);
   std::vector<internal::Vector> normals;
-  internal::estimate_normals<ConcurrencyTag>(graph, k_normals, normals);
+  internal::estimate_normals<ConcurrencyTag>(graph, k_normals, normals, internal::Progress(), viewpoint);
   internal::write_normals(points, normals, np);
 }
 
@@ -453,6 +515,12 @@ void estimate_normals(PointRange& points, const NamedParameters& np = parameters
       \cgalParamExtra{up to the graph's `k` the jet fitting takes its neighbors from the graph;
                       above it, `CGAL::jet_estimate_normals()` searches them}
     \cgalParamNEnd
+    \cgalParamNBegin{viewpoint}
+      \cgalParamDescription{the position a scan was taken from: the normals of each connected part
+                            point toward it instead of outward of a closed surface}
+      \cgalParamType{a `Point_3` of any CGAL kernel, with finite coordinates}
+      \cgalParamDefault{none: outward, by the divergence test}
+    \cgalParamNEnd
     \cgalParamNBegin{geom_traits}
       \cgalParamDescription{the kernel whose `Vector_3` is the type of the normals written to
                             `normal_map`; nothing is computed with it}
@@ -479,8 +547,16 @@ void estimate_normals(PointRange& points, const Neighborhood_graph& graph,
   internal::prepare_normal_map(points);
   const std::size_t k_normals = internal::number_of_normal_neighbors(np, graph.k());
   internal::check_point_count(graph.points(), k_normals);
+  std::optional<internal::Point> viewpoint;
+  if constexpr(internal::has_parameter<NamedParameters, internal_np::viewpoint_t>())
+  {
+    // The graph holds the points in its own frame; the viewpoint comes in the range's.
+    std::vector<internal::Point> copy;
+    internal::copy_points(points, NP_helper::get_const_point_map(points, np), copy);
+    viewpoint = internal::viewpoint(np, internal::position_frame(copy));
+  }
   std::vector<internal::Vector> normals;
-  internal::estimate_normals<ConcurrencyTag>(graph, k_normals, normals);
+  internal::estimate_normals<ConcurrencyTag>(graph, k_normals, normals, internal::Progress(), viewpoint);
   internal::write_normals(points, normals, np);
 }
 

@@ -104,6 +104,7 @@ enum granularity_t { granularity };
 enum simplification_size_t { simplification_size };
 enum last_stage_t { last_stage };
 enum segmentation_report_t { segmentation_report };
+enum viewpoint_t { viewpoint };
 
 } // namespace internal_np
 
@@ -203,6 +204,10 @@ CGAL_LCCH_ADD_NAMED_PARAMETER(simplification_size)
 CGAL_LCCH_ADD_NAMED_PARAMETER(last_stage)
 /// A `Segmentation_report*` that receives what `segment_point_set()` did (default `nullptr`).
 CGAL_LCCH_ADD_NAMED_PARAMETER(segmentation_report)
+/// The position a scan was taken from, a `Point_3` of any kernel (or a `std::optional` of one):
+/// estimated normals point toward it instead of outward of a closed surface, which a one-sided
+/// scan is not (default: none).
+CGAL_LCCH_ADD_NAMED_PARAMETER(viewpoint)
 /// @}
 
 #undef CGAL_LCCH_ADD_NAMED_PARAMETER

@@ -31,6 +31,7 @@
 #include <cmath>
 #include <functional>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -233,6 +234,7 @@ struct Working_cloud
   std::vector<Point> points;
   std::vector<Vector> normals;
   std::vector<std::size_t> representative;
+  std::optional<Point> viewpoint; // of a scan, in the points' frame
 };
 
 template <typename ConcurrencyTag>
@@ -313,7 +315,7 @@ Stages_0_to_4 run_stages_0_to_4(const Working_cloud& cloud, std::size_t k, const
   {
     const std::size_t k_normals = number_of_normal_neighbors(options.number_of_normal_neighbors, k);
     check_point_count(pts, k_normals);
-    estimate_normals<ConcurrencyTag>(r.graph, k_normals, r.normals, progress.window(0.1, 0.3));
+    estimate_normals<ConcurrencyTag>(r.graph, k_normals, r.normals, progress.window(0.1, 0.3), cloud.viewpoint);
     report.normals_estimated = true;
   }
   end_stage(0, 0, 0.3);
@@ -453,6 +455,14 @@ Segmentation_options segmentation_options(const NamedParameters& np)
       \cgalParamDescription{receives the time and the number of regions of every stage}
       \cgalParamType{`Segmentation_report*`} \cgalParamDefault{`nullptr`: no report}
     \cgalParamNEnd
+    \cgalParamNBegin{viewpoint}
+      \cgalParamDescription{the position a scan was taken from: estimated normals point toward it
+                            (per connected part of the cloud) instead of outward of a closed
+                            surface; normals given with the points are taken as they are}
+      \cgalParamType{a `Point_3` of any CGAL kernel, with finite coordinates}
+      \cgalParamDefault{none: each part's normals point outward by the divergence test, right for
+                        closed surfaces and for most one-sided views}
+    \cgalParamNEnd
     \cgalParamNBegin{geom_traits}
       \cgalParamDescription{unused: every stage runs in double precision on a copy of the positions
                             and normals; only the type matters (see \ref PkgLCCHSegmentationNamedParameters)}
@@ -496,8 +506,11 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
     internal::copy_normals(points, NP_helper::get_normal_map(points, np), all_normals);
   Segmentation_report report;
   report.input_points = all_points.size();
-  const internal::Working_cloud cloud = internal::working_cloud<ConcurrencyTag>(
+  // The stages see the points moved into a frame of their own; so does the viewpoint.
+  const std::optional<internal::Point> viewpoint = internal::viewpoint(np, internal::position_frame(all_points));
+  internal::Working_cloud cloud = internal::working_cloud<ConcurrencyTag>(
     all_points, all_normals, k, std::size_t(simplification_size), options.simplification_method, report);
+  cloud.viewpoint = viewpoint;
 
   std::vector<std::size_t> segment;
   try

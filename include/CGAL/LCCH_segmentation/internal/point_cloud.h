@@ -247,10 +247,24 @@ void copy_points(const PointRange& points, PointMap point_map, std::vector<Point
 // underflow; the points are then scaled by a power of two, which is exact. The segmentation is
 // invariant to both; a cloud around the origin of a usual size is left bit for bit. (Sizes are
 // max norms of the box.)
-inline void normalize_positions(std::vector<Point>& points)
+// The frame of normalize_positions(): a point p goes to scale * (p - centre).
+struct Position_frame
 {
+  Vector centre = Vector(0., 0., 0.);
+  double scale = 1.;
+  bool identity = true;
+
+  Point operator()(const Point& p) const
+  {
+    return identity ? p : CGAL::ORIGIN + scale * ((p - CGAL::ORIGIN) - centre);
+  }
+};
+
+inline Position_frame position_frame(const std::vector<Point>& points)
+{
+  Position_frame frame;
   if(points.empty())
-    return;
+    return frame;
   CGAL::Bbox_3 box = points.front().bbox();
   for(const Point& p : points)
     box += p.bbox();
@@ -261,15 +275,24 @@ inline void normalize_positions(std::vector<Point>& points)
   const bool far = (std::max)({std::abs(centre.x()), std::abs(centre.y()), std::abs(centre.z())}) > extent;
   const bool extreme = extent > 0. && (extent > 1e50 || extent < 1e-50);
   if(!far && !extreme)
-    return;
+    return frame;
   int exponent = 0;
   std::frexp(extent, &exponent);
-  const double scale = extreme ? std::ldexp(1., -exponent) : 1.;
-  for(Point& p : points)
-  {
-    const Vector v = far ? (p - CGAL::ORIGIN) - centre : p - CGAL::ORIGIN;
-    p = CGAL::ORIGIN + scale * v;
-  }
+  frame.identity = false;
+  frame.scale = extreme ? std::ldexp(1., -exponent) : 1.;
+  if(far)
+    frame.centre = centre;
+  return frame;
+}
+
+// Moves `points` into their frame and returns it (for a viewpoint given with them).
+inline Position_frame normalize_positions(std::vector<Point>& points)
+{
+  const Position_frame frame = position_frame(points);
+  if(!frame.identity)
+    for(Point& p : points)
+      p = frame(p);
+  return frame;
 }
 
 // Copies and normalizes the normals of a range; a zero or non-finite normal is an error.
