@@ -49,12 +49,12 @@ psb::Metric metric_named(const std::string& column) {
   throw std::invalid_argument("--metric: unknown column '" + column + "'");
 }
 
-// The scores of `method` in the run folder `dir`, by model; a failed or unscored row is an error.
+// The scores of `method` in the clean run of the run folder `dir`, by model; a failed or unscored row is an error.
 std::map<int, double> read_scores(const std::string& dir, const std::string& method, psb::Metric metric) {
   std::map<int, double> scores;
   for (const auto& file : psb::result_files(dir))
     for (const auto& row : psb::read_results_csv(file)) {
-      if (row.method != method) continue;
+      if (row.method != method || !row.corruption.empty()) continue;  // the clean run's rows only
       const auto v = psb::metric_value(row.scores, metric);
       if (!row.error.empty() || !v)
         throw std::runtime_error(dir + ": model " + std::to_string(row.model) + " has no score for " + method);

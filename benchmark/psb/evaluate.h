@@ -16,6 +16,7 @@
 #include "psb/metrics.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstddef>
@@ -140,6 +141,70 @@ inline ModelScores score_against_humans(const MeshContext& ctx, const Segmentati
 
 inline ModelScores score_against_humans(const ModelData& d, const std::vector<int>& labels) {
   ModelScores out = score_against_humans(d.context, prepare(d.context, labels), d.humans);
+  out.model = d.model;
+  out.category = d.category;
+  return out;
+}
+
+/// A model scored on some of its faces only (psb_benchmark --corrupt onesided: the faces that
+/// kept a sample). The metrics are the benchmark's on the mesh made of those faces: areas, face
+/// pairs and face counts over them, cuts on the edges between two of them, CD's distances along
+/// their edges and over their average radius. A submesh rather than a mask inside metrics.h, so
+/// that the scores are those of the code checked against the benchmark's human table.
+struct Face_subset {
+  std::vector<int> faces;  ///< the model's faces kept, increasing
+  MeshContext context;     ///< of the mesh of those faces (vertices renumbered)
+  std::vector<Segmentation> humans;  ///< the human segmentations on those faces
+
+  /// Per-face labels of the whole mesh restricted to the kept faces.
+  std::vector<int> restrict(const std::vector<int>& labels) const {
+    std::vector<int> out(faces.size());
+    for (std::size_t k = 0; k < faces.size(); ++k) out[k] = labels[static_cast<std::size_t>(faces[k])];
+    return out;
+  }
+};
+
+/// The faces f of `d` with keep[f]. Throws std::invalid_argument when `keep` does not have one
+/// entry per face or keeps none.
+inline Face_subset face_subset(const ModelData& d, const std::vector<char>& keep) {
+  if (keep.size() != d.mesh.faces.size())
+    throw std::invalid_argument("psb::face_subset: " + std::to_string(keep.size()) + " flags for " +
+                                std::to_string(d.mesh.faces.size()) + " faces");
+  Face_subset s;
+  Mesh sub;
+  std::vector<int> vertex(d.mesh.vertices.size(), -1);
+  for (std::size_t f = 0; f < keep.size(); ++f) {
+    if (!keep[f]) continue;
+    s.faces.push_back(static_cast<int>(f));
+    std::array<int, 3> face{};
+    for (int k = 0; k < 3; ++k) {
+      int& v = vertex[static_cast<std::size_t>(d.mesh.faces[f][k])];
+      if (v < 0) {
+        v = static_cast<int>(sub.vertices.size());
+        sub.vertices.push_back(d.mesh.vertices[static_cast<std::size_t>(d.mesh.faces[f][k])]);
+      }
+      face[k] = v;
+    }
+    sub.faces.push_back(face);
+  }
+  if (s.faces.empty()) throw std::invalid_argument("psb::face_subset: no face kept");
+  s.context.build(sub);
+  for (const Segmentation& h : d.humans) s.humans.push_back(prepare(s.context, s.restrict(h.labels)));
+  return s;
+}
+
+/// Method mode on the faces of `s`: `labels` (one per face of the whole mesh) against every
+/// human segmentation, on those faces.
+inline ModelScores score_against_humans(const ModelData& d, const Face_subset& s, const std::vector<int>& labels) {
+  ModelScores out = score_against_humans(s.context, prepare(s.context, s.restrict(labels)), s.humans);
+  out.model = d.model;
+  out.category = d.category;
+  return out;
+}
+
+/// Human mode on the faces of `s`.
+inline ModelScores score_humans(const ModelData& d, const Face_subset& s) {
+  ModelScores out = score_humans(s.context, s.humans);
   out.model = d.model;
   out.category = d.category;
   return out;

@@ -5,6 +5,7 @@
 //   Orthogonal_k_neighbor_search with k = 1).
 // - fill_unlabelled() gives points a method left unlabelled (negative label, e.g. the points PCL
 //   drops) the label of the nearest labelled point.
+// - transfer_surface_labels_to_faces() leaves out the samples without a face (stray points).
 #ifndef LCCH_PSB_LABEL_TRANSFER_H
 #define LCCH_PSB_LABEL_TRANSFER_H
 
@@ -145,6 +146,27 @@ inline std::vector<int> transfer_labels_to_faces(const Mesh& mesh, const Samples
     for (std::size_t f : empty) out[f] = labels[index.nearest(face_centroid(mesh, f))];
   }
   return out;
+}
+
+/// transfer_labels_to_faces() for samples some of which have no face (face -1: the stray points
+/// of psb_benchmark --corrupt stray): those take no part, neither in a face's vote nor as the
+/// sample nearest to the centroid of a face without samples. Throws std::invalid_argument when
+/// no sample has a face.
+inline std::vector<int> transfer_surface_labels_to_faces(const Mesh& mesh, const Samples& samples,
+                                                         const std::vector<int>& labels) {
+  if (labels.size() != samples.size())
+    throw std::invalid_argument("psb::transfer_surface_labels_to_faces: " + std::to_string(labels.size()) +
+                                " labels for " + std::to_string(samples.size()) + " samples");
+  Samples surface;
+  std::vector<int> surface_labels;
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    if (samples.faces[i] != -1) {
+      surface.points.push_back(samples.points[i]);
+      surface.faces.push_back(samples.faces[i]);
+      surface_labels.push_back(labels[i]);
+    }
+  if (surface.size() == 0) throw std::invalid_argument("psb::transfer_surface_labels_to_faces: no sample on the surface");
+  return transfer_labels_to_faces(mesh, surface, surface_labels);
 }
 
 }  // namespace psb

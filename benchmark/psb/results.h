@@ -3,11 +3,16 @@
 //
 // results.csv holds one row per model and method ("Human" included: the human segmentations
 // scored against each other), with the columns
-//   model, category, method, CD, Rm, Rf, HD, GCE, LCE, 1-RI, segments, points,
+//   model, category, method, corruption, CD, Rm, Rf, HD, GCE, LCE, 1-RI, segments, points,
 //   time_<stage>... (seconds; the union of the stages of all rows), total_time (seconds),
 //   peak_rss_mb (the process's peak resident set so far, getrusage ru_maxrss),
-//   faces, comparisons (human segmentations scored against), error (empty when it ran).
+//   faces (the faces scored), comparisons (human segmentations scored against), error (empty
+//   when it ran).
 // Empty cells: no value (CD without a cut on either side, Human's points and times, a failed run).
+// corruption: empty for the clean run; a condition of --corrupt (corruption.h) for the method
+// run on the corrupted points; "clean@<condition>" for the clean run's labels scored on the faces
+// the condition scores (a one-sided view), the reference the condition is compared with. A CSV
+// without the column (older runs) is all clean.
 // The CSV is everything: summaries and charts are regenerated from it (psb_benchmark --merge).
 //
 // Standard library and libpng (chart.h) only.
@@ -32,6 +37,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -47,6 +53,8 @@ struct Result_row {
   int model = 0;
   std::string category;
   std::string method;
+  /// Empty: the clean run; else the --corrupt condition, or clean_reference_name() of one.
+  std::string corruption;
   /// Averaged over the human segmentations of the model; scores.comparisons == 0 when not scored.
   ModelScores scores;
   std::size_t points = 0;  ///< points given to a point method; 0 for a mesh method and Human
@@ -56,6 +64,36 @@ struct Result_row {
   std::optional<double> peak_rss_mb;
   std::string error;  ///< why the method produced no segmentation; empty when it ran
 };
+
+/// The corruption of the clean run's labels scored on the faces that `condition` scores.
+inline std::string clean_reference_name(const std::string& condition) { return "clean@" + condition; }
+
+/// The rows of the clean run (the per-category tables, charts and times are theirs).
+inline std::vector<Result_row> clean_rows(const std::vector<Result_row>& rows) {
+  std::vector<Result_row> out;
+  for (const auto& r : rows)
+    if (r.corruption.empty()) out.push_back(r);
+  return out;
+}
+
+/// Corruptions in report order: the clean run ("") first, then in the order of their first row,
+/// each reference "clean@c" right after its condition c.
+inline std::vector<std::string> corruption_order(const std::vector<Result_row>& rows) {
+  std::vector<std::string> seen;
+  for (const auto& r : rows)
+    if (std::find(seen.begin(), seen.end(), r.corruption) == seen.end()) seen.push_back(r.corruption);
+  std::vector<std::string> order = {""};
+  const std::string prefix = clean_reference_name("");
+  for (const auto& c : seen) {
+    if (c.empty() || c.compare(0, prefix.size(), prefix) == 0) continue;
+    order.push_back(c);
+    if (std::find(seen.begin(), seen.end(), clean_reference_name(c)) != seen.end())
+      order.push_back(clean_reference_name(c));
+  }
+  for (const auto& c : seen)  // a reference whose condition has no row (all failed? merged?)
+    if (std::find(order.begin(), order.end(), c) == order.end()) order.push_back(c);
+  return order;
+}
 
 /// Methods in report order: Human first, then in the order of their first row.
 inline std::vector<std::string> method_order(const std::vector<Result_row>& rows) {
@@ -72,12 +110,18 @@ inline std::vector<std::string> method_order(const std::vector<Result_row>& rows
   return order;
 }
 
-/// Sorts rows by model id, then by method in method_order().
+/// Sorts rows by model id, then by corruption in corruption_order(), then by method in
+/// method_order().
 inline void sort_rows(std::vector<Result_row>& rows) {
-  const std::vector<std::string> order = method_order(rows);
+  const std::vector<std::string> order = method_order(rows), corruptions = corruption_order(rows);
   const auto rank = [&](const std::string& m) { return std::find(order.begin(), order.end(), m) - order.begin(); };
+  const auto corruption_rank = [&](const std::string& c) {
+    return std::find(corruptions.begin(), corruptions.end(), c) - corruptions.begin();
+  };
   std::stable_sort(rows.begin(), rows.end(), [&](const Result_row& a, const Result_row& b) {
-    return a.model != b.model ? a.model < b.model : rank(a.method) < rank(b.method);
+    if (a.model != b.model) return a.model < b.model;
+    if (a.corruption != b.corruption) return corruption_rank(a.corruption) < corruption_rank(b.corruption);
+    return rank(a.method) < rank(b.method);
   });
 }
 
@@ -148,13 +192,14 @@ inline std::string one_line(std::string s) {
 
 inline void write_results_csv(std::ostream& os, const std::vector<Result_row>& rows) {
   const std::vector<std::string> stages = stage_names(rows);
-  os << "model,category,method";
+  os << "model,category,method,corruption";
   for (const auto& info : metric_list()) os << ',' << info.column;  // CD ... 1-RI, segments
   os << ",points";
   for (const auto& s : stages) os << ',' << detail::csv_escape("time_" + s);
   os << ",total_time,peak_rss_mb,faces,comparisons,error\n";
   for (const auto& r : rows) {
-    os << r.model << ',' << detail::csv_escape(r.category) << ',' << detail::csv_escape(r.method);
+    os << r.model << ',' << detail::csv_escape(r.category) << ',' << detail::csv_escape(r.method) << ','
+       << detail::csv_escape(r.corruption);
     for (const auto& info : metric_list()) os << ',' << detail::number_cell(metric_value(r.scores, info.metric));
     os << ',';
     if (r.points > 0) os << r.points;
@@ -202,6 +247,7 @@ inline std::vector<Result_row> read_results_csv(std::istream& in, const std::str
     r.model = static_cast<int>(*model);
     r.method = cell("method");
     if (r.method.empty()) throw std::runtime_error(where + ": no method");
+    r.corruption = cell("corruption");
     r.category = column.count("category") ? cell("category") : category_of(r.model);
     ModelScores& s = r.scores;
     s.model = r.model;
@@ -254,16 +300,16 @@ inline std::vector<std::string> result_files(const std::string& path) {
   throw std::runtime_error("psb: no results.csv nor results.shard-*.csv in '" + path + "'");
 }
 
-/// Concatenates row sets; a (model, method) pair seen again is dropped (the first one is kept)
+/// Concatenates row sets; a (model, method, corruption) seen again is dropped (the first one is kept)
 /// and counted in `duplicates`. The result is sorted (sort_rows).
 inline std::vector<Result_row> merge_rows(const std::vector<std::vector<Result_row>>& parts,
                                           std::size_t* duplicates = nullptr) {
   std::vector<Result_row> out;
-  std::set<std::pair<int, std::string>> seen;
+  std::set<std::tuple<int, std::string, std::string>> seen;
   std::size_t dropped = 0;
   for (const auto& part : parts)
     for (const auto& r : part) {
-      if (seen.insert({r.model, r.method}).second)
+      if (seen.insert({r.model, r.method, r.corruption}).second)
         out.push_back(r);
       else
         ++dropped;
@@ -273,13 +319,13 @@ inline std::vector<Result_row> merge_rows(const std::vector<std::vector<Result_r
   return out;
 }
 
-/// Per method (in method_order()), the scores of the rows that ran, for report.h.
+/// Per method (in method_order()), the scores of the clean rows that ran, for report.h.
 inline std::vector<MethodResults> method_results(const std::vector<Result_row>& rows) {
   std::vector<MethodResults> out;
   for (const auto& m : method_order(rows)) {
     MethodResults mr{m, {}};
     for (const auto& r : rows)
-      if (r.method == m && r.error.empty()) mr.models.push_back(r.scores);
+      if (r.method == m && r.corruption.empty() && r.error.empty()) mr.models.push_back(r.scores);
     out.push_back(std::move(mr));
   }
   return out;
@@ -337,11 +383,73 @@ inline std::vector<std::string> write_charts(const std::string& out_dir, const s
 // Markdown summary
 // ------------------------------------------------------------------------------------------
 
+/// The mean of a quantity over the rows of one method and corruption that ran and have a value,
+/// and how many they are.
+inline std::pair<std::optional<double>, std::size_t> corruption_cell(const std::vector<Result_row>& rows,
+                                                                     const std::string& method,
+                                                                     const std::string& corruption,
+                                                                     const std::optional<Metric>& metric) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (const auto& r : rows) {
+    if (r.method != method || r.corruption != corruption || !r.error.empty()) continue;
+    const std::optional<double> v = metric ? metric_value(r.scores, *metric) : r.total_time;
+    if (!v) continue;
+    sum += *v;
+    ++n;
+  }
+  return {n ? std::optional<double>(sum / static_cast<double>(n)) : std::nullopt, n};
+}
+
+/// The section of summary.md comparing each --corrupt condition with the clean run: one table, a
+/// block of rows per quantity (1-RI first), a row per method, a column per corruption in
+/// corruption_order(). Nothing when the rows are all clean.
+inline void write_corruption_table(std::ostream& os, const std::vector<Result_row>& rows) {
+  const std::vector<std::string> corruptions = corruption_order(rows);
+  if (corruptions.size() < 2) return;
+  struct Quantity {
+    const char* name;
+    std::optional<Metric> metric;  ///< none: the total time
+    int precision;
+  };
+  const std::vector<Quantity> quantities = {{"1-RI", Metric::RI, 4},     {"CD", Metric::CD, 4},
+                                            {"HD", Metric::HD, 4},       {"GCE", Metric::GCE, 4},
+                                            {"LCE", Metric::LCE, 4},     {"segments", Metric::Segments, 2},
+                                            {"time (s)", std::nullopt, 3}};
+  os << "\n## Corruptions (mean over the models)\n\n| quantity | method |";
+  for (const auto& c : corruptions) os << ' ' << (c.empty() ? "clean" : c) << " |";
+  os << "\n|---|---|";
+  for (std::size_t k = 0; k < corruptions.size(); ++k) os << "---|";
+  os << '\n';
+  for (const auto& q : quantities)
+    for (const auto& m : method_order(rows)) {
+      std::vector<std::string> cells;
+      const std::size_t clean_count = corruption_cell(rows, m, "", q.metric).second;
+      for (const auto& c : corruptions) {
+        const auto [mean, n] = corruption_cell(rows, m, c, q.metric);
+        std::string cell = mean ? detail::format_number(mean, q.precision) : "-";
+        if (mean && n < clean_count) cell += " (" + std::to_string(n) + ")";
+        cells.push_back(cell);
+      }
+      if (std::all_of(cells.begin(), cells.end(), [](const std::string& x) { return x == "-"; })) continue;
+      os << "| " << q.name << " | " << m << " |";
+      for (const auto& cell : cells) os << ' ' << cell << " |";
+      os << '\n';
+    }
+  os << "\nEach condition's points are the clean run's samples corrupted (benchmark/README.md, `--corrupt`), "
+        "the same for every point method. `clean@c`: the clean run's labels scored on the faces that c scores "
+        "(those that kept a sample in its one-sided view), the reference to compare c with. Mesh methods see the "
+        "mesh, not the points: they have no corrupted run. (n): the models in a mean when fewer than in the clean "
+        "run's (the others failed, see Failures; CD: the models with a value).\n";
+}
+
 /// summary.md: `run_info` lines as a list, the tables of report.h (one per metric, categories as
-/// rows and an "All" row, methods as columns), the mean time per model, stage times, peak memory,
-/// failures, and the charts (`chart_files`, relative to the summary).
-inline void write_summary(std::ostream& os, const std::vector<Result_row>& rows, const std::vector<std::string>& run_info,
+/// rows and an "All" row, methods as columns) of the clean run, the corruption table, the mean
+/// time per model, stage times, peak memory, failures, and the charts (`chart_files`, relative to
+/// the summary).
+inline void write_summary(std::ostream& os, const std::vector<Result_row>& all_rows, const std::vector<std::string>& run_info,
                           const std::vector<std::string>& chart_files) {
+  const std::vector<Result_row> rows = clean_rows(all_rows);
   const std::vector<MethodResults> methods = method_results(rows);
   std::ostringstream tables;
   write_markdown(tables, methods, 4, "Princeton Segmentation Benchmark: psb_benchmark");
@@ -353,6 +461,7 @@ inline void write_summary(std::ostream& os, const std::vector<Result_row>& rows,
     os << '\n';
   }
   os << text.substr(title_end + 2);
+  write_corruption_table(os, all_rows);
 
   // Time: mean total time per model, per category and method (Human and the references, which
   // have no time in any row, are left out).
@@ -422,11 +531,13 @@ inline void write_summary(std::ostream& os, const std::vector<Result_row>& rows,
   }
 
   std::vector<const Result_row*> failed;
-  for (const auto& r : rows)
+  for (const auto& r : all_rows)
     if (!r.error.empty()) failed.push_back(&r);
   if (!failed.empty()) {
     os << "\n## Failures (left out of the tables)\n\n";
-    for (const auto* r : failed) os << "- " << r->method << " on model " << r->model << ": " << r->error << '\n';
+    for (const auto* r : failed)
+      os << "- " << r->method << (r->corruption.empty() ? "" : " [" + r->corruption + "]") << " on model "
+         << r->model << ": " << r->error << '\n';
   }
   if (!chart_files.empty()) {
     // The combined figure (the last file) is shown, the single charts are linked.

@@ -18,6 +18,7 @@
 #define LCCH_PSB_RUNNER_H
 
 #include "psb/cgal_sdf_method.h"
+#include "psb/corruption.h"
 #include "psb/dataset.h"
 #include "psb/evaluate.h"
 #include "psb/label_transfer.h"
@@ -48,6 +49,7 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -82,6 +84,8 @@ struct Runner_options {
   bool face_normals = false;
   bool thumbnails = false;  ///< --thumbnails: <out>/thumbnails/<N>.png per model
   Method_parameters params;  ///< --param key=value, for our method
+  /// --corrupt: conditions run after the clean run, each on the clean samples corrupted
+  std::vector<Corruption> corruptions;
   bool merge = false;
   std::vector<std::string> merge_inputs;  ///< folders (or CSV files) given to --merge
   /// Progress on stderr: -1 decide by isatty(stderr), 0 one line per model, 1 terminal line.
@@ -94,7 +98,7 @@ inline void print_usage(std::ostream& os) {
   os << "usage:\n"
         "  psb_benchmark --data DIR [--data DIR]... --out DIR [--models SEL] [--points N] [--seed S]\n"
         "                [--methods M1,M2,...] [--threads T] [--shard i/n] [--face-normals]\n"
-        "                [--param key=value]... [--thumbnails]\n"
+        "                [--param key=value]... [--thumbnails] [--corrupt C1,C2,...]\n"
         "  psb_benchmark --merge DIR1 DIR2 ... --out DIR\n"
         "options:\n"
         "  --data DIR         benchmark folder: off/<N>.off, seg/<N>/<N>_<k>.seg; repeat it to run\n"
@@ -117,6 +121,17 @@ inline void print_usage(std::ostream& os) {
         "  --param key=value  a parameter for our method (lcch), passed as a string (repeatable)\n"
         "  --thumbnails       draw thumbnails/<N>.png per model: the first human segmentation beside\n"
         "                     each method's labels (about 0.1 s per model); the summary shows them\n"
+        "  --corrupt LIST     after the clean run, run the point methods again on the samples corrupted\n"
+        "                     by each condition of LIST (comma separated; repeatable); a condition is\n"
+        "                     one mode or several joined by '+', applied in that order:\n"
+        "                       noise:S     Gaussian noise, S times the median spacing per coordinate\n"
+        "                       ramp:R      keep probability falling linearly from 1 to 1/R\n"
+        "                       holes:N[:F] remove the points within F (default 0.05) times the\n"
+        "                                   bounding-box diagonal of N random samples\n"
+        "                       stray:F     add F times the points, uniform in the bounding box\n"
+        "                       onesided    keep the samples seen from one direction; scored on\n"
+        "                                   the faces that keep a sample, as is the clean run\n"
+        "                     e.g. --corrupt noise:0.5,noise:1,onesided,onesided+noise:1\n"
         "  --merge DIR...     merge the results CSVs of run folders (their shard files, or their\n"
         "                     results.csv) into --out: results.csv, summary.md, charts\n"
         "  --progress MODE    auto (default: a live line when stderr is a terminal), lines, none\n"
@@ -181,23 +196,27 @@ inline const std::string& human_points_method_name() {
 /// copied one too), as score_against_humans() compares a method's; the mean over all those
 /// pairs, which is the mean over the copied humans of their method scores (each has as many
 /// comparisons). The number of segments is the mean over the transferred segmentations.
-/// `transferred`, when given, receives the first human's transferred face labels. Throws
-/// std::invalid_argument when the model has no human segmentation.
+/// `transferred`, when given, receives the first human's transferred face labels. Samples
+/// without a face (stray points) take no part; with `scored`, the scores are on its faces only.
+/// Throws std::invalid_argument when the model has no human segmentation.
 inline ModelScores score_humans_through_points(const ModelData& data, const Samples& samples,
-                                               std::vector<int>* transferred = nullptr) {
+                                               std::vector<int>* transferred = nullptr,
+                                               const Face_subset* scored = nullptr) {
   if (data.humans.empty()) throw std::invalid_argument("no human segmentation");
   ModelScores out;
   out.model = data.model;
   out.category = data.category;
   ScoreMean mean;
   double segments = 0;
+  const MeshContext& context = scored ? scored->context : data.context;
+  const std::vector<Segmentation>& humans = scored ? scored->humans : data.humans;
   for (std::size_t i = 0; i < data.humans.size(); ++i) {
-    std::vector<int> labels(samples.size());
+    std::vector<int> labels(samples.size(), 0);  // a stray point's 0 is never read
     for (std::size_t k = 0; k < samples.size(); ++k)
-      labels[k] = data.humans[i].labels[static_cast<std::size_t>(samples.faces[k])];
-    std::vector<int> faces = transfer_labels_to_faces(data.mesh, samples, labels);
-    const Segmentation s = prepare(data.context, faces);
-    for (const Segmentation& h : data.humans) mean.add(compare(data.context, s, h));
+      if (samples.faces[k] >= 0) labels[k] = data.humans[i].labels[static_cast<std::size_t>(samples.faces[k])];
+    std::vector<int> faces = transfer_surface_labels_to_faces(data.mesh, samples, labels);
+    const Segmentation s = prepare(context, scored ? scored->restrict(faces) : faces);
+    for (const Segmentation& h : humans) mean.add(compare(context, s, h));
     segments += s.num_segments;
     if (i == 0 && transferred) *transferred = std::move(faces);
   }
@@ -272,6 +291,13 @@ inline Runner_options parse_arguments(const std::vector<std::string>& args) {
       const std::size_t eq = kv.find('=');
       if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--param: expected key=value, got '" + kv + "'");
       o.params[kv.substr(0, eq)] = kv.substr(eq + 1);
+    } else if (a == "--corrupt") {
+      for (Corruption& c : parse_corruption_list(value())) {
+        const std::string name = corruption_name(c);
+        for (const Corruption& seen : o.corruptions)
+          if (corruption_name(seen) == name) throw std::invalid_argument("--corrupt: '" + name + "' given twice");
+        o.corruptions.push_back(std::move(c));
+      }
     } else if (a == "--merge") {
       o.merge = true;
       while (i + 1 < args.size() && args[i + 1].compare(0, 2, "--") != 0) o.merge_inputs.push_back(args[++i]);
@@ -362,23 +388,206 @@ inline void write_model_thumbnail(const Runner_options& o, const ModelData& data
     write_thumbnail(thumbnail_path(o.out_dir, data.model), render_thumbnail(data.mesh, panels, reference));
   } catch (const std::exception& e) {
     for (auto& r : rows)
-      if (r.method != human_method_name() && r.error.empty()) r.error = std::string("thumbnail: ") + e.what();
+      if (r.method != human_method_name() && r.corruption.empty() && r.error.empty())
+        r.error = std::string("thumbnail: ") + e.what();
   }
 }
 
-/// All rows of one model: Human, then the methods in order. A method that throws gets a row
-/// with its error and no scores; a model that cannot be read gets such a row for every method.
+/// What the methods of one run of a model (the clean one or a --corrupt condition) get, and
+/// where their outputs go.
+struct Condition_input {
+  std::string corruption;                    ///< empty: the clean run
+  const Samples* samples = nullptr;          ///< the points; face -1: a stray point
+  const Point_list* face_normals = nullptr;  ///< --face-normals: one per point
+  const Face_subset* scored = nullptr;       ///< null: every face is scored
+  std::string seg_dir;                       ///< <seg_dir>/<method>/<N>.seg
+  /// Oriented normals estimated once per run, for the methods that need them.
+  std::optional<Point_list> estimated_normals;
+  double estimated_normals_time = 0;
+};
+
+inline Result_row model_row(int model, const std::string& method, const std::string& corruption) {
+  Result_row r;
+  r.model = model;
+  r.category = category_of(model);
+  r.method = method;
+  r.corruption = corruption;
+  r.scores.model = model;
+  r.scores.category = r.category;
+  return r;
+}
+
+/// True for the methods that segment the points (human_points too), false for mesh methods.
+inline bool is_point_method(const std::string& name) {
+  return name == human_points_method_name() || make_method(name).point != nullptr;
+}
+
+/// Face labels of a point method on the run's points: its point labels, the unlabelled filled in
+/// by their nearest labelled point, to the faces without the stray points. Times go into `r`.
+inline std::vector<int> run_point_method(Point_method& method, const Runner_options& o, const ModelData& data,
+                                         Condition_input& in, Result_row& r) {
+  const Samples& samples = *in.samples;
+  r.points = samples.size();
+  const Point_list* normals = in.face_normals;
+  double normals_time = 0;
+  if (!normals && method.needs_normals()) {
+    if (!in.estimated_normals) {  // once per run, shared by the methods that need it
+      const auto t = std::chrono::steady_clock::now();
+      in.estimated_normals = estimate_point_normals(samples.points);
+      in.estimated_normals_time = seconds_since(t);
+    }
+    normals = &*in.estimated_normals;
+    normals_time = in.estimated_normals_time;
+  }
+  static const Method_parameters no_parameters;
+  Stage_times times;
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<int> labels =
+      method.segment(samples.points, normals, method.takes_parameters() ? o.params : no_parameters, times);
+  const double segment_time = seconds_since(start);
+  if (labels.size() != samples.size())
+    throw std::runtime_error("returned " + std::to_string(labels.size()) + " labels for " +
+                             std::to_string(samples.size()) + " points");
+  if (times.empty()) times.add("segment", segment_time);
+  if (normals_time > 0) times.add("normals", normals_time);
+  std::vector<int> face_labels;
+  times.time("transfer", [&] {
+    fill_unlabelled(samples.points, labels);
+    face_labels = transfer_surface_labels_to_faces(data.mesh, samples, labels);
+  });
+  r.total_time = seconds_since(start) + normals_time;
+  r.stage_times = times.stages();
+  return face_labels;
+}
+
+inline ModelScores score_face_labels(const ModelData& data, const Face_subset* scored, const std::vector<int>& labels) {
+  return scored ? score_against_humans(data, *scored, labels) : score_against_humans(data, labels);
+}
+
+/// The row of method `name` in one run of a model; `face_labels` receives its labels (for
+/// human_points the first human's copy), or nothing when it failed: a method that throws gets a
+/// row with its error and no scores.
+inline Result_row run_method(const std::string& name, const Runner_options& o, const ModelData& data,
+                             Condition_input& in, std::vector<int>& face_labels) {
+  Result_row r = model_row(data.model, name, in.corruption);
+  r.faces = in.scored ? in.scored->faces.size() : data.mesh.faces.size();
+  face_labels.clear();
+  try {
+    if (name == human_points_method_name()) {
+      r.points = in.samples->size();
+      r.scores = score_humans_through_points(data, *in.samples, &face_labels, in.scored);  // no time: not a method
+    } else {
+      Method_instance method = make_method(name);
+      if (method.point) {
+        face_labels = run_point_method(*method.point, o, data, in, r);
+      } else {
+        Stage_times times;
+        const auto start = std::chrono::steady_clock::now();
+        face_labels = method.mesh->segment(data.mesh, times);
+        const double t = seconds_since(start);
+        if (times.empty()) times.add("segment", t);
+        r.total_time = t;
+        r.stage_times = times.stages();
+      }
+      if (face_labels.size() != data.mesh.faces.size())
+        throw std::runtime_error("returned " + std::to_string(face_labels.size()) + " face labels for " +
+                                 std::to_string(data.mesh.faces.size()) + " faces");
+      for (int l : face_labels)
+        if (l < 0) throw std::runtime_error("left a face without a label");
+      r.peak_rss_mb = peak_rss_mb();
+      r.scores = score_face_labels(data, in.scored, face_labels);
+    }
+    write_seg(seg_path(in.seg_dir, name, data.model), face_labels);
+  } catch (const std::exception& e) {
+    r.error = e.what();
+    r.scores = model_row(data.model, name, in.corruption).scores;
+    face_labels.clear();
+  }
+  return r;
+}
+
+/// The folder of a condition's .seg files, inside the output folder.
+inline std::string corruption_folder(const std::string& out_dir, const std::string& condition) {
+  return (std::filesystem::path(out_dir) / "corrupted" / condition).string();
+}
+
+/// The rows "clean@<condition>": the clean run's labels (`clean_labels`, by method) and the
+/// humans, scored on the faces the condition scores.
+inline std::vector<Result_row> clean_reference_rows(const Runner_options& o, const ModelData& data,
+                                                    const Samples& clean, const std::string& condition,
+                                                    const Face_subset& scored,
+                                                    const std::map<std::string, std::vector<int>>& clean_labels) {
+  const std::string corruption = clean_reference_name(condition);
+  std::vector<Result_row> rows;
+  Result_row human = model_row(data.model, human_method_name(), corruption);
+  human.scores = score_humans(data, scored);
+  human.faces = scored.faces.size();
+  if (data.humans.empty()) human.error = "no human segmentation";
+  rows.push_back(std::move(human));
+  for (const auto& name : o.methods) {
+    Result_row r = model_row(data.model, name, corruption);
+    r.faces = scored.faces.size();
+    try {
+      const auto it = clean_labels.find(name);
+      if (name == human_points_method_name()) {
+        r.points = clean.size();
+        r.scores = score_humans_through_points(data, clean, nullptr, &scored);  // the mean over the humans copied
+      } else if (it == clean_labels.end() || it->second.empty()) {
+        throw std::runtime_error("no labels from the clean run");
+      } else {
+        r.scores = score_against_humans(data, scored, it->second);
+      }
+    } catch (const std::exception& e) {
+      r.error = e.what();
+      r.scores = model_row(data.model, name, corruption).scores;
+    }
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+/// The rows of one --corrupt condition on a model: every point method on the corrupted samples,
+/// and, when the condition scores only some faces, the clean references on those faces. When
+/// the corruption itself fails (it leaves no point on the surface), every point method gets a row
+/// with that error.
+inline std::vector<Result_row> run_condition(const Runner_options& o, const ModelData& data, const Samples& clean,
+                                             const Corruption& corruption,
+                                             const std::map<std::string, std::vector<int>>& clean_labels) {
+  const std::string name = corruption_name(corruption);
+  std::vector<Result_row> rows;
+  Corrupted_samples corrupted;
+  std::optional<Face_subset> scored;
+  try {
+    corrupted = corrupt(data.mesh, clean, corruption, o.seed, data.model);
+    if (!corrupted.scored_faces.empty()) scored = face_subset(data, corrupted.scored_faces);
+  } catch (const std::exception& e) {
+    for (const auto& m : o.methods)
+      if (is_point_method(m)) {
+        rows.push_back(model_row(data.model, m, name));
+        rows.back().error = std::string("corruption: ") + e.what();
+      }
+    return rows;
+  }
+  Condition_input in;
+  in.corruption = name;
+  in.samples = &corrupted.samples;
+  in.face_normals = o.face_normals ? &corrupted.normals : nullptr;
+  in.scored = scored ? &*scored : nullptr;
+  in.seg_dir = corruption_folder(o.out_dir, name);
+  std::vector<int> face_labels;
+  for (const auto& m : o.methods)
+    if (is_point_method(m)) rows.push_back(run_method(m, o, data, in, face_labels));
+  if (scored) {
+    std::vector<Result_row> references = clean_reference_rows(o, data, clean, name, *scored, clean_labels);
+    rows.insert(rows.end(), references.begin(), references.end());
+  }
+  return rows;
+}
+
+/// All rows of one model: Human, the methods in order, then each --corrupt condition. A model
+/// that cannot be read gets a row with the error for every method and condition.
 inline std::vector<Result_row> run_model(const Runner_options& o, int model) {
   std::vector<Result_row> rows;
-  const auto row_for = [&](const std::string& method) {
-    Result_row r;
-    r.model = model;
-    r.category = category_of(model);
-    r.method = method;
-    r.scores.model = model;
-    r.scores.category = r.category;
-    return r;
-  };
   ModelData data;
   Samples samples;
   try {
@@ -386,94 +595,36 @@ inline std::vector<Result_row> run_model(const Runner_options& o, int model) {
     samples = sample_uniform(data.mesh, o.points, model_seed(o.seed, model));
   } catch (const std::exception& e) {
     for (const auto& m : o.methods) {
-      rows.push_back(row_for(m));
-      rows.back().error = e.what();
+      rows.push_back(model_row(model, m, ""));
+      for (const auto& c : o.corruptions)
+        if (is_point_method(m)) rows.push_back(model_row(model, m, corruption_name(c)));
     }
+    for (auto& r : rows) r.error = e.what();
     return rows;
   }
 
-  Result_row human = row_for(human_method_name());
+  Result_row human = model_row(model, human_method_name(), "");
   human.scores = score_humans(data);
   human.faces = data.mesh.faces.size();
   if (data.humans.empty()) human.error = "no human segmentation";
   rows.push_back(std::move(human));
 
-  std::optional<Point_list> face_normals, estimated_normals;
-  double estimated_normals_time = 0;
+  std::optional<Point_list> face_normals;
   if (o.face_normals) face_normals = sample_face_normals(data.mesh, samples);
-
+  Condition_input in;
+  in.samples = &samples;
+  in.face_normals = face_normals ? &*face_normals : nullptr;
+  in.seg_dir = o.out_dir;
+  std::map<std::string, std::vector<int>> clean_labels;
   std::vector<Thumbnail_panel> thumbnail_panels;
   for (const auto& name : o.methods) {
-    Result_row r = row_for(name);
-    r.faces = data.mesh.faces.size();
-    if (name == human_points_method_name()) {
-      try {
-        r.points = samples.size();
-        std::vector<int> first;
-        r.scores = score_humans_through_points(data, samples, &first);  // no time: not a method
-        write_seg(seg_path(o.out_dir, name, model), first);
-        if (o.thumbnails) thumbnail_panels.push_back({name, first});
-      } catch (const std::exception& e) {
-        r.error = e.what();
-        r.scores = row_for(name).scores;
-      }
-      rows.push_back(std::move(r));
-      continue;
-    }
-    try {
-      Method_instance method = make_method(name);
-      Stage_times times;
-      std::vector<int> face_labels;
-      if (method.point) {
-        r.points = samples.size();
-        const Point_list* normals = face_normals ? &*face_normals : nullptr;
-        double normals_time = 0;
-        if (!normals && method.point->needs_normals()) {
-          if (!estimated_normals) {  // once per model, shared by the methods that need it
-            const auto t = std::chrono::steady_clock::now();
-            estimated_normals = estimate_point_normals(samples.points);
-            estimated_normals_time = seconds_since(t);
-          }
-          normals = &*estimated_normals;
-          normals_time = estimated_normals_time;
-        }
-        static const Method_parameters no_parameters;
-        const auto start = std::chrono::steady_clock::now();
-        std::vector<int> labels = method.point->segment(samples.points, normals,
-                                                        method.point->takes_parameters() ? o.params : no_parameters, times);
-        const double segment_time = seconds_since(start);
-        if (labels.size() != samples.size())
-          throw std::runtime_error("returned " + std::to_string(labels.size()) + " labels for " +
-                                   std::to_string(samples.size()) + " points");
-        if (times.empty()) times.add("segment", segment_time);
-        if (normals_time > 0) times.add("normals", normals_time);
-        times.time("transfer", [&] {
-          fill_unlabelled(samples.points, labels);
-          face_labels = transfer_labels_to_faces(data.mesh, samples, labels);
-        });
-        r.total_time = seconds_since(start) + normals_time;
-      } else {
-        const auto start = std::chrono::steady_clock::now();
-        face_labels = method.mesh->segment(data.mesh, times);
-        const double t = seconds_since(start);
-        if (times.empty()) times.add("segment", t);
-        r.total_time = t;
-      }
-      if (face_labels.size() != data.mesh.faces.size())
-        throw std::runtime_error("returned " + std::to_string(face_labels.size()) + " face labels for " +
-                                 std::to_string(data.mesh.faces.size()) + " faces");
-      for (int l : face_labels)
-        if (l < 0) throw std::runtime_error("left a face without a label");
-      r.stage_times = times.stages();
-      r.peak_rss_mb = peak_rss_mb();
-      write_seg(seg_path(o.out_dir, name, model), face_labels);
-      r.scores = score_against_humans(data, face_labels);
-      if (o.thumbnails) thumbnail_panels.push_back({name, face_labels});
-    } catch (const std::exception& e) {
-      r.error = e.what();
-      r.scores = row_for(name).scores;
-    }
-    rows.push_back(std::move(r));
+    std::vector<int>& labels = clean_labels[name];
+    rows.push_back(run_method(name, o, data, in, labels));
+    if (o.thumbnails && !labels.empty()) thumbnail_panels.push_back({name, labels});
+  }
+  for (const Corruption& c : o.corruptions) {
+    std::vector<Result_row> condition = run_condition(o, data, samples, c, clean_labels);
+    rows.insert(rows.end(), condition.begin(), condition.end());
   }
   if (o.thumbnails) write_model_thumbnail(o, data, thumbnail_panels, rows);
   return rows;
@@ -501,9 +652,10 @@ public:
     const double elapsed = seconds_since(start_);
     const double eta = done_ < total_ ? elapsed / static_cast<double>(done_) * static_cast<double>(total_ - done_) : 0;
     std::ostringstream detail;
+    const std::string reference = clean_reference_name("");
     for (const auto& r : rows) {
-      if (r.method == human_method_name()) continue;
-      detail << ' ' << r.method << ' ';
+      if (r.method == human_method_name() || r.corruption.compare(0, reference.size(), reference) == 0) continue;
+      detail << ' ' << r.method << (r.corruption.empty() ? "" : "[" + r.corruption + "]") << ' ';
       if (!r.error.empty()) detail << "FAILED";
       else {
         char buf[64];
@@ -525,7 +677,9 @@ public:
     }
     else os_ << "psb_benchmark: " << head << detail.str() << '\n' << std::flush;
     for (const auto& r : rows)
-      if (!r.error.empty()) warn_locked(r.method + " on model " + std::to_string(r.model) + ": " + r.error);
+      if (!r.error.empty())
+        warn_locked(r.method + (r.corruption.empty() ? "" : " [" + r.corruption + "]") + " on model " +
+                    std::to_string(r.model) + ": " + r.error);
   }
 
   void warn(const std::string& message) {
@@ -574,6 +728,11 @@ inline std::vector<std::string> run_info(const Runner_options& o, const Run_resu
                  std::to_string(o.points) + ", seed: " + std::to_string(o.seed) + ", normals: " +
                  (o.face_normals ? "the faces'" : "estimated (by the method; the PCL peers get estimate_normals())") + ", threads: " + std::to_string(o.threads));
   info.push_back("methods: " + methods);
+  if (!o.corruptions.empty()) {
+    std::string c;
+    for (const auto& x : o.corruptions) c += (c.empty() ? "" : ", ") + corruption_name(x);
+    info.push_back("corruptions (each beside the clean run, on the clean samples corrupted): " + c);
+  }
   if (!o.params.empty()) {
     std::string p;
     for (const auto& [k, v] : o.params) p += (p.empty() ? "" : ", ") + k + "=" + v;
@@ -599,7 +758,12 @@ inline Run_result run_benchmark(const Runner_options& o, std::ostream& log = std
   result.models = shard_models(selected, o.shard);
 
   std::filesystem::create_directories(o.out_dir);
-  for (const auto& m : o.methods) std::filesystem::create_directories(method_folder(o.out_dir, m));
+  for (const auto& m : o.methods) {
+    std::filesystem::create_directories(method_folder(o.out_dir, m));
+    for (const auto& c : o.corruptions)
+      if (is_point_method(m))
+        std::filesystem::create_directories(method_folder(corruption_folder(o.out_dir, corruption_name(c)), m));
+  }
   if (o.thumbnails) std::filesystem::create_directories(std::filesystem::path(o.out_dir) / thumbnail_folder());
 
   const bool terminal = o.terminal < 0 ? (&log == &std::cerr && isatty(STDERR_FILENO)) : o.terminal == 1;
@@ -659,8 +823,35 @@ inline Merge_result run_merge(const Runner_options& o, std::ostream& log = std::
   return m;
 }
 
-/// Prints the "All" row of the main metrics per method.
-inline void print_overall(std::ostream& os, const std::vector<Result_row>& rows) {
+/// Prints the mean 1-RI per method (rows) and corruption (columns), when some row is corrupted.
+inline void print_corruptions(std::ostream& os, const std::vector<Result_row>& rows) {
+  const std::vector<std::string> corruptions = corruption_order(rows);
+  if (corruptions.size() < 2) return;
+  os << "mean 1-RI per corruption:\n";
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "%-14s", "method");
+  os << buf;
+  for (const auto& c : corruptions) {
+    std::snprintf(buf, sizeof buf, " %8s", c.empty() ? "clean" : c.c_str());
+    os << buf;
+  }
+  os << '\n';
+  for (const auto& m : method_order(rows)) {
+    std::snprintf(buf, sizeof buf, "%-14s", m.c_str());
+    os << buf;
+    for (const auto& c : corruptions) {
+      const auto mean = corruption_cell(rows, m, c, Metric::RI).first;
+      std::snprintf(buf, sizeof buf, " %*s", static_cast<int>(std::max<std::size_t>(8, c.size())),
+                    mean ? detail::format_number(mean, 4).c_str() : "-");
+      os << buf;
+    }
+    os << '\n';
+  }
+}
+
+/// Prints the "All" row of the main metrics per method (the clean run), then the corruptions.
+inline void print_overall(std::ostream& os, const std::vector<Result_row>& all_rows) {
+  const std::vector<Result_row> rows = clean_rows(all_rows);
   const std::vector<MethodResults> methods = method_results(rows);
   char buf[200];
   std::snprintf(buf, sizeof buf, "%-14s %7s %8s %8s %8s %8s %8s %9s\n", "method", "models", "CD", "HD", "GCE", "LCE",
@@ -676,6 +867,7 @@ inline void print_overall(std::ostream& os, const std::vector<Result_row>& rows)
                   f(Metric::RI), f(Metric::Segments));
     os << buf;
   }
+  print_corruptions(os, all_rows);
 }
 
 /// The whole program, for psb_benchmark.cpp.
