@@ -6,6 +6,7 @@
 
 #include "psb/border_analysis.h"
 #include "psb/chart.h"
+#include "psb/corruption.h"
 #include "psb/dataset.h"
 #include "psb/label_transfer.h"
 #include "psb/mesh.h"
@@ -415,6 +416,8 @@ TEST_CASE("results CSV: round trip", "[psb_runner][results]") {
   std::vector<psb::Result_row> rows = {make_row(1, "Human", 0.1), make_row(1, "one_segment", 0.6),
                                        make_row(21, "Human", 0.12), make_row(21, "one_segment", 0.3)};
   rows[3].stage_times.push_back({"normals", 0.125});
+  rows.push_back(make_row(21, "one_segment", 0.35));
+  rows.back().corruption = "onesided+noise:1";
   rows[3].scores.cd.reset();
   psb::Result_row failed = make_row(41, "one_segment", 0);
   failed.scores = psb::ModelScores{};
@@ -424,7 +427,7 @@ TEST_CASE("results CSV: round trip", "[psb_runner][results]") {
   psb::write_results_csv(ss, rows);
   const std::string header = ss.str().substr(0, ss.str().find('\n'));
   CHECK(header ==
-        "model,category,method,CD,Rm,Rf,HD,GCE,LCE,1-RI,segments,points,time_segment,time_transfer,time_normals,"
+        "model,category,method,corruption,CD,Rm,Rf,HD,GCE,LCE,1-RI,segments,points,time_segment,time_transfer,time_normals,"
         "total_time,peak_rss_mb,faces,comparisons,error");
   const std::vector<psb::Result_row> back = psb::read_results_csv(ss, "test");
   REQUIRE(back.size() == rows.size());
@@ -433,6 +436,7 @@ TEST_CASE("results CSV: round trip", "[psb_runner][results]") {
     CHECK(back[i].model == rows[i].model);
     CHECK(back[i].category == rows[i].category);
     CHECK(back[i].method == rows[i].method);
+    CHECK(back[i].corruption == rows[i].corruption);
     CHECK(back[i].scores.ri == Approx(rows[i].scores.ri));
     CHECK(back[i].scores.cd.has_value() == rows[i].scores.cd.has_value());
     CHECK(back[i].scores.comparisons == rows[i].scores.comparisons);
@@ -959,4 +963,537 @@ TEST_CASE("end to end: one model per category, one_segment on all, cgal_sdf on t
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "test_psb_runner end to end: " << seconds << " s\n";
+}
+
+// ------------------------------------------------------------------------------------------
+// Corruptions (psb_benchmark --corrupt)
+// ------------------------------------------------------------------------------------------
+
+namespace {
+
+// The box [0,sx] x [0,sy] x [0,sz], each side an n x n grid of quads cut in two triangles,
+// oriented outward; vertices shared, so the mesh is one closed surface. Side s (0..5: -x, +x,
+// -y, +y, -z, +z) holds the faces [2 n^2 s, 2 n^2 (s + 1)).
+psb::Mesh grid_box(int n, double sx, double sy, double sz) {
+  psb::Mesh m;
+  std::map<std::array<int, 3>, int> index;
+  const double size[3] = {sx, sy, sz};
+  const auto vertex = [&](std::array<int, 3> g) {
+    const auto it = index.find(g);
+    if (it != index.end()) return it->second;
+    const int v = static_cast<int>(m.vertices.size());
+    m.vertices.push_back({size[0] * g[0] / n, size[1] * g[1] / n, size[2] * g[2] / n});
+    index[g] = v;
+    return v;
+  };
+  for (int a = 0; a < 3; ++a)
+    for (int high = 0; high < 2; ++high) {
+      // (u, v) with e_u x e_v = e_a on the high side, swapped on the low one: outward normals.
+      const int u = high ? (a + 1) % 3 : (a + 2) % 3, w = high ? (a + 2) % 3 : (a + 1) % 3;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const auto corner = [&](int di, int dj) {
+            std::array<int, 3> g{};
+            g[a] = high ? n : 0;
+            g[u] = i + di;
+            g[w] = j + dj;
+            return vertex(g);
+          };
+          const int c00 = corner(0, 0), c10 = corner(1, 0), c11 = corner(1, 1), c01 = corner(0, 1);
+          m.faces.push_back({c00, c10, c11});
+          m.faces.push_back({c00, c11, c01});
+        }
+    }
+  return m;
+}
+
+// A benchmark folder of boxes: models 1, 2 and 3 (proportions 1:1:1, 2:1:1, 1:1:3), each with
+// two human segmentations: by side, and lower half against upper half.
+fs::path box_dataset(const std::string& name) {
+  const fs::path dir = fresh_dir(name);
+  fs::create_directories(dir / "off");
+  const double sizes[3][3] = {{1, 1, 1}, {2, 1, 1}, {1, 1, 3}};
+  for (int id = 1; id <= 3; ++id) {
+    const psb::Mesh m = grid_box(8, sizes[id - 1][0], sizes[id - 1][1], sizes[id - 1][2]);
+    std::ofstream off(dir / "off" / (std::to_string(id) + ".off"));
+    off << "OFF\n" << m.vertices.size() << ' ' << m.faces.size() << " 0\n";
+    for (const auto& v : m.vertices) off << v[0] << ' ' << v[1] << ' ' << v[2] << '\n';
+    for (const auto& f : m.faces) off << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
+    const fs::path seg = dir / "seg" / std::to_string(id);
+    fs::create_directories(seg);
+    std::vector<int> by_side(m.faces.size()), by_height(m.faces.size());
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+      by_side[f] = static_cast<int>(f / 128);
+      by_height[f] = psb::face_centroid(m, f)[2] < sizes[id - 1][2] / 2 ? 0 : 1;
+    }
+    psb::write_seg((seg / (std::to_string(id) + "_0.seg")).string(), by_side);
+    psb::write_seg((seg / (std::to_string(id) + "_1.seg")).string(), by_height);
+  }
+  return dir;
+}
+
+psb::Corrupted_samples corrupt_by(const psb::Mesh& m, const psb::Samples& clean, const std::string& condition,
+                                  std::uint64_t seed = 1, int model = 1) {
+  return psb::corrupt(m, clean, psb::parse_corruption(condition), seed, model);
+}
+
+double dot(const psb::Point3& a, const psb::Point3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// The message of the std::invalid_argument that parsing `text` throws ("" when none).
+std::string corrupt_error(const std::string& text) {
+  try {
+    psb::parse_corruption_list(text);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("corrupt: the modes, their composition by '+', and clear errors", "[psb_runner][corrupt][options]") {
+  const std::vector<psb::Corruption> list = psb::parse_corruption_list("noise:0.5, noise:1.0,ramp:10,holes:8,"
+                                                                       "holes:8:0.1,stray:0.01,onesided,onesided+noise:1");
+  std::vector<std::string> names;
+  for (const auto& c : list) names.push_back(psb::corruption_name(c));
+  CHECK(names == std::vector<std::string>{"noise:0.5", "noise:1", "ramp:10", "holes:8", "holes:8:0.1", "stray:0.01",
+                                          "onesided", "onesided+noise:1"});
+  REQUIRE(list[7].steps.size() == 2);
+  CHECK(list[7].steps[0].kind == psb::Corruption_kind::onesided);
+  CHECK(list[7].steps[1].kind == psb::Corruption_kind::noise);
+  CHECK(list[7].steps[1].amount == 1);
+  CHECK(list[4].steps[0].radius == 0.1);
+  CHECK(list[3].steps[0].radius == 0.05);
+  CHECK(list[6].restricts_faces());
+  CHECK(list[7].restricts_faces());
+  CHECK_FALSE(list[0].restricts_faces());
+
+  CHECK_THAT(corrupt_error("blur:1"), Catch::Contains("unknown mode 'blur'") && Catch::Contains("noise:S") &&
+                                          Catch::Contains("onesided"));
+  CHECK_THAT(corrupt_error("noise"), Catch::Contains("noise needs a value"));
+  CHECK_THAT(corrupt_error("noise:abc"), Catch::Contains("'abc' is not a number"));
+  CHECK_THAT(corrupt_error("noise:1x"), Catch::Contains("not a number"));
+  CHECK_THAT(corrupt_error("noise:nan"), Catch::Contains("not a number"));
+  CHECK_THAT(corrupt_error("noise:-1"), Catch::Contains("positive"));
+  CHECK_THAT(corrupt_error("noise:1:2"), Catch::Contains("too many values"));
+  CHECK_THAT(corrupt_error("ramp:0.5"), Catch::Contains("at least 1"));
+  CHECK_THAT(corrupt_error("holes:2.5"), Catch::Contains("whole number"));
+  CHECK_THAT(corrupt_error("holes:0"), Catch::Contains("whole number"));
+  CHECK_THAT(corrupt_error("holes:8:0"), Catch::Contains("radius"));
+  CHECK_THAT(corrupt_error("holes:8:2"), Catch::Contains("radius"));
+  CHECK_THAT(corrupt_error("stray:0"), Catch::Contains("stray share"));
+  CHECK_THAT(corrupt_error("stray:5"), Catch::Contains("stray share"));
+  CHECK_THAT(corrupt_error("onesided:1"), Catch::Contains("takes no value"));
+  CHECK_THAT(corrupt_error("onesided++noise:1"), Catch::Contains("empty step"));
+  CHECK_THAT(corrupt_error("noise:1+"), Catch::Contains("empty step"));
+  CHECK_THAT(corrupt_error(" , "), Catch::Contains("empty list"));
+
+  // On the command line: repeatable, appended in order, a condition given twice is an error.
+  using V = std::vector<std::string>;
+  const psb::Runner_options o =
+      psb::parse_arguments(V{"--data", "D", "--out", "O", "--corrupt", "noise:1,onesided", "--corrupt", "ramp:10"});
+  REQUIRE(o.corruptions.size() == 3);
+  CHECK(psb::corruption_name(o.corruptions[2]) == "ramp:10");
+  CHECK(psb::parse_arguments(V{"--data", "D", "--out", "O"}).corruptions.empty());
+  CHECK_THROWS_AS(psb::parse_arguments(V{"--data", "D", "--out", "O", "--corrupt", "noise:1,noise:1.0"}),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(psb::parse_arguments(V{"--data", "D", "--out", "O", "--corrupt", "fog"}), std::invalid_argument);
+  CHECK_THROWS_AS(psb::parse_arguments(V{"--data", "D", "--out", "O", "--corrupt"}), std::invalid_argument);
+}
+
+TEST_CASE("corrupt: the spacing is the median distance to the nearest other sample", "[psb_runner][corrupt]") {
+  // A grid of step 0.25: every point's nearest other point is 0.25 away.
+  std::vector<psb::Point3> grid;
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int k = 0; k < 3; ++k) grid.push_back({0.25 * i, 0.25 * j, 0.25 * k});
+  CHECK(psb::median_spacing(grid) == Approx(0.25).epsilon(1e-12));
+  // Random points: the same as a brute-force search (the mean of the two middle values of an
+  // even count).
+  psb::Random_generator rng(3);
+  std::vector<psb::Point3> cloud(1000);
+  for (auto& p : cloud) p = {rng.uniform(), rng.uniform(), 0.1 * rng.uniform()};
+  std::vector<double> nearest;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    double best = 1e300;
+    for (std::size_t j = 0; j < cloud.size(); ++j)
+      if (j != i) best = std::min(best, psb::distance(cloud[i], cloud[j]));
+    nearest.push_back(best);
+  }
+  std::sort(nearest.begin(), nearest.end());
+  CHECK(psb::median_spacing(cloud) == Approx(0.5 * (nearest[499] + nearest[500])).epsilon(1e-12));
+  // An exact duplicate is another sample at distance 0, not the point itself.
+  CHECK(psb::median_spacing({{0, 0, 0}, {0, 0, 0}, {1, 0, 0}}) == 0);
+  CHECK(psb::median_spacing({{0, 0, 0}, {2, 0, 0}}) == 2);
+  CHECK_THROWS_AS(psb::median_spacing({{0, 0, 0}}), std::invalid_argument);
+}
+
+TEST_CASE("corrupt: noise:S moves every coordinate by a Gaussian of S spacings", "[psb_runner][corrupt]") {
+  const psb::Mesh m = grid_box(8, 1, 1, 1);
+  const psb::Samples clean = psb::sample_uniform(m, 20000, 5);
+  const double spacing = psb::median_spacing(clean.points);
+  const psb::Corrupted_samples half = corrupt_by(m, clean, "noise:0.5"), one = corrupt_by(m, clean, "noise:1");
+  REQUIRE(half.samples.size() == clean.size());
+  REQUIRE(one.samples.size() == clean.size());
+  CHECK(half.samples.faces == clean.faces);
+  // m = 3n deviates; with the mean known (0), sum x^2 / m estimates sigma^2 with a relative
+  // standard deviation of sqrt(2 / m) (0.6 % here): 5 of them is the tolerance.
+  const double sigma = 0.5 * spacing, m3 = 3.0 * static_cast<double>(clean.size());
+  double sum = 0, sum2 = 0;
+  for (std::size_t i = 0; i < clean.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const double x = half.samples.points[i][k] - clean.points[i][k];
+      sum += x;
+      sum2 += x * x;
+      // noise:1 draws the same deviates, twice as far.
+      REQUIRE(one.samples.points[i][k] - clean.points[i][k] == Approx(2 * x).epsilon(1e-6).margin(1e-12));
+    }
+  const double variance_ratio = sum2 / m3 / (sigma * sigma);
+  INFO("spacing " << spacing << ", measured sigma / requested " << std::sqrt(variance_ratio));
+  CHECK(std::abs(variance_ratio - 1) < 5 * std::sqrt(2 / m3));
+  CHECK(std::abs(sum / m3) < 5 * sigma / std::sqrt(m3));
+  // At 20,000 points on this box (area 6, diagonal sqrt 3), about 0.5 / sqrt(n / area) apart.
+  CHECK(spacing > 0.3 * std::sqrt(6.0 / 20000));
+  CHECK(spacing < 0.8 * std::sqrt(6.0 / 20000));
+}
+
+TEST_CASE("corrupt: the ramp keeps a point with probability falling linearly from 1 to 1/R",
+          "[psb_runner][corrupt]") {
+  const psb::Mesh m = grid_box(8, 2, 1, 1);
+  const psb::Samples clean = psb::sample_uniform(m, 20000, 6);
+  const psb::Corrupted_samples c = corrupt_by(m, clean, "ramp:10");
+  REQUIRE(c.directions.size() == 1);
+  const psb::Point3 d = c.directions[0];
+  CHECK(dot(d, d) == Approx(1.0));
+  std::vector<double> t(clean.size());
+  for (std::size_t i = 0; i < t.size(); ++i) t[i] = dot(clean.points[i], d);
+  const double lo = *std::min_element(t.begin(), t.end()), hi = *std::max_element(t.begin(), t.end());
+  std::vector<char> kept(clean.size(), 0);
+  for (long s : c.source) kept[static_cast<std::size_t>(s)] = 1;
+  // In each tenth of the extent, the points kept against the expected sum of probabilities,
+  // within 5 binomial standard deviations.
+  for (int bin = 0; bin < 10; ++bin) {
+    double expected = 0, variance = 0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double u = (t[i] - lo) / (hi - lo);
+      if (std::min(9, static_cast<int>(u * 10)) != bin) continue;
+      const double p = 1 - 0.9 * u;
+      expected += p;
+      variance += p * (1 - p);
+      count += kept[i];
+    }
+    INFO("tenth " << bin << ": kept " << count << ", expected " << expected);
+    CHECK(std::abs(static_cast<double>(count) - expected) <= 5 * std::sqrt(variance) + 1);
+  }
+  // Points kept are the clean ones, unmoved, in their order.
+  for (std::size_t k = 0; k < c.samples.size(); ++k) {
+    REQUIRE(c.samples.points[k] == clean.points[static_cast<std::size_t>(c.source[k])]);
+    if (k > 0) REQUIRE(c.source[k] > c.source[k - 1]);
+  }
+  CHECK(corrupt_by(m, clean, "ramp:1").samples.size() == clean.size());
+}
+
+TEST_CASE("corrupt: holes remove every point within F diagonals of N samples, and only those",
+          "[psb_runner][corrupt]") {
+  const psb::Mesh m = grid_box(8, 1, 1, 3);
+  const psb::Samples clean = psb::sample_uniform(m, 20000, 7);
+  const psb::Corruption_frame frame = psb::corruption_frame(clean);
+  for (const std::string& condition : {std::string("holes:8"), std::string("holes:3:0.2")}) {
+    const psb::Corrupted_samples c = corrupt_by(m, clean, condition);
+    const psb::Corruption_step step = psb::parse_corruption(condition).steps[0];
+    const double r = step.radius * frame.diagonal;
+    REQUIRE(c.hole_centres.size() == static_cast<std::size_t>(step.amount));
+    std::vector<char> kept(clean.size(), 0);
+    for (long s : c.source) kept[static_cast<std::size_t>(s)] = 1;
+    std::size_t removed = 0;
+    for (std::size_t i = 0; i < clean.size(); ++i) {
+      double nearest = 1e300;
+      for (const auto& q : c.hole_centres) nearest = std::min(nearest, psb::distance(clean.points[i], q));
+      REQUIRE(static_cast<bool>(kept[i]) == (nearest > r));
+      removed += !kept[i];
+    }
+    INFO(condition << ": " << removed << " points removed");
+    CHECK(removed > 0);
+  }
+  // holes:4's centres are holes:8's first four (same generator).
+  const auto four = corrupt_by(m, clean, "holes:4").hole_centres, eight = corrupt_by(m, clean, "holes:8").hole_centres;
+  CHECK(std::equal(four.begin(), four.end(), eight.begin()));
+}
+
+TEST_CASE("corrupt: one-sided keeps the front-facing samples that nothing hides, scores the faces that keep one",
+          "[psb_runner][corrupt]") {
+  // The box is convex: a sample is seen exactly when its face faces the direction.
+  const psb::Mesh box = grid_box(8, 1, 2, 1);
+  const psb::Samples clean = psb::sample_uniform(box, 5000, 8);
+  const psb::Corrupted_samples c = corrupt_by(box, clean, "onesided");
+  REQUIRE(c.directions.size() == 1);
+  const psb::Point3 d = c.directions[0];
+  std::vector<char> kept(clean.size(), 0), has_sample(box.faces.size(), 0);
+  for (long s : c.source) kept[static_cast<std::size_t>(s)] = 1;
+  for (int f : c.samples.faces) has_sample[static_cast<std::size_t>(f)] = 1;
+  for (std::size_t i = 0; i < clean.size(); ++i)
+    REQUIRE(static_cast<bool>(kept[i]) == (dot(psb::face_normal(box, clean.faces[i]), d) > 0));
+  CHECK(c.samples.size() > 0);
+  CHECK(c.samples.size() < clean.size());
+  CHECK(c.scored_faces == has_sample);
+
+  // Two squares facing +z, the small one above the middle of the big one: seen from +z, the big
+  // one's samples under the small one are hidden; from -z, nothing faces the view.
+  psb::Mesh squares;
+  squares.vertices = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}, {0.5, 0.5, 1}, {1.5, 0.5, 1}, {1.5, 1.5, 1}, {0.5, 1.5, 1}};
+  squares.faces = {{0, 1, 2}, {0, 2, 3}, {4, 5, 6}, {4, 6, 7}};
+  const psb::Samples s = psb::sample_uniform(squares, 4000, 9);
+  const psb::Corrupted_samples all = psb::corrupt(squares, s, psb::Corruption{}, 1, 1);  // no step: the clean cloud
+  const std::vector<char> from_above = psb::visible_from(squares, s, all, {0, 0, 1});
+  std::size_t hidden = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto& p = s.points[i];
+    const bool under = s.faces[i] < 2 && p[0] > 0.5 && p[0] < 1.5 && p[1] > 0.5 && p[1] < 1.5;
+    REQUIRE(static_cast<bool>(from_above[i]) == !under);
+    hidden += under;
+  }
+  CHECK(hidden > 0);
+  const std::vector<char> from_below = psb::visible_from(squares, s, all, {0, 0, -1});
+  CHECK(std::count(from_below.begin(), from_below.end(), 1) == 0);
+}
+
+TEST_CASE("corrupt: stray points have no face, lie in the bounding box, and take no part in the transfer",
+          "[psb_runner][corrupt][transfer]") {
+  const psb::Mesh m = grid_box(8, 1, 1, 1);
+  const psb::Samples clean = psb::sample_uniform(m, 3000, 10);
+  const psb::Corrupted_samples c = corrupt_by(m, clean, "stray:0.01");
+  REQUIRE(c.samples.size() == 3030);
+  const psb::Corruption_frame frame = psb::corruption_frame(clean);
+  std::vector<int> labels(c.samples.size());
+  for (std::size_t i = 0; i < c.samples.size(); ++i) {
+    if (i < clean.size()) {
+      REQUIRE(c.samples.points[i] == clean.points[i]);
+      REQUIRE(c.samples.faces[i] == clean.faces[i]);
+      labels[i] = clean.faces[i] / 128;  // the side
+      continue;
+    }
+    REQUIRE(c.samples.faces[i] == -1);
+    REQUIRE(c.source[i] == -1);
+    for (int k = 0; k < 3; ++k) {
+      REQUIRE(c.samples.points[i][k] >= frame.lo[k]);
+      REQUIRE(c.samples.points[i][k] <= frame.hi[k]);
+    }
+    REQUIRE(dot(c.normals[i], c.normals[i]) == Approx(1.0));
+    labels[i] = 999;  // whatever a method says of a stray point, no face hears it
+  }
+  const std::vector<int> faces = psb::transfer_surface_labels_to_faces(m, c.samples, labels);
+  const std::vector<int> clean_faces =
+      psb::transfer_labels_to_faces(m, clean, std::vector<int>(labels.begin(), labels.begin() + 3000));
+  CHECK(faces == clean_faces);
+  CHECK(std::find(faces.begin(), faces.end(), 999) == faces.end());
+  CHECK_THROWS_AS(psb::transfer_labels_to_faces(m, c.samples, labels), std::invalid_argument);
+}
+
+TEST_CASE("corrupt: steps compose in the order given, each with its own deterministic generator",
+          "[psb_runner][corrupt]") {
+  const psb::Mesh m = grid_box(8, 1, 1, 2);
+  const psb::Samples clean = psb::sample_uniform(m, 4000, 11);
+  // ramp:10+holes:8 is the ramp, then the holes in what the ramp left.
+  const psb::Corrupted_samples both = corrupt_by(m, clean, "ramp:10+holes:8");
+  psb::Corrupted_samples by_hand = psb::corrupt(m, clean, psb::Corruption{}, 1, 1);
+  psb::Random_generator ramp(psb::corruption_step_seed(1, 1, psb::Corruption_kind::ramp, 0));
+  psb::apply_ramp(by_hand, 10, ramp);
+  psb::Random_generator holes(psb::corruption_step_seed(1, 1, psb::Corruption_kind::holes, 0));
+  psb::apply_holes(by_hand, 8, 0.05 * psb::corruption_frame(clean).diagonal, holes);
+  CHECK(both.samples.points == by_hand.samples.points);
+  CHECK(both.source == by_hand.source);
+
+  // Stray points after the view are a share of what it kept; before it, of the whole cloud, and
+  // the view keeps them (a scanner's outliers are in its view). The view is the same in both.
+  const psb::Corrupted_samples view = corrupt_by(m, clean, "onesided");
+  const psb::Corrupted_samples view_then_stray = corrupt_by(m, clean, "onesided+stray:0.1");
+  const psb::Corrupted_samples stray_then_view = corrupt_by(m, clean, "stray:0.1+onesided");
+  const auto strays = [](const psb::Corrupted_samples& c) { return std::count(c.source.begin(), c.source.end(), -1L); };
+  CHECK(strays(view_then_stray) == std::llround(0.1 * static_cast<double>(view.samples.size())));
+  CHECK(strays(stray_then_view) == 400);
+  const auto surface = [](const psb::Corrupted_samples& c) {
+    std::vector<long> s;
+    for (long i : c.source)
+      if (i >= 0) s.push_back(i);
+    return s;
+  };
+  CHECK(surface(view_then_stray) == view.source);
+  CHECK(surface(stray_then_view) == view.source);
+  CHECK(view_then_stray.scored_faces == view.scored_faces);
+
+  // Deterministic: the same (seed, model, condition), the same cloud; another seed or model, another.
+  const auto noisy = [&](std::uint64_t seed, int model) {
+    return corrupt_by(m, clean, "onesided+noise:1+holes:2", seed, model).samples.points;
+  };
+  CHECK(noisy(1, 1) == noisy(1, 1));
+  CHECK(noisy(1, 1) != noisy(2, 1));
+  CHECK(noisy(1, 1) != noisy(1, 2));
+  // Two steps of one kind draw from different generators.
+  const psb::Corrupted_samples twice = corrupt_by(m, clean, "onesided+onesided");
+  REQUIRE(twice.directions.size() == 2);
+  CHECK(twice.directions[0] == view.directions[0]);
+  CHECK(twice.directions[1] != twice.directions[0]);
+}
+
+TEST_CASE("corrupt: a model scored on all its faces as a subset scores as the whole", "[psb_runner][corrupt]") {
+  const fs::path data = box_dataset("subset");
+  const psb::ModelData d = psb::load_model(data.string(), 2);
+  const psb::Face_subset all = psb::face_subset(d, std::vector<char>(d.mesh.faces.size(), 1));
+  std::vector<int> labels(d.mesh.faces.size());
+  for (std::size_t f = 0; f < labels.size(); ++f) labels[f] = psb::face_centroid(d.mesh, f)[0] < 0.7 ? 0 : 1;
+  const psb::ModelScores whole = psb::score_against_humans(d, labels), subset = psb::score_against_humans(d, all, labels);
+  CHECK(subset.ri == Approx(whole.ri).epsilon(1e-12));
+  CHECK(subset.gce == Approx(whole.gce).epsilon(1e-12));
+  CHECK(subset.hd == Approx(whole.hd).epsilon(1e-12));
+  REQUIRE(subset.cd.has_value());
+  CHECK(*subset.cd == Approx(*whole.cd).epsilon(1e-12));
+  CHECK(psb::score_humans(d, all).ri == Approx(psb::score_humans(d).ri).epsilon(1e-12));
+  // Half the faces: the scores are those of the mesh made of them.
+  std::vector<char> half(d.mesh.faces.size(), 0);
+  for (std::size_t f = 0; f < half.size(); f += 2) half[f] = 1;
+  const psb::Face_subset some = psb::face_subset(d, half);
+  CHECK(some.faces.size() == half.size() / 2);
+  CHECK(some.context.num_faces == half.size() / 2);
+  CHECK_THROWS_AS(psb::face_subset(d, std::vector<char>(d.mesh.faces.size(), 0)), std::invalid_argument);
+  CHECK_THROWS_AS(psb::face_subset(d, std::vector<char>(3, 1)), std::invalid_argument);
+}
+
+TEST_CASE("runner --corrupt: rows per condition, one-sided on its faces beside the clean run, the same on any thread count",
+          "[psb_runner][corrupt]") {
+  const fs::path data = box_dataset("corrupt_runner");
+  const auto run = [&](const std::string& out, const std::string& threads) {
+    std::ostringstream log;
+    const psb::Runner_options o = psb::parse_arguments(
+        {"--data", data.string(), "--out", (data / out).string(), "--points", "3000", "--methods",
+         "one_segment,human_points", "--corrupt", "onesided,stray:0.05,noise:1,holes:1000:1", "--threads", threads,
+         "--progress", "lines"});
+    return std::make_pair(o, psb::run_benchmark(o, log));
+  };
+  const auto run1 = run("t1", "1"), run2 = run("t2", "2");
+  const psb::Runner_options& o1 = run1.first;
+  const psb::Run_result &r1 = run1.second, &r2 = run2.second;
+  REQUIRE(r1.rows.size() == r2.rows.size());
+  for (std::size_t i = 0; i < r1.rows.size(); ++i) {
+    INFO(r1.rows[i].model << ' ' << r1.rows[i].method << " [" << r1.rows[i].corruption << "]");
+    CHECK(r1.rows[i].method == r2.rows[i].method);
+    CHECK(r1.rows[i].corruption == r2.rows[i].corruption);
+    CHECK(r1.rows[i].scores.ri == r2.rows[i].scores.ri);
+    CHECK(r1.rows[i].faces == r2.rows[i].faces);
+    CHECK(r1.rows[i].points == r2.rows[i].points);
+  }
+  // Per model: Human and the two methods clean; each condition for the two methods; the
+  // references of onesided for Human and both methods.
+  CHECK(r1.rows.size() == 3 * (3 + 4 * 2 + 3));
+  const auto row = [&](int model, const std::string& method, const std::string& corruption) {
+    for (const auto& r : r1.rows)
+      if (r.model == model && r.method == method && r.corruption == corruption) return r;
+    FAIL("no row " << model << ' ' << method << " [" << corruption << "]");
+    return psb::Result_row{};
+  };
+  for (int model = 1; model <= 3; ++model) {
+    INFO("model " << model);
+    const psb::ModelData d = psb::load_model(data.string(), model);
+    const psb::Samples clean = psb::sample_uniform(d.mesh, 3000, psb::model_seed(1, model));
+    const psb::Corrupted_samples view = corrupt_by(d.mesh, clean, "onesided", 1, model);
+    const auto scored = static_cast<std::size_t>(std::count(view.scored_faces.begin(), view.scored_faces.end(), 1));
+    CHECK(scored < d.mesh.faces.size());
+    for (const char* method : {"one_segment", "human_points"}) {
+      CHECK(row(model, method, "onesided").faces == scored);
+      CHECK(row(model, method, "onesided").points == view.samples.size());
+      CHECK(row(model, method, "clean@onesided").faces == scored);
+      CHECK(row(model, method, "stray:0.05").points == 3150);
+      CHECK(row(model, method, "holes:1000:1").error == "corruption: holes:1000:1 left no point on the surface");
+      CHECK(fs::exists(data / "t1" / "corrupted" / "onesided" / method / (std::to_string(model) + ".seg")));
+    }
+    CHECK(row(model, "Human", "clean@onesided").faces == scored);
+    // Copying a human through the visible samples loses nothing on the faces that have one.
+    CHECK(row(model, "human_points", "onesided").scores.ri == row(model, "human_points", "clean@onesided").scores.ri);
+    // Stray points are not scored: the samples on the surface are the clean ones.
+    CHECK(row(model, "human_points", "stray:0.05").scores.ri == row(model, "human_points", "").scores.ri);
+    CHECK(row(model, "human_points", "stray:0.05").scores.gce == row(model, "human_points", "").scores.gce);
+  }
+  CHECK(r1.failures == 3 * 2);  // holes:1000:1, every point method on every model
+  const std::string summary = [&] {
+    std::ifstream f(data / "t1" / "summary.md");
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  }();
+  CHECK_THAT(summary, Catch::Contains("## Corruptions") && Catch::Contains("| clean | onesided | clean@onesided |") &&
+                          Catch::Contains("| 1-RI | one_segment |") &&
+                          Catch::Contains("one_segment [holes:1000:1] on model 1"));
+  // The clean tables are the clean run's alone: a run without --corrupt has them alike.
+  std::ostringstream log;
+  psb::Runner_options plain = o1;
+  plain.corruptions.clear();
+  plain.out_dir = (data / "plain").string();
+  const psb::Run_result r0 = psb::run_benchmark(plain, log);
+  CHECK(psb::clean_rows(r1.rows).size() == r0.rows.size());
+  for (std::size_t i = 0; i < r0.rows.size(); ++i) CHECK(psb::clean_rows(r1.rows)[i].scores.ri == r0.rows[i].scores.ri);
+  // A merge keeps every (model, method, corruption).
+  const psb::Merge_result merged = psb::run_merge(
+      psb::parse_arguments({"--merge", (data / "t1").string(), "--out", (data / "merged").string()}), log);
+  CHECK(merged.rows.size() == r1.rows.size());
+  CHECK(merged.duplicates == 0);
+}
+
+TEST_CASE("runner --corrupt: every point method runs on stray points and on too few points without crashing",
+          "[psb_runner][corrupt]") {
+  const fs::path data = box_dataset("corrupt_methods");
+  std::ostringstream log;
+  const psb::Runner_options o = psb::parse_arguments(
+      {"--data", data.string(), "--out", (data / "out").string(), "--models", "1", "--points", "2000", "--methods",
+       "lcch,cgal_sdf,one_segment,human_points", "--corrupt", "stray:0.05,onesided+stray:0.05", "--progress", "none"});
+  const psb::Run_result r = psb::run_benchmark(o, log);
+  INFO(log.str());
+  CHECK(r.failures == 0);
+  std::set<std::string> seen;
+  for (const auto& row : r.rows) {
+    INFO(row.method << " [" << row.corruption << "]: " << row.error);
+    CHECK(row.error.empty());
+    CHECK(row.scores.comparisons > 0);
+    seen.insert(row.method + " [" + row.corruption + "]");
+  }
+  // The mesh method sees no corrupted points: a clean row and its reference on the view's faces.
+  CHECK(seen.count("lcch [stray:0.05]"));
+  CHECK(seen.count("lcch [onesided+stray:0.05]"));
+  CHECK(seen.count("cgal_sdf [clean@onesided+stray:0.05]"));
+  CHECK_FALSE(seen.count("cgal_sdf [stray:0.05]"));
+
+  // A handful of points, then most of them cut away: whatever a method makes of what is left, the
+  // run ends and every row either has scores or says why not.
+  const psb::Runner_options few = psb::parse_arguments(
+      {"--data", data.string(), "--out", (data / "few").string(), "--models", "1", "--points", "12", "--methods",
+       "lcch,one_segment", "--corrupt", "onesided,holes:3:0.3,ramp:1000", "--progress", "none"});
+  const psb::Run_result f = psb::run_benchmark(few, log);
+  for (const auto& row : f.rows) {
+    INFO(row.method << " [" << row.corruption << "]: " << row.error);
+    CHECK((row.error.empty() ? row.scores.comparisons > 0 : !row.error.empty()));
+  }
+}
+
+TEST_CASE("corrupt: on Princeton meshes, the spacing SPEC.md quotes and views hidden in part", "[psb_runner][corrupt][data]") {
+  const std::string data = psb_data_or_skip();
+  if (data.empty()) return;
+  std::size_t hidden_front = 0;
+  for (int model : {125, 341, 185}) {
+    const psb::ModelData d = psb::load_model(data, model);
+    const psb::Samples clean = psb::sample_uniform(d.mesh, 20000, psb::model_seed(1, model));
+    const psb::Corruption_frame frame = psb::corruption_frame(clean);
+    INFO("model " << model << ": spacing / diagonal " << frame.spacing / frame.diagonal);
+    CHECK(frame.spacing / frame.diagonal > 0.0015);
+    CHECK(frame.spacing / frame.diagonal < 0.005);
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const psb::Corrupted_samples c = corrupt_by(d.mesh, clean, "onesided", seed, model);
+      const psb::Point3 v = c.directions[0];
+      std::vector<char> kept(clean.size(), 0);
+      for (long s : c.source) kept[static_cast<std::size_t>(s)] = 1;
+      for (std::size_t i = 0; i < clean.size(); ++i) {
+        const bool front = dot(psb::face_normal(d.mesh, clean.faces[i]), v) > 0;
+        if (kept[i]) REQUIRE(front);
+        else hidden_front += front;
+      }
+    }
+  }
+  // Not convex: some samples face the camera and are hidden behind other parts.
+  CHECK(hidden_front > 0);
 }

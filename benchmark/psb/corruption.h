@@ -10,7 +10,7 @@
 //                direction drawn per model, over the extent of the points along it.
 //   holes:N[:F]  N centres drawn among the points that lie on the surface; every point within
 //                F times the diagonal of the clean cloud's bounding box of a centre goes
-//                (F = 0.05 by default, about 10-25 spacings at 20,000 points).
+//                (F = 0.05 by default: at 20,000 points about 20 spacings, 10 to 45 by model).
 //   stray:F      round(F n) points (n: the points at this step) uniform in the clean cloud's
 //                bounding box, without a face: the methods label them, the transfer to the
 //                faces and the scores leave them out.

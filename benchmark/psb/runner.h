@@ -11,6 +11,11 @@
 //      humans against each other (the "Human" column);
 //   5. with --thumbnails, draw <out>/thumbnails/<N>.png: the first human segmentation beside
 //      every method's labels (psb/thumbnails.h), shown per model in the summary;
+//   6. with --corrupt, for each condition: corrupt the samples of step 2 (psb/corruption.h), run
+//      every point method on them as in step 3 (stray points left out of the transfer), write
+//      <out>/corrupted/<condition>/<method>/<N>.seg and score it; a condition with a one-sided
+//      view is scored on the faces that kept a sample, and so are the clean run's labels and the
+//      humans (the rows "clean@<condition>");
 // then write <out>/results.csv (results.shard-<i>-of-<n>.csv for a shard), and, for a whole
 // run, <out>/summary.md and the charts. --merge rebuilds the CSV, summary and charts of
 // several shard folders.
