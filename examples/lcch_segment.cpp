@@ -307,6 +307,7 @@ int main(int argc, char** argv)
       std::fprintf(stderr, "\n");
     std::cout << "segments: " << K << " (after stage " << last_stage << ")"
               << (report.normals_estimated ? ", normals estimated" : ", normals from the input") << "\n";
+    std::cout << "noise: " << report.noise_level << " of the point spacing (RMS distance to local planes)\n";
     if(report.distinct_points < report.input_points)
       std::cout << "exact duplicates: " << report.input_points - report.distinct_points
                 << " points share the label of their first occurrence\n";

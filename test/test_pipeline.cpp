@@ -207,6 +207,43 @@ TEST_CASE("End to end with Gaussian noise of 0.5 % of the bounding-box diagonal"
   }
 }
 
+TEST_CASE("The report measures the noise: about 0.89 sigma per spacing, and near 0 on clean samples",
+          "[pipeline][noise]")
+{
+  // A point and its 16 neighbors off their least-squares plane by Gaussian noise of standard
+  // deviation sigma: 14 degrees of freedom of 17 remain, and the median of chi-square(14) is
+  // 13.34, so the median RMS distance is sqrt(13.34 / 17) sigma = 0.886 sigma.
+  const std::size_t n = 8000;
+  const auto measured = [&](double noise) {
+    const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::sphere, n, 2, noise);
+    const Result r = segment(cloud.points, 2);
+    const LS::Neighborhood_graph graph = LS::build_neighborhood_graph(cloud.points);
+    return std::make_pair(r.report.noise_level, graph.mean_spacing());
+  };
+  const double diagonal = 2. * std::sqrt(3.); // of the unit sphere's box
+  const auto [clean, spacing] = measured(0.);
+  double last = clean;
+  for(double sigma : {0.125, 0.25, 0.5, 1.})
+  {
+    INFO("sigma " << sigma << " spacings");
+    const auto [level, noisy_spacing] = measured(sigma * spacing / diagonal);
+    const double expected = 0.886 * sigma * spacing / noisy_spacing;
+    // At a spacing of noise, the nearest neighbors found are those nearest the plane too: the
+    // level still grows, but falls short.
+    if(sigma < 1.)
+      CHECK(level == Approx(expected).epsilon(0.1));
+    else
+      CHECK(level < expected);
+    CHECK(level > last);
+    last = level;
+  }
+  // Clean, only the curvature term: a paraboloid of curvature kappa over a disc of radius rho
+  // is off its plane by kappa rho^2 / (4 sqrt(3)) RMS; with neighbors within rho = 2 spacings
+  // and kappa = 1, at most 0.58 spacing^2, 0.58 spacing relative to the spacing.
+  CHECK(clean < 0.58 * spacing);
+  CHECK(clean < 0.886 * 0.125);
+}
+
 // The table's box top is one part across its sharp convex edges (the minima rule), its legs
 // meet it at concave creases; a torus and a C shape (a tube with flat caps) are one part.
 TEST_CASE("End to end: the table is its top and four legs; a torus and a C shape are one part",

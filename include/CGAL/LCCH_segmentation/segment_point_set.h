@@ -63,6 +63,13 @@ struct Segmentation_report
   double simplification_cell_size = 0.;     ///< cell size of the grid simplification, 0 if none or random
   double simplification_seconds = 0.;       ///< wall time of the simplification
   bool normals_estimated = false;           ///< whether normals were estimated
+  /// The noise of the working points, measured before any stage uses them: the median, over
+  /// every 8th point, of the RMS distance of the point and its neighbors to their least-squares
+  /// plane, divided by the mean spacing (`Neighborhood_graph::mean_spacing()`). About 0.9
+  /// sigma / spacing for Gaussian noise of standard deviation sigma across the surface, up to
+  /// about half a spacing (beyond, the neighbors found are those nearest the plane, and it
+  /// falls short); on clean samples of a smooth surface only the small curvature term.
+  double noise_level = 0.;
   std::size_t number_of_segments = 0;       ///< segments of the output
 };
 
@@ -310,6 +317,8 @@ Stages_0_to_4 run_stages_0_to_4(const Working_cloud& cloud, std::size_t k, const
   };
   timer.start();
   r.graph = build_neighborhood_graph<ConcurrencyTag>(pts, k, progress.window(0., 0.1));
+  if(r.graph.mean_spacing() > 0.)
+    report.noise_level = std::sqrt(squared_noise_level(r.graph.points(), r.graph)) / r.graph.mean_spacing();
   r.normals = cloud.normals;
   if(r.normals.empty())
   {
