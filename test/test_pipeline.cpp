@@ -25,6 +25,7 @@
 #include <functional>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <set>
 #include <utility>
@@ -242,6 +243,53 @@ TEST_CASE("The report measures the noise: about 0.89 sigma per spacing, and near
   // and kappa = 1, at most 0.58 spacing^2, 0.58 spacing relative to the spacing.
   CHECK(clean < 0.58 * spacing);
   CHECK(clean < 0.886 * 0.125);
+}
+
+TEST_CASE("Scans: one-sided views, large empty regions and viewpoints inside the shape are labelled; "
+          "a viewpoint that is not finite is an error",
+          "[pipeline][scan][bad_input]")
+{
+  const auto run = [](const std::vector<Point>& points, const std::optional<Point>& viewpoint) {
+    Result r;
+    std::vector<std::size_t> indices(points.size());
+    std::iota(indices.begin(), indices.end(), std::size_t(0));
+    r.labels.assign(points.size(), -1);
+    r.segments = LS::segment_point_set(
+      indices, CGAL::make_property_map(r.labels),
+      LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(const_cast<std::vector<Point>&>(points))),
+                  LP::segmentation_report(&r.report), LP::viewpoint(viewpoint)));
+    return r;
+  };
+  const Point eye(2.5, -1.5, 1.6);
+  LS::Scan_options<K> options;
+  options.viewpoints = {eye};
+  // One side only, from the scanner's position or without it.
+  options.resolution = 100;
+  const auto one_side = LS::scan_sample_shape(LS::Sample_shape::snowman, options, 1);
+  for(const std::optional<Point>& viewpoint : {std::optional<Point>(eye), std::optional<Point>()})
+  {
+    const Result r = run(one_side.points, viewpoint);
+    check_segments(one_side.points, r);
+    CHECK(r.report.normals_estimated);
+  }
+  // A coarse scan of the table from below its top: the top's underside, the legs' inner sides
+  // and nothing between them.
+  options.viewpoints = {Point(0.3, -0.2, -1.5)};
+  options.resolution = 60;
+  const auto sparse = LS::scan_sample_shape(LS::Sample_shape::table, options, 2);
+  check_segments(sparse.points, run(sparse.points, options.viewpoints.front()));
+  // A viewpoint inside the shape turns every normal inward: a valid labelling of an inside-out
+  // surface, whose quality is not promised.
+  const auto sphere = LS::generate_sample_shape<K>(LS::Sample_shape::sphere, 3000, 1);
+  check_segments(sphere.points, run(sphere.points, Point(0., 0., 0.)));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CGAL::Point_set_3<Point> set;
+  for(const Point& p : sphere.points)
+    set.insert(p);
+  auto untouched = set.add_property_map<int>("label", -7).first;
+  CHECK_THROWS_WITH(LS::segment_point_set(set, untouched, LP::viewpoint(Point(nan, 0., 0.))),
+                    Catch::Contains("the viewpoint") && Catch::Contains("is not finite"));
+  CHECK(std::all_of(set.begin(), set.end(), [&](auto i) { return untouched[i] == -7; }));
 }
 
 // The table's box top is one part across its sharp convex edges (the minima rule), its legs

@@ -1048,7 +1048,8 @@ TEST_CASE("lcch_segment on hostile files: exit 1 with the problem named, or ever
   CHECK(bad.status == 1);
   CHECK(run_lcch_segment(write_file("x.xyz", text_rows(rows, 3)), "/tmp/unused.ply", "--no-such-option").status == 2);
   // An integer option out of range is a bad command line, not a cast of 1e30 to int.
-  for(const char* option : {"-k 1e30", "-k 2.5", "--seed -1", "--mesh-samples 0", "--last-stage nan"})
+  for(const char* option : {"-k 1e30", "-k 2.5", "--seed -1", "--mesh-samples 0", "--last-stage nan",
+                            "--viewpoint 1,2", "--viewpoint 1,2,3,4", "--viewpoint 1,nan,3", "--viewpoint a,b,c"})
   {
     INFO(option);
     const Run r = run_lcch_segment(write_file("x.xyz", text_rows(rows, 3)), "/tmp/unused.ply", option);
@@ -1056,6 +1057,10 @@ TEST_CASE("lcch_segment on hostile files: exit 1 with the problem named, or ever
     CHECK(r.err.find("expects") != std::string::npos);
   }
   CHECK(bad.err.find("number_of_neighbors must be at least 3") != std::string::npos);
+  const Run bad_smoothing = run_lcch_segment(write_file("x.xyz", text_rows(rows, 3)), "/tmp/unused.ply",
+                                             "-q --option smoothing_noise_level=-1");
+  CHECK(bad_smoothing.status == 1);
+  CHECK(bad_smoothing.err.find("smoothing_noise_level must be finite and non-negative") != std::string::npos);
   const Run unwritable = run_lcch_segment(write_file("x.xyz", text_rows(rows, 3)), "/nonexistent_dir/out.ply");
   CHECK(unwritable.status == 1);
   CHECK(unwritable.err.find("cannot write") != std::string::npos);

@@ -23,6 +23,7 @@
 #include <CGAL/Real_timer.h>
 #include <CGAL/bounding_box.h>
 #include <CGAL/grid_simplify_point_set.h>
+#include <CGAL/jet_smooth_point_set.h>
 #include <CGAL/random_simplify_point_set.h>
 
 #include <algorithm>
@@ -70,6 +71,8 @@ struct Segmentation_report
   /// about half a spacing (beyond, the neighbors found are those nearest the plane, and it
   /// falls short); on clean samples of a smooth surface only the small curvature term.
   double noise_level = 0.;
+  /// Whether the working points were smoothed (`Segmentation_options::smoothing_noise_level`).
+  bool smoothed = false;
   std::size_t number_of_segments = 0;       ///< segments of the output
 };
 
@@ -319,10 +322,22 @@ Stages_0_to_4 run_stages_0_to_4(const Working_cloud& cloud, std::size_t k, const
   r.graph = build_neighborhood_graph<ConcurrencyTag>(pts, k, progress.window(0., 0.1));
   if(r.graph.mean_spacing() > 0.)
     report.noise_level = std::sqrt(squared_noise_level(r.graph.points(), r.graph)) / r.graph.mean_spacing();
+  const std::size_t k_normals = number_of_normal_neighbors(options.number_of_normal_neighbors, k);
+  if(options.smoothing_noise_level && report.noise_level > *options.smoothing_noise_level)
+  {
+    check_point_count(pts, k_normals);
+    std::vector<Point> smoothed = pts;
+    CGAL::jet_smooth_point_set<ConcurrencyTag>(smoothed, static_cast<unsigned int>(k_normals));
+    // A degenerate neighborhood (collinear neighbors) has no jet: such a point stays.
+    for(std::size_t i = 0; i < smoothed.size(); ++i)
+      if(!(std::isfinite(smoothed[i].x()) && std::isfinite(smoothed[i].y()) && std::isfinite(smoothed[i].z())))
+        smoothed[i] = pts[i];
+    r.graph = build_neighborhood_graph<ConcurrencyTag>(std::move(smoothed), k);
+    report.smoothed = true;
+  }
   r.normals = cloud.normals;
   if(r.normals.empty())
   {
-    const std::size_t k_normals = number_of_normal_neighbors(options.number_of_normal_neighbors, k);
     check_point_count(pts, k_normals);
     estimate_normals<ConcurrencyTag>(r.graph, k_normals, r.normals, progress.window(0.1, 0.3), cloud.viewpoint);
     report.normals_estimated = true;

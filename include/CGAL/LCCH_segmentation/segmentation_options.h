@@ -110,6 +110,11 @@ struct Segmentation_options
   /// neighborhood graph of `number_of_neighbors`. Default: none given, `number_of_neighbors`,
   /// at least 6.
   std::optional<std::size_t> number_of_normal_neighbors;
+  /// When the measured noise (`Segmentation_report::noise_level`) exceeds this, stage 0 projects
+  /// the working points onto their local jets (`CGAL::jet_smooth_point_set()`, with the jet
+  /// neighbors) and every stage runs on the projections; the labels go to the input points as
+  /// they are. Default: none, never.
+  std::optional<double> smoothing_noise_level;
   /// Stage 1.
   Concave_convex_options features;
   /// Stage 2.
@@ -268,6 +273,7 @@ inline const std::vector<Option_entry>& option_entries()
 {
   static const std::vector<Option_entry> entries = {
     CGAL_LCCH_OPTION("number_of_normal_neighbors", number_of_normal_neighbors),
+    CGAL_LCCH_OPTION("smoothing_noise_level", smoothing_noise_level),
     CGAL_LCCH_OPTION("simplification_method", simplification_method),
     CGAL_LCCH_OPTION("features.planar_threshold", features.thresholds.planar),
     CGAL_LCCH_OPTION("features.convex_threshold", features.thresholds.convex),
@@ -380,6 +386,9 @@ namespace internal {
 inline void check_segmentation_options(const Segmentation_options& o)
 {
   number_of_normal_neighbors(o.number_of_normal_neighbors, 6);
+  if(o.smoothing_noise_level && !(*o.smoothing_noise_level >= 0. && std::isfinite(*o.smoothing_noise_level)))
+    throw Invalid_input_error("smoothing_noise_level must be finite and non-negative (none: never), got " +
+                              std::to_string(*o.smoothing_noise_level));
   check_concave_convex_options(o.features);
   check_semantic_clustering_options(o.clustering);
   check_variational_merging_options(o.variational_merging);
