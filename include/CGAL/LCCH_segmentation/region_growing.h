@@ -205,6 +205,7 @@ public:
       side(m_rows[a], nb.region).absorb(nb.border);
       std::vector<Neighbor>& row_x = m_rows[nb.region];
       const auto from = find(row_x, b);
+      CGAL_assertion(from != row_x.end() && from->region == b); // the graph is symmetric
       const Border moved = std::move(from->border);
       row_x.erase(from);
       side(row_x, a).absorb(moved);
