@@ -148,6 +148,31 @@ int part_at(const std::vector<Function>& parts, const Point& p)
   return best;
 }
 
+// How far a cloud is from its exact surface: the largest distance off it, the largest error of
+// a normal's length and angle, and the points with another part's label.
+struct Surface_errors
+{
+  double distance = 0., length = 0., angle = 0.;
+  std::size_t wrong_labels = 0;
+};
+
+Surface_errors surface_errors(const std::vector<Function>& parts, const Cloud& cloud)
+{
+  Surface_errors worst;
+  for(std::size_t i = 0; i < cloud.points.size(); ++i)
+  {
+    const Point& p = cloud.points[i];
+    const Vector& n = cloud.normals[i];
+    worst.distance = std::max(worst.distance, std::abs(union_value(parts, p)));
+    worst.length = std::max(worst.length, std::abs(std::sqrt(n.squared_length()) - 1.));
+    const Vector g = numerical_gradient(parts, p);
+    const double cosine = (g * n) / std::sqrt(g.squared_length());
+    worst.angle = std::max(worst.angle, std::acos(std::min(1., cosine)));
+    worst.wrong_labels += cloud.labels[i] != part_at(parts, p);
+  }
+  return worst;
+}
+
 std::vector<int> part_counts(const Cloud& cloud)
 {
   std::vector<int> counts(cloud.number_of_parts, 0);
@@ -316,23 +341,11 @@ TEST_CASE("sample shapes: points on the surface, exact outward unit normals, tru
     INFO(LS::to_string(shape));
     const std::vector<Function> parts = parts_of(shape);
     const Cloud cloud = LS::generate_sample_shape(shape, 20000, 3);
-    double worst_distance = 0., worst_length = 0., worst_angle = 0.;
-    std::size_t wrong_labels = 0;
-    for(std::size_t i = 0; i < cloud.points.size(); ++i)
-    {
-      const Point& p = cloud.points[i];
-      const Vector& n = cloud.normals[i];
-      worst_distance = std::max(worst_distance, std::abs(union_value(parts, p)));
-      worst_length = std::max(worst_length, std::abs(std::sqrt(n.squared_length()) - 1.));
-      const Vector g = numerical_gradient(parts, p);
-      const double cosine = (g * n) / std::sqrt(g.squared_length());
-      worst_angle = std::max(worst_angle, std::acos(std::min(1., cosine)));
-      wrong_labels += cloud.labels[i] != part_at(parts, p);
-    }
-    CHECK(worst_distance < 1e-12);
-    CHECK(worst_length < 1e-14);
-    CHECK(worst_angle < 1e-5);
-    CHECK(wrong_labels == 0);
+    const Surface_errors worst = surface_errors(parts, cloud);
+    CHECK(worst.distance < 1e-12);
+    CHECK(worst.length < 1e-14);
+    CHECK(worst.angle < 1e-5);
+    CHECK(worst.wrong_labels == 0);
   }
 }
 
@@ -650,29 +663,20 @@ TEST_CASE("sample scans: points on the exact surface, facing their viewpoint, un
       const Cloud cloud = LS::scan_sample_shape(shape, scan_options({e}, 64), 3);
       REQUIRE(cloud.number_of_parts == int(parts.size()));
       REQUIRE(cloud.points.size() > 300);
-      double worst_distance = 0., worst_length = 0., worst_angle = 0., worst_facing = 0.;
-      std::size_t wrong_labels = 0, occluded = 0;
-      std::vector<int> seen(parts.size(), 0);
+      const Surface_errors worst = surface_errors(parts, cloud);
+      double worst_facing = 0.;
+      std::size_t occluded = 0;
       for(std::size_t i = 0; i < cloud.points.size(); ++i)
       {
-        const Point& p = cloud.points[i];
-        const Vector& n = cloud.normals[i];
-        worst_distance = std::max(worst_distance, std::abs(union_value(parts, p)));
-        worst_length = std::max(worst_length, std::abs(std::sqrt(n.squared_length()) - 1.));
-        const Vector g = numerical_gradient(parts, p);
-        const double cosine = (g * n) / std::sqrt(g.squared_length());
-        worst_angle = std::max(worst_angle, std::acos(std::min(1., cosine)));
-        worst_facing = std::min(worst_facing, n * (e - p));
-        wrong_labels += cloud.labels[i] != part_at(parts, p);
-        ++seen[cloud.labels[i]];
+        worst_facing = std::min(worst_facing, cloud.normals[i] * (e - cloud.points[i]));
         if(i % 3 == 0)
-          occluded += !segment_is_free(parts, e, p);
+          occluded += !segment_is_free(parts, e, cloud.points[i]);
       }
-      CHECK(worst_distance < 1e-12);
-      CHECK(worst_length < 1e-14);
-      CHECK(worst_angle < 1e-5);
+      CHECK(worst.distance < 1e-12);
+      CHECK(worst.length < 1e-14);
+      CHECK(worst.angle < 1e-5);
       CHECK(worst_facing >= 0.);
-      CHECK(wrong_labels == 0);
+      CHECK(worst.wrong_labels == 0);
       CHECK(occluded == 0);
     }
 }
