@@ -91,7 +91,7 @@ std::vector<std::vector<int>> segment_variants(const psb::Samples& samples, cons
     const LS::Segmentation_options& first = variants[group.second.front()].options;
     LS::Segmentation_report report;
     const LI::Working_cloud cloud =
-        LI::working_cloud<Tag>(points, {}, k, LS::default_simplification_size, first.simplification_method, report);
+        LI::working_cloud<Tag>(points, {}, k, LS::default_simplification_size, first, report);
     const std::vector<LI::Point>& pts = cloud.points;
     const LS::Neighborhood_graph graph = LI::build_neighborhood_graph<Tag>(pts, k);
     std::vector<LI::Vector> normals;

@@ -12,6 +12,7 @@
 #include <CGAL/LCCH_segmentation/segment_point_set.h>
 
 #include <CGAL/Aff_transformation_3.h>
+#include <CGAL/Bbox_3.h>
 #include <CGAL/boost/graph/alpha_expansion_graphcut.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -47,7 +48,8 @@ struct Result
 };
 
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag>
-Result segment(const std::vector<Point>& points, int last_stage = 5)
+Result segment(const std::vector<Point>& points, int last_stage = 5,
+               const LS::Segmentation_options& options = LS::Segmentation_options())
 {
   Result r;
   std::vector<std::size_t> indices(points.size());
@@ -56,7 +58,7 @@ Result segment(const std::vector<Point>& points, int last_stage = 5)
   r.segments = LS::segment_point_set<ConcurrencyTag>(
     indices, CGAL::make_property_map(r.labels),
     LP::combine(CGAL::parameters::point_map(CGAL::make_property_map(const_cast<std::vector<Point>&>(points))),
-                LP::segmentation_report(&r.report), LP::last_stage(last_stage)));
+                LP::segmentation_report(&r.report), LP::last_stage(last_stage), LP::segmentation_options(options)));
   return r;
 }
 
@@ -245,6 +247,64 @@ TEST_CASE("The report measures the noise: about 0.89 sigma per spacing, and near
   CHECK(clean < 0.886 * 0.125);
 }
 
+// Stray points far from the surface have their neighbors on several parts. With
+// `stray_distance`, they are set apart before the stages, get the label of their nearest surface
+// point, and the surface keeps its clean labels.
+TEST_CASE("Stray points far from the surface are set apart and take their nearest point's label; a clean "
+          "cloud loses none",
+          "[pipeline][scan]")
+{
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::table, 6000, 1);
+  const std::size_t n = cloud.points.size();
+  LS::Segmentation_options setting;
+  setting.stray_distance = 5.;
+  const Result clean = segment(cloud.points);
+  const Result clean_set = segment(cloud.points, 5, setting);
+  CHECK(clean_set.report.stray_points == 0);
+  CHECK(clean_set.labels == clean.labels);
+
+  // Isolated stray points, 0.5 % of the cloud, uniform around the shape where it is 10
+  // spacings or more (twice the setting) from every surface point and every other stray point,
+  // with the nearest surface point of each. (Stray points close enough together to be each
+  // other's neighbors are a sparse surface of their own, and are kept.)
+  std::vector<Point> points = cloud.points;
+  const CGAL::Bbox_3 box = CGAL::bbox_3(points.begin(), points.end());
+  const double spacing = LS::build_neighborhood_graph(cloud.points).mean_spacing();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0., 1.);
+  std::vector<std::size_t> nearest_surface;
+  for(std::size_t tries = 0; nearest_surface.size() < n / 200 && tries < 100000; ++tries)
+  {
+    // In the box twice the bounding box's size, around it.
+    const auto draw = [&](double lo, double hi) { return lo + (2. * u(rng) - 0.5) * (hi - lo); };
+    const Point p(draw(box.xmin(), box.xmax()), draw(box.ymin(), box.ymax()), draw(box.zmin(), box.zmax()));
+    const auto far_from = [&](std::size_t begin, std::size_t end, std::size_t& nearest) {
+      for(std::size_t i = begin; i < end; ++i)
+        if(CGAL::squared_distance(p, points[i]) < CGAL::squared_distance(p, points[nearest]))
+          nearest = i;
+      return CGAL::squared_distance(p, points[nearest]) > CGAL::square(10. * spacing);
+    };
+    std::size_t nearest = 0, nearest_stray = n;
+    if(far_from(1, n, nearest) && (points.size() == n || far_from(n, points.size(), nearest_stray)))
+    {
+      points.push_back(p);
+      nearest_surface.push_back(nearest);
+    }
+  }
+  REQUIRE(nearest_surface.size() == n / 200);
+
+  const Result with_strays = segment<CGAL::Sequential_tag>(points, 5, setting);
+  check_segments(points, with_strays);
+  CHECK(with_strays.report.stray_points == nearest_surface.size());
+  CHECK(with_strays.report.working_points == n);
+  for(std::size_t s = 0; s < nearest_surface.size(); ++s)
+    CHECK(with_strays.labels[n + s] == with_strays.labels[nearest_surface[s]]);
+  const std::vector<int> surface(with_strays.labels.begin(), with_strays.labels.begin() + std::ptrdiff_t(n));
+  CHECK(LS::rand_index(surface, clean.labels) >= 0.99);
+  // The same labels whatever the thread count.
+  CHECK(segment(points, 5, setting).labels == with_strays.labels);
+}
+
 TEST_CASE("Scans: one-sided views, large empty regions and viewpoints inside the shape are labelled; "
           "a viewpoint that is not finite is an error",
           "[pipeline][scan][bad_input]")
@@ -414,6 +474,14 @@ TEST_CASE("Labels are identical with one thread and with all threads, and across
   const Result c = segment<CGAL::Parallel_if_available_tag>(cloud.points);
   CHECK(a.labels == b.labels);
   CHECK(b.labels == c.labels);
+  // The smoothing of noisy clouds (CGAL::jet_smooth_point_set()) too.
+  const auto noisy = LS::generate_sample_shape<K>(LS::Sample_shape::snowman, 5000, 2, 0.005);
+  LS::Segmentation_options smoothing;
+  smoothing.smoothing_noise_level = 0.;
+  const Result d = segment<CGAL::Sequential_tag>(noisy.points, 5, smoothing);
+  const Result e = segment<CGAL::Parallel_if_available_tag>(noisy.points, 5, smoothing);
+  REQUIRE(d.report.smoothed);
+  CHECK(d.labels == e.labels);
 }
 
 TEST_CASE("The public stages chained by hand give segment_point_set()'s labels", "[pipeline][api]")

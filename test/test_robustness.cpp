@@ -1061,6 +1061,13 @@ TEST_CASE("lcch_segment on hostile files: exit 1 with the problem named, or ever
                                              "-q --option smoothing_noise_level=-1");
   CHECK(bad_smoothing.status == 1);
   CHECK(bad_smoothing.err.find("smoothing_noise_level must be finite and non-negative") != std::string::npos);
+  for(const char* bad_value : {"0", "-2", "inf"})
+  {
+    const Run bad_stray = run_lcch_segment(write_file("x.xyz", text_rows(rows, 3)), "/tmp/unused.ply",
+                                           std::string("-q --option stray_distance=") + bad_value);
+    CHECK(bad_stray.status == 1);
+    CHECK(bad_stray.err.find("stray_distance must be finite and positive") != std::string::npos);
+  }
   const Run unwritable = run_lcch_segment(write_file("x.xyz", text_rows(rows, 3)), "/nonexistent_dir/out.ply");
   CHECK(unwritable.status == 1);
   CHECK(unwritable.err.find("cannot write") != std::string::npos);

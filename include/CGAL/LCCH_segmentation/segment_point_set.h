@@ -24,7 +24,9 @@
 #include <CGAL/bounding_box.h>
 #include <CGAL/grid_simplify_point_set.h>
 #include <CGAL/jet_smooth_point_set.h>
+#include <CGAL/compute_average_spacing.h>
 #include <CGAL/random_simplify_point_set.h>
+#include <CGAL/remove_outliers.h>
 
 #include <algorithm>
 #include <array>
@@ -60,7 +62,10 @@ struct Segmentation_report
   std::array<std::size_t, 6> regions{};     ///< number of regions (segments) after each stage (0 for 0-1)
   std::size_t input_points = 0;             ///< points of the input
   std::size_t distinct_points = 0;          ///< points left after merging exact duplicates
-  std::size_t working_points = 0;           ///< points the stages ran on (after simplification)
+  /// distinct points set apart as stray (`Segmentation_options::stray_distance`); each takes
+  /// the label of its nearest point that is not
+  std::size_t stray_points = 0;
+  std::size_t working_points = 0;           ///< points the stages ran on (after strays and simplification)
   double simplification_cell_size = 0.;     ///< cell size of the grid simplification, 0 if none or random
   double simplification_seconds = 0.;       ///< wall time of the simplification
   bool normals_estimated = false;           ///< whether normals were estimated
@@ -193,11 +198,38 @@ inline std::vector<std::size_t> grid_simplify(std::vector<Point>& points, std::s
   return representative;
 }
 
+// For every point of `points`, the index in `kept` (sorted indices into `points`) of its
+// nearest kept point, by a kd-tree on the kept points; a kept point is its own.
+template <typename ConcurrencyTag>
+std::vector<std::size_t> nearest_kept(const std::vector<Point>& points, const std::vector<std::size_t>& kept)
+{
+  std::vector<Point> kept_points(kept.size());
+  for(std::size_t a = 0; a < kept.size(); ++a)
+    kept_points[a] = points[kept[a]];
+  typedef CGAL::Search_traits_3<Kernel> Traits_base;
+  typedef CGAL::Search_traits_adapter<std::size_t, Indexed_map<Point>, Traits_base> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+  typedef typename Search::Tree Tree;
+  const Indexed_map<Point> point_map(kept_points);
+  std::vector<std::size_t> ids(kept_points.size());
+  std::iota(ids.begin(), ids.end(), std::size_t(0));
+  Tree tree(ids.begin(), ids.end(), typename Tree::Splitter(), Traits(point_map));
+  tree.build();
+  std::vector<std::size_t> representative(points.size()), all(points.size());
+  std::iota(all.begin(), all.end(), std::size_t(0));
+  CGAL::for_each<ConcurrencyTag>(all, [&](std::size_t i) {
+    Search search(tree, points[i], 1, 0., true, typename Search::Distance(point_map));
+    representative[i] = search.begin()->first;
+    return true;
+  });
+  return representative;
+}
+
 // Random simplification of distinct points to exactly `size` of them (`size < points.size()`)
 // with CGAL::random_simplify_point_set(), whose shuffle draws from a default-seeded
 // boost::rand48: the same subset on every run, platform and thread count. Replaces `points` by
 // the kept ones (in input order) and returns, for every former point, the index of its nearest
-// kept point (kd-tree); `kept` receives the former index of every kept point.
+// kept point; `kept` receives the former index of every kept point.
 template <typename ConcurrencyTag>
 std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t size, std::vector<std::size_t>& kept)
 {
@@ -212,28 +244,33 @@ std::vector<std::size_t> random_simplify(std::vector<Point>& points, std::size_t
   kept.assign(indices.begin(), first_removed);
   std::sort(kept.begin(), kept.end());
   CGAL_postcondition(kept.size() == size);
+  std::vector<std::size_t> representative = nearest_kept<ConcurrencyTag>(points, kept);
   std::vector<Point> simplified(kept.size());
   for(std::size_t a = 0; a < kept.size(); ++a)
     simplified[a] = points[kept[a]];
-
-  typedef CGAL::Search_traits_3<Kernel> Traits_base;
-  typedef CGAL::Search_traits_adapter<std::size_t, Indexed_map<Point>, Traits_base> Traits;
-  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
-  typedef typename Search::Tree Tree;
-  const Indexed_map<Point> point_map(simplified);
-  std::vector<std::size_t> ids(simplified.size());
-  std::iota(ids.begin(), ids.end(), std::size_t(0));
-  Tree tree(ids.begin(), ids.end(), typename Tree::Splitter(), Traits(point_map));
-  tree.build();
-  std::vector<std::size_t> representative(n), all(n);
-  std::iota(all.begin(), all.end(), std::size_t(0));
-  CGAL::for_each<ConcurrencyTag>(all, [&](std::size_t i) {
-    Search search(tree, points[i], 1, 0., true, typename Search::Distance(point_map));
-    representative[i] = search.begin()->first;
-    return true;
-  });
   points.swap(simplified);
   return representative;
+}
+
+// The distinct points that are not stray (`Segmentation_options::stray_distance`), in order:
+// CGAL::remove_outliers() with CGAL's default cap of 10 % of the points, against `factor` times
+// CGAL::compute_average_spacing() with the same k. Stray points far from the surface have their
+// neighbors on several parts and would bridge them in the graph.
+template <typename ConcurrencyTag>
+std::vector<std::size_t> not_stray(const std::vector<Point>& points, std::size_t k, double factor)
+{
+  std::vector<std::size_t> indices(points.size());
+  std::iota(indices.begin(), indices.end(), std::size_t(0));
+  const auto point_map = CGAL::make_property_map(points);
+  const unsigned int neighbors = static_cast<unsigned int>(k);
+  const double spacing =
+    CGAL::compute_average_spacing<ConcurrencyTag>(indices, neighbors, CGAL::parameters::point_map(point_map));
+  const auto first_stray = CGAL::remove_outliers<ConcurrencyTag>(
+    indices, neighbors,
+    CGAL::parameters::point_map(point_map).threshold_percent(10.).threshold_distance(factor * spacing));
+  indices.erase(first_stray, indices.end());
+  std::sort(indices.begin(), indices.end());
+  return indices;
 }
 
 // The points the stages run on: the distinct input points (duplicates collapsed), simplified
@@ -249,7 +286,7 @@ struct Working_cloud
 
 template <typename ConcurrencyTag>
 Working_cloud working_cloud(const std::vector<Point>& all_points, const std::vector<Vector>& all_normals,
-                            std::size_t k, std::size_t simplification_size, Simplification_method method,
+                            std::size_t k, std::size_t simplification_size, const Segmentation_options& options,
                             Segmentation_report& report)
 {
   Working_cloud cloud;
@@ -264,6 +301,27 @@ Working_cloud working_cloud(const std::vector<Point>& all_points, const std::vec
     throw Invalid_input_error("the input has " + std::to_string(cloud.points.size()) +
                               " distinct points; at least " + std::to_string(k + 1) +
                               " are needed for neighborhoods of k = " + std::to_string(k) + " neighbors");
+  // A stray point's representative becomes its nearest point that is not stray.
+  if(options.stray_distance && cloud.points.size() > k + 1)
+  {
+    const std::vector<std::size_t> ok = not_stray<ConcurrencyTag>(cloud.points, k, *options.stray_distance);
+    if(ok.size() < cloud.points.size() && ok.size() > k)
+    {
+      const std::vector<std::size_t> nearest = nearest_kept<ConcurrencyTag>(cloud.points, ok);
+      for(std::size_t& r : cloud.representative)
+        r = nearest[r];
+      std::vector<Point> points(ok.size());
+      std::vector<std::size_t> kept_ok(ok.size());
+      for(std::size_t a = 0; a < ok.size(); ++a)
+      {
+        points[a] = cloud.points[ok[a]];
+        kept_ok[a] = kept[ok[a]];
+      }
+      report.stray_points = cloud.points.size() - ok.size();
+      cloud.points.swap(points);
+      kept.swap(kept_ok);
+    }
+  }
   // A point's representative becomes its nearest kept point (random) or the kept point of its
   // cell (grid).
   if(simplification_size > 0 && cloud.points.size() > simplification_size)
@@ -272,7 +330,7 @@ Working_cloud working_cloud(const std::vector<Point>& all_points, const std::vec
     timer.start();
     std::vector<std::size_t> kept_cells;
     const std::vector<std::size_t> cell =
-      method == Simplification_method::grid
+      options.simplification_method == Simplification_method::grid
         ? grid_simplify(cloud.points, simplification_size, report.simplification_cell_size, kept_cells)
         : random_simplify<ConcurrencyTag>(cloud.points, simplification_size, kept_cells);
     for(std::size_t& r : cloud.representative)
@@ -404,9 +462,10 @@ Segmentation_options segmentation_options(const NamedParameters& np)
   their headers).
 
   Every input point gets a label `0..K-1`, written to `label_map` in the order of the range;
-  exact duplicates get the label of their first occurrence, and above `simplification_size`
-  distinct points every point gets the label of its kept point (its nearest one, or its grid cell's,
-  see `Simplification_method`). The result is the same whatever the
+  exact duplicates get the label of their first occurrence, stray points set apart by
+  `Segmentation_options::stray_distance` that of their nearest point that is not stray, and above
+  `simplification_size` distinct points every point gets the label of its kept point (its nearest
+  one, or its grid cell's, see `Simplification_method`). The result is the same whatever the
   `ConcurrencyTag`.
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
@@ -533,7 +592,7 @@ std::size_t segment_point_set(const PointRange& points, LabelMap label_map,
   // The stages see the points moved into a frame of their own; so does the viewpoint.
   const std::optional<internal::Point> viewpoint = internal::viewpoint(np, internal::position_frame(all_points));
   internal::Working_cloud cloud = internal::working_cloud<ConcurrencyTag>(
-    all_points, all_normals, k, std::size_t(simplification_size), options.simplification_method, report);
+    all_points, all_normals, k, std::size_t(simplification_size), options, report);
   cloud.viewpoint = viewpoint;
 
   std::vector<std::size_t> segment;

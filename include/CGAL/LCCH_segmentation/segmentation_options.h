@@ -115,6 +115,12 @@ struct Segmentation_options
   /// neighbors) and every stage runs on the projections; the labels go to the input points as
   /// they are. Default: none, never.
   std::optional<double> smoothing_noise_level;
+  /// Distinct points whose RMS distance to their `number_of_neighbors` nearest neighbors
+  /// exceeds this many average spacings (`CGAL::compute_average_spacing()` with the same k) are
+  /// stray: `CGAL::remove_outliers()` sets them apart, at most 10 % of the points (CGAL's
+  /// default), before any stage, and each takes the label of its nearest point that is not
+  /// stray. Default: none, every point is kept.
+  std::optional<double> stray_distance;
   /// Stage 1.
   Concave_convex_options features;
   /// Stage 2.
@@ -274,6 +280,7 @@ inline const std::vector<Option_entry>& option_entries()
   static const std::vector<Option_entry> entries = {
     CGAL_LCCH_OPTION("number_of_normal_neighbors", number_of_normal_neighbors),
     CGAL_LCCH_OPTION("smoothing_noise_level", smoothing_noise_level),
+    CGAL_LCCH_OPTION("stray_distance", stray_distance),
     CGAL_LCCH_OPTION("simplification_method", simplification_method),
     CGAL_LCCH_OPTION("features.planar_threshold", features.thresholds.planar),
     CGAL_LCCH_OPTION("features.convex_threshold", features.thresholds.convex),
@@ -386,6 +393,9 @@ namespace internal {
 inline void check_segmentation_options(const Segmentation_options& o)
 {
   number_of_normal_neighbors(o.number_of_normal_neighbors, 6);
+  if(o.stray_distance && !(*o.stray_distance > 0. && std::isfinite(*o.stray_distance)))
+    throw Invalid_input_error("stray_distance must be finite and positive (none: keep every point), got " +
+                              std::to_string(*o.stray_distance));
   if(o.smoothing_noise_level && !(*o.smoothing_noise_level >= 0. && std::isfinite(*o.smoothing_noise_level)))
     throw Invalid_input_error("smoothing_noise_level must be finite and non-negative (none: never), got " +
                               std::to_string(*o.smoothing_noise_level));
