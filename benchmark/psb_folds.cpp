@@ -1,10 +1,11 @@
 // psb_folds: the 5-fold check of variants of a method, over psb_benchmark runs at several seeds.
 //
 //   psb_folds --variant NAME=DIR[,DIR...] --variant NAME=DIR[,DIR...] ... [--reference NAME]
-//             [--method lcch] [--metric 1-RI] [--out FILE]
+//             [--method lcch] [--metric 1-RI] [--corruption clean[,COND...]] [--out FILE]
 //
 // Each variant is one psb_benchmark run folder (its results.csv) per sampling seed, the seeds in
-// the same order for every variant. Per seed, the 5-fold check (psb/folds.h) chooses, on each
+// the same order for every variant. A model's score is its mean over the --corruption conditions
+// (default: the clean run alone). Per seed, the 5-fold check (psb/folds.h) chooses, on each
 // fold, the variant of least mean score on the other four folds and scores it on the fold;
 // the held-out gain is the reference's mean (the first variant unless --reference) minus that
 // held-out score. Prints a Markdown table: per variant its mean per seed and over the seeds,
@@ -14,6 +15,7 @@
 #include "psb/report.h"
 #include "psb/results.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -25,12 +27,15 @@ namespace {
 
 void usage(std::ostream& os) {
   os << "usage: psb_folds --variant NAME=DIR[,DIR...] [--variant ...] [--reference NAME]\n"
-        "                 [--method M] [--metric COLUMN] [--out FILE]\n"
+        "                 [--method M] [--metric COLUMN] [--corruption LIST] [--out FILE]\n"
         "  --variant NAME=DIRS  a variant: its psb_benchmark run folders, one per seed (same seed order\n"
         "                       for every variant); at least one variant\n"
         "  --reference NAME     the variant the held-out gain is measured against (default: the first)\n"
         "  --method M           the method's rows to read (default lcch)\n"
         "  --metric COLUMN      CD, HD, GCE, LCE, 1-RI or segments (default 1-RI)\n"
+        "  --corruption LIST    comma-separated conditions, clean for the clean run, a --corrupt\n"
+        "                       condition of the runs otherwise: a model scores its mean over them\n"
+        "                       (default clean)\n"
         "  --out FILE           write the table there instead of standard output\n";
 }
 
@@ -49,17 +54,31 @@ psb::Metric metric_named(const std::string& column) {
   throw std::invalid_argument("--metric: unknown column '" + column + "'");
 }
 
-// The scores of `method` in the clean run of the run folder `dir`, by model; a failed or unscored row is an error.
-std::map<int, double> read_scores(const std::string& dir, const std::string& method, psb::Metric metric) {
-  std::map<int, double> scores;
+// The scores of `method` in the run folder `dir`, by model: the mean of its rows in the
+// `conditions` ("clean" for the clean run, else a --corrupt condition); a failed or unscored row,
+// or a model without a row in every condition, is an error.
+std::map<int, double> read_scores(const std::string& dir, const std::string& method, psb::Metric metric,
+                                  const std::vector<std::string>& conditions) {
+  std::map<int, std::map<std::string, double>> by_model;
   for (const auto& file : psb::result_files(dir))
     for (const auto& row : psb::read_results_csv(file)) {
-      if (row.method != method || !row.corruption.empty()) continue;  // the clean run's rows only
+      const std::string condition = row.corruption.empty() ? "clean" : row.corruption;
+      if (row.method != method || std::find(conditions.begin(), conditions.end(), condition) == conditions.end())
+        continue;
       const auto v = psb::metric_value(row.scores, metric);
       if (!row.error.empty() || !v)
-        throw std::runtime_error(dir + ": model " + std::to_string(row.model) + " has no score for " + method);
-      scores[row.model] = *v;
+        throw std::runtime_error(dir + ": model " + std::to_string(row.model) + " has no score for " + method +
+                                 " (" + condition + ")");
+      by_model[row.model][condition] = *v;
     }
+  std::map<int, double> scores;
+  for (const auto& m : by_model) {
+    if (m.second.size() != conditions.size())
+      throw std::runtime_error(dir + ": model " + std::to_string(m.first) + " lacks a condition of --corruption");
+    double sum = 0;
+    for (const auto& c : m.second) sum += c.second;
+    scores[m.first] = sum / double(conditions.size());
+  }
   if (scores.empty()) throw std::runtime_error(dir + ": no row of method '" + method + "'");
   return scores;
 }
@@ -75,6 +94,7 @@ std::string number(double v) {
 int main(int argc, char** argv) {
   std::vector<std::pair<std::string, std::vector<std::string>>> specs;
   std::string reference, method = "lcch", metric_column = "1-RI", out_path;
+  std::vector<std::string> conditions = {"clean"};
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -97,6 +117,9 @@ int main(int argc, char** argv) {
         method = value();
       } else if (a == "--metric") {
         metric_column = value();
+      } else if (a == "--corruption") {
+        conditions = split(value(), ',');
+        if (conditions.empty()) throw std::invalid_argument("--corruption: give at least one condition");
       } else if (a == "--out") {
         out_path = value();
       } else {
@@ -123,7 +146,7 @@ int main(int argc, char** argv) {
       if (s.first == reference) ref = variants.size();
       psb::Variant_scores v;
       v.name = s.first;
-      for (const auto& dir : s.second) v.seeds.push_back(read_scores(dir, method, metric));
+      for (const auto& dir : s.second) v.seeds.push_back(read_scores(dir, method, metric, conditions));
       variants.push_back(std::move(v));
     }
     if (!reference.empty() && variants[ref].name != reference)

@@ -430,6 +430,51 @@ TEST_CASE("SDF of open surfaces: escaping rays give no_sdf_value", "[stage4][sdf
   }
 }
 
+// A scan of the generator sees only the side of a solid facing its viewpoint: the rays of most
+// points leave through the missing far side. They get no value rather than the length of a ray
+// that slipped out; the few that get one (their cone meets the far side where it was seen) read
+// the thickness of the closed solid.
+TEST_CASE("SDF of one-sided scans: points whose rays escape get no value; the others read the closed solid's",
+          "[stage4][sdf][scan]")
+{
+  for(const LS::Sample_shape shape : {LS::Sample_shape::torus, LS::Sample_shape::snowman})
+  {
+    const Cloud closed = from_sample_shape(shape, 20000);
+    const std::vector<double> closed_sdf = sdf_of(closed);
+    for(const Point& eye : {Point(2.5, -1.5, 1.6), Point(0.3, -0.2, -3.5)})
+    {
+      INFO(LS::to_string(shape) << " seen from " << eye);
+      LS::Scan_options<K> options;
+      options.viewpoints = {eye};
+      const LS::Labeled_point_cloud<K> scan = LS::scan_sample_shape(shape, options, 1);
+      Cloud one_side;
+      for(std::size_t i = 0; i < scan.points.size(); ++i)
+        one_side.add(scan.points[i].x(), scan.points[i].y(), scan.points[i].z(), scan.normals[i].x(),
+                     scan.normals[i].y(), scan.normals[i].z(), scan.labels[i]);
+      const std::vector<double> sdf = sdf_of(one_side);
+      check_no_garbage(sdf, 4.);
+      std::size_t valued = 0;
+      for(std::size_t i = 0; i < sdf.size(); ++i)
+      {
+        if(sdf[i] == LS::no_sdf_value)
+          continue;
+        ++valued;
+        // The closed solid's value at its sample nearest to the scanned point.
+        std::size_t nearest = 0;
+        double best = std::numeric_limits<double>::infinity();
+        for(std::size_t j = 0; j < closed.size(); ++j)
+          if(closed_sdf[j] != LS::no_sdf_value && CGAL::squared_distance(closed.points[j], one_side.points[i]) < best)
+          {
+            best = CGAL::squared_distance(closed.points[j], one_side.points[i]);
+            nearest = j;
+          }
+        CHECK(sdf[i] == Approx(closed_sdf[nearest]).epsilon(0.15));
+      }
+      CHECK(valued < one_side.size() / 20);
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Determinism, sampling, the public entry point
 // ---------------------------------------------------------------------------------------------
