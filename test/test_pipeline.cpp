@@ -256,9 +256,11 @@ TEST_CASE("Stray points far from the surface are set apart and take their neares
 {
   const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::table, 6000, 1);
   const std::size_t n = cloud.points.size();
-  LS::Segmentation_options setting;
-  setting.stray_distance = 5.;
-  const Result clean = segment(cloud.points);
+  const LS::Segmentation_options setting; // stray_distance = 5 by default
+  REQUIRE(setting.stray_distance);
+  LS::Segmentation_options keep_all;
+  keep_all.stray_distance.reset();
+  const Result clean = segment(cloud.points, 5, keep_all);
   const Result clean_set = segment(cloud.points, 5, setting);
   CHECK(clean_set.report.stray_points == 0);
   CHECK(clean_set.labels == clean.labels);

@@ -113,14 +113,17 @@ struct Segmentation_options
   /// When the measured noise (`Segmentation_report::noise_level`) exceeds this, stage 0 projects
   /// the working points onto their local jets (`CGAL::jet_smooth_point_set()`, with the jet
   /// neighbors) and every stage runs on the projections; the labels go to the input points as
-  /// they are. Default: none, never.
-  std::optional<double> smoothing_noise_level;
+  /// they are. Default 0.1, just above what clean samples of the Princeton meshes read (0 to
+  /// 0.094): Gaussian noise of about a ninth of the spacing; none: never.
+  std::optional<double> smoothing_noise_level = 0.1;
   /// Distinct points whose RMS distance to their `number_of_neighbors` nearest neighbors
   /// exceeds this many average spacings (`CGAL::compute_average_spacing()` with the same k) are
   /// stray: `CGAL::remove_outliers()` sets them apart, at most 10 % of the points (CGAL's
   /// default), before any stage, and each takes the label of its nearest point that is not
-  /// stray. Default: none, every point is kept.
-  std::optional<double> stray_distance;
+  /// stray. Default 5: every point of clean or noisy samples of the Princeton meshes stays below
+  /// 4.4, and only a few on isolated slivers of unevenly dense, holed or one-sided ones exceed
+  /// it; none: every point is kept.
+  std::optional<double> stray_distance = 5.;
   /// Stage 1.
   Concave_convex_options features;
   /// Stage 2.
