@@ -22,9 +22,9 @@
 
 #include <CGAL/Real_timer.h>
 #include <CGAL/bounding_box.h>
+#include <CGAL/compute_average_spacing.h>
 #include <CGAL/grid_simplify_point_set.h>
 #include <CGAL/jet_smooth_point_set.h>
-#include <CGAL/compute_average_spacing.h>
 #include <CGAL/random_simplify_point_set.h>
 #include <CGAL/remove_outliers.h>
 
@@ -273,9 +273,10 @@ std::vector<std::size_t> not_stray(const std::vector<Point>& points, std::size_t
   return indices;
 }
 
-// The points the stages run on: the distinct input points (duplicates collapsed), simplified
-// when there are more than `simplification_size`, normalized in position; `representative[i]`
-// is the working point of input point `i`; `normals` is empty when the input has none.
+// The points the stages run on: the distinct input points (duplicates collapsed) but the stray
+// ones, simplified when there are more than `simplification_size`, normalized in position;
+// `representative[i]` is the working point of input point `i`; `normals` is empty when the input
+// has none.
 struct Working_cloud
 {
   std::vector<Point> points;
@@ -283,6 +284,33 @@ struct Working_cloud
   std::vector<std::size_t> representative;
   std::optional<Point> viewpoint; // of a scan, in the points' frame
 };
+
+// Removes the stray points from `cloud.points` (and `kept`, the input point of each), and makes
+// each one's representative its nearest point that is not stray; returns how many there were.
+// Nothing is removed when fewer than k + 1 points would remain.
+template <typename ConcurrencyTag>
+std::size_t set_apart_stray_points(Working_cloud& cloud, std::vector<std::size_t>& kept, std::size_t k, double factor)
+{
+  if(cloud.points.size() <= k + 1)
+    return 0;
+  const std::vector<std::size_t> ok = not_stray<ConcurrencyTag>(cloud.points, k, factor);
+  if(ok.size() == cloud.points.size() || ok.size() <= k)
+    return 0;
+  const std::vector<std::size_t> nearest = nearest_kept<ConcurrencyTag>(cloud.points, ok);
+  for(std::size_t& r : cloud.representative)
+    r = nearest[r];
+  std::vector<Point> points(ok.size());
+  std::vector<std::size_t> kept_ok(ok.size());
+  for(std::size_t a = 0; a < ok.size(); ++a)
+  {
+    points[a] = cloud.points[ok[a]];
+    kept_ok[a] = kept[ok[a]];
+  }
+  const std::size_t stray = cloud.points.size() - ok.size();
+  cloud.points.swap(points);
+  kept.swap(kept_ok);
+  return stray;
+}
 
 template <typename ConcurrencyTag>
 Working_cloud working_cloud(const std::vector<Point>& all_points, const std::vector<Vector>& all_normals,
@@ -301,27 +329,8 @@ Working_cloud working_cloud(const std::vector<Point>& all_points, const std::vec
     throw Invalid_input_error("the input has " + std::to_string(cloud.points.size()) +
                               " distinct points; at least " + std::to_string(k + 1) +
                               " are needed for neighborhoods of k = " + std::to_string(k) + " neighbors");
-  // A stray point's representative becomes its nearest point that is not stray.
-  if(options.stray_distance && cloud.points.size() > k + 1)
-  {
-    const std::vector<std::size_t> ok = not_stray<ConcurrencyTag>(cloud.points, k, *options.stray_distance);
-    if(ok.size() < cloud.points.size() && ok.size() > k)
-    {
-      const std::vector<std::size_t> nearest = nearest_kept<ConcurrencyTag>(cloud.points, ok);
-      for(std::size_t& r : cloud.representative)
-        r = nearest[r];
-      std::vector<Point> points(ok.size());
-      std::vector<std::size_t> kept_ok(ok.size());
-      for(std::size_t a = 0; a < ok.size(); ++a)
-      {
-        points[a] = cloud.points[ok[a]];
-        kept_ok[a] = kept[ok[a]];
-      }
-      report.stray_points = cloud.points.size() - ok.size();
-      cloud.points.swap(points);
-      kept.swap(kept_ok);
-    }
-  }
+  if(options.stray_distance)
+    report.stray_points = set_apart_stray_points<ConcurrencyTag>(cloud, kept, k, *options.stray_distance);
   // A point's representative becomes its nearest kept point (random) or the kept point of its
   // cell (grid).
   if(simplification_size > 0 && cloud.points.size() > simplification_size)
