@@ -28,7 +28,7 @@ set(LCCH_PSB_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/psb" CACHE PATH
 # (test_pipeline: 6 min to compile and 7.6 min to run on a 2-core CI machine).
 set(LCCH_SANITIZED_TEST_GROUPS stage01 robustness CACHE STRING
     "Test groups of the sanitized build (LCCH_SANITIZE)")
-foreach(group IN ITEMS sample_shapes stage01 stage23 stage4 stage5 pipeline robustness psb_metrics psb_runner)
+foreach(group IN ITEMS sample_shapes stage01 stage23 stage4 stage5 pipeline mesh robustness psb_metrics psb_runner)
   if(LCCH_SANITIZE AND NOT group IN_LIST LCCH_SANITIZED_TEST_GROUPS)
     continue()
   endif()

@@ -105,6 +105,9 @@ enum simplification_size_t { simplification_size };
 enum last_stage_t { last_stage };
 enum segmentation_report_t { segmentation_report };
 enum viewpoint_t { viewpoint };
+enum number_of_samples_t { number_of_samples };
+enum random_seed_t { random_seed };
+enum mesh_refinement_options_t { mesh_refinement_options };
 
 } // namespace internal_np
 
@@ -186,7 +189,8 @@ auto combine(const NP1& np1, const NP2& np2, const NPs&... nps)
   }
 
 /// \name The package's own named parameters
-/// Every function documents those it reads; `segment_point_set()` reads them all.
+/// Every function documents those it reads; `segment_point_set()` reads them all but the last
+/// three, which are those of `segment_mesh()`.
 /// @{
 
 /// Number k of nearest neighbors of each point in the neighborhood graph (default 16).
@@ -208,6 +212,15 @@ CGAL_LCCH_ADD_NAMED_PARAMETER(segmentation_report)
 /// estimated normals point toward it instead of outward of a closed surface, which a one-sided
 /// scan is not (default: none).
 CGAL_LCCH_ADD_NAMED_PARAMETER(viewpoint)
+/// The number of points `segment_mesh()` samples on the mesh, uniformly by area (default
+/// `default_number_of_samples`, 20000).
+CGAL_LCCH_ADD_NAMED_PARAMETER(number_of_samples)
+/// The seed of the sampling of `segment_mesh()`, an unsigned integer (default
+/// `default_random_seed`): the same seed gives the same samples on every platform.
+CGAL_LCCH_ADD_NAMED_PARAMETER(random_seed)
+/// A `Mesh_refinement_options`: whether and how `segment_mesh()` moves the borders between its
+/// faces' segments onto concave mesh edges (default: `Mesh_refinement_options()`, no refinement).
+CGAL_LCCH_ADD_NAMED_PARAMETER(mesh_refinement_options)
 /// @}
 
 #undef CGAL_LCCH_ADD_NAMED_PARAMETER
