@@ -216,6 +216,36 @@ TEST_CASE("Every face of a Surface_mesh gets an id in 0..K-1, all used; a Polyhe
     labels.push_back(get(map, f));
   CHECK(K == o.segments);
   CHECK(labels == o.labels);
+
+  LS::Mesh_refinement_options refine;
+  refine.refine_borders = true;
+  const auto refined = LP::combine(samples(6000), LP::mesh_refinement_options(refine));
+  const Outcome r = segment(mesh, refined);
+  check_labelling(r, soup.faces.size());
+  LS::segment_mesh(static_cast<const Polyhedron&>(writable), map, refined);
+  labels.clear();
+  for(auto f : faces(writable))
+    labels.push_back(get(map, f));
+  CHECK(labels == r.labels);
+}
+
+TEST_CASE("The positions come from vertex_point_map when it is given", "[mesh][api]")
+{
+  const Soup soup = dumbbell();
+  const Mesh mesh = to_mesh<Mesh>(soup);
+  const Outcome expected = segment(mesh, samples(4000));
+  // The mesh's own points are not finite; the map holds the real ones.
+  Mesh moved = mesh;
+  auto real = moved.add_property_map<Mesh::Vertex_index, Point>("v:real").first;
+  for(Mesh::Vertex_index v : vertices(moved))
+  {
+    real[v] = moved.point(v);
+    moved.point(v) = Point(std::numeric_limits<double>::quiet_NaN(), 0., 0.);
+  }
+  const Outcome o =
+    segment(moved, LP::combine(samples(4000), CGAL::parameters::vertex_point_map(real).geom_traits(K())));
+  check_labelling(o, soup.faces.size());
+  CHECK(o.labels == expected.labels);
 }
 
 TEST_CASE("A dumbbell is segmented into its spheres and bar, a snowman into its two balls", "[mesh][parts]")
@@ -497,6 +527,15 @@ TEST_CASE("Bad input is an Invalid_input_error naming the problem, and the face 
     fails_with(segment(mesh), "vertex 7 has a non-finite coordinate");
     mesh.point(v) = Point(0., std::numeric_limits<double>::quiet_NaN(), 0.);
     fails_with(segment(mesh), "vertex 7 has a non-finite coordinate");
+    mesh.point(v) = Point(0., 1e120, 0.);
+    fails_with(segment(mesh), "vertex 7 has a coordinate of magnitude above 1e100");
+  }
+  {
+    // Finite coordinates whose areas overflow.
+    Mesh mesh = to_mesh<Mesh>(sphere());
+    for(Mesh::Vertex_index v : vertices(mesh))
+      mesh.point(v) = CGAL::ORIGIN + 1e90 * (mesh.point(v) - CGAL::ORIGIN);
+    fails_with(segment(mesh), "overflows double precision");
   }
   {
     // Every face flat: the sphere squashed onto a line.

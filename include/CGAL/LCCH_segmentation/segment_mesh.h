@@ -573,7 +573,8 @@ std::uint64_t random_seed(const NamedParameters& np)
   \return the number of segments K, or 0 when the callback stopped the computation.
   \throws Invalid_input_error before any work on a mesh without a face, a face that is not a
           triangle, a vertex of a face with a non-finite coordinate or one of magnitude above
-          1e100, a mesh whose faces all have zero area; and on the errors of
+          1e100, a mesh whose faces all have zero area or whose area overflows (faces and
+          vertices are numbered in the order of `faces(mesh)` and `vertices(mesh)`); and on the errors of
           `segment_point_set()` (bad parameters), or a face segment map whose value type cannot
           hold the ids `0..K-1`.
 */
@@ -591,7 +592,7 @@ std::size_t segment_mesh(const TriangleMesh& mesh, FaceSegmentMap face_segment_m
     CGAL_LCCH_GET_PARAMETER(np, mesh_refinement_options, Mesh_refinement_options());
   internal::check_mesh_refinement_options(refinement);
   const auto vertex_point_map = CGAL::parameters::choose_parameter(
-    CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, mesh));
+    CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point), get(CGAL::vertex_point, mesh));
 
   const std::vector<internal::Triangle> triangles = internal::mesh_triangles(mesh, vertex_point_map);
   const internal::Mesh_samples samples = internal::sample_triangles(triangles, count, seed);
