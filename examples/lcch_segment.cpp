@@ -1,17 +1,25 @@
-// lcch_segment: segments a point cloud (or a mesh, sampled) into parts and writes a PLY with an
-// int `label` property and a colour per segment, every input point in input order.
+// lcch_segment: segments a point cloud into parts and writes a PLY with an int `label` property
+// and a colour per segment, every input point in input order; or segments the faces of a mesh
+// with segment_mesh() and writes the mesh with a label and a colour per face.
 //
 //   lcch_segment INPUT -o OUTPUT.ply [options]      (lcch_segment --help for the options)
 
 #include <CGAL/LCCH_segmentation/io.h>
 #include <CGAL/LCCH_segmentation/rand_index.h>
+#include <CGAL/LCCH_segmentation/segment_mesh.h>
 #include <CGAL/LCCH_segmentation/segment_point_set.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Real_timer.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <unistd.h>
 
@@ -30,6 +38,7 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef Kernel::Point_3 Point;
 typedef Kernel::Vector_3 Vector;
 typedef CGAL::Point_set_3<Point> Point_set;
+typedef CGAL::Surface_mesh<Point> Mesh;
 
 namespace LS = CGAL::LCCH_segmentation;
 namespace LP = CGAL::LCCH_segmentation::parameters;
@@ -39,17 +48,20 @@ namespace {
 void usage(std::ostream& out)
 {
   out << "usage: lcch_segment INPUT -o OUTPUT.ply [options]\n"
-         "Segments INPUT (a point set in PLY, XYZ, PWN or OFF; an OFF or PLY mesh is sampled) into parts\n"
-         "and writes OUTPUT.ply with every point in input order, an int property `label` (the segment)\n"
-         "and a colour per segment. Normals are estimated when the input has none. When the input has an\n"
-         "int property `label` (ground truth), its Rand index against the result is printed.\n"
+         "Segments INPUT (a point set in PLY, XYZ, PWN or OFF) into parts and writes OUTPUT.ply with\n"
+         "every point in input order, an int property `label` (the segment) and a colour per segment.\n"
+         "Normals are estimated when the input has none. When the input has an int property `label`\n"
+         "(ground truth), its Rand index against the result is printed.\n"
+         "An OFF or PLY mesh (a file with faces) is repaired, oriented and triangulated with CGAL's\n"
+         "polygon soup functions, its faces are segmented by segment_mesh(), and the mesh is written:\n"
+         "OUTPUT.ply with a face property `label` and face colours, or OUTPUT.off with face colours.\n"
          "options:\n"
-         "  -o FILE                 output PLY (required)\n"
+         "  -o FILE                 output PLY (required; for a mesh input .ply or .off)\n"
          "  -k K                    neighbors per point (default 16)\n"
          "  --last-stage S          stop after stage S (2 clustering, 3 variational merging,\n"
          "                          4 SDF merging, 5 graph cut; default 5) and write its regions\n"
-         "  --mesh-samples N        points sampled on a mesh input (default 20000)\n"
-         "  --estimate-normals      estimate normals even if the input has some\n"
+         "  --mesh-samples N        points sampled on a mesh input (default 20000, segment_mesh()'s)\n"
+         "  --estimate-normals      estimate normals even if the input has some (not for a mesh)\n"
          "  --viewpoint X,Y,Z       the position a one-sided scan was taken from: estimated normals\n"
          "                          point toward it (default: outward of a closed surface)\n"
          "  --granularity G         how fine the parts are, in [0, 1]: 0.5 (default) the benchmark's\n"
@@ -104,66 +116,6 @@ long long parse_integer(const std::string& flag, const char* text, double low, d
   return (long long)v;
 }
 
-// Samples `n` points uniformly by area on a triangle soup (polygons fanned), with the face normals.
-bool sample_mesh(const std::string& filename, std::size_t n, unsigned int seed, Point_set& out)
-{
-  std::vector<Point> vertices;
-  std::vector<std::vector<std::size_t> > polygons;
-  if(!CGAL::IO::read_polygon_soup(filename, vertices, polygons) || polygons.empty())
-    return false;
-  std::vector<std::array<std::size_t, 3> > triangles;
-  for(const auto& p : polygons)
-    for(std::size_t a = 1; a + 1 < p.size(); ++a)
-      if(p[0] < vertices.size() && p[a] < vertices.size() && p[a + 1] < vertices.size())
-        triangles.push_back({p[0], p[a], p[a + 1]});
-  std::vector<double> cumulative;
-  double total = 0.;
-  for(const auto& t : triangles)
-  {
-    total += std::sqrt(CGAL::squared_area(vertices[t[0]], vertices[t[1]], vertices[t[2]]));
-    cumulative.push_back(total);
-  }
-  if(!(total > 0.) || !std::isfinite(total))
-    throw LS::Invalid_input_error("the mesh '" + filename + "' has no area to sample");
-  std::mt19937 rng(seed);
-  const auto uniform = [&]() { return (double(rng()) + 0.5) / 4294967296.; };
-  out.clear();
-  out.add_normal_map();
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    const double r = uniform() * total;
-    const std::size_t f = std::size_t(std::lower_bound(cumulative.begin(), cumulative.end(), r) - cumulative.begin());
-    const auto& t = triangles[(std::min)(f, triangles.size() - 1)];
-    double u = uniform(), v = uniform();
-    if(u + v > 1.)
-    {
-      u = 1. - u;
-      v = 1. - v;
-    }
-    const Point& a = vertices[t[0]];
-    const Point p = a + u * (vertices[t[1]] - a) + v * (vertices[t[2]] - a);
-    const Vector normal = CGAL::cross_product(vertices[t[1]] - a, vertices[t[2]] - a);
-    out.insert(p, normal / std::sqrt((std::max)(normal.squared_length(), 1e-300)));
-  }
-  return true;
-}
-
-bool has_faces(const std::string& filename)
-{
-  const std::string ext = LS::internal::lower_extension(filename);
-  if(ext != "off" && ext != "ply")
-    return false;
-  std::vector<Point> vertices;
-  std::vector<std::vector<std::size_t> > polygons;
-  std::ifstream probe(filename);
-  if(!probe)
-    return false;
-  std::cerr.setstate(std::ios::failbit); // CGAL's readers print on failure: silence the probe
-  const bool ok = CGAL::IO::read_polygon_soup(filename, vertices, polygons);
-  std::cerr.clear();
-  return ok && !polygons.empty();
-}
-
 // A qualitative palette (Glasbey-like), repeated with a shade for many segments.
 std::array<unsigned char, 3> colour(std::size_t s)
 {
@@ -173,6 +125,142 @@ std::array<unsigned char, 3> colour(std::size_t s)
   const unsigned char* c = palette[s % 12];
   const double shade = 1. - 0.25 * double((s / 12) % 3);
   return {(unsigned char)(c[0] * shade), (unsigned char)(c[1] * shade), (unsigned char)(c[2] * shade)};
+}
+
+
+// What read_mesh() did to the polygon soup on its way to a triangle mesh, so that the user knows.
+struct Mesh_repairs
+{
+  std::size_t faces_read = 0, vertices_read = 0;
+  std::size_t faces_removed = 0;       // by repair_polygon_soup(): fewer than 3 distinct vertices, or duplicates
+  std::size_t vertices_removed = 0;    // merged duplicates and isolated vertices
+  bool manifold = true;                // what orient_polygon_soup() returned
+  std::size_t vertices_duplicated = 0; // by orient_polygon_soup(), to make a non-manifold soup a mesh
+  std::size_t faces_triangulated = 0;  // faces of more than 3 vertices
+};
+
+// Reads a mesh by CGAL's polygon-soup route, which takes what a plain mesh reader rejects: the
+// soup is repaired (duplicate points merged, faces of fewer than 3 distinct vertices and
+// duplicate faces removed, isolated vertices dropped), oriented consistently (non-manifold
+// vertices and edges duplicated when it cannot be), made a Surface_mesh, and its faces that are
+// not triangles are triangulated. Throws Invalid_input_error naming the problem.
+Mesh_repairs read_mesh(const std::string& filename, Mesh& mesh)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  bool ok = false;
+  try
+  {
+    ok = CGAL::IO::read_polygon_soup(filename, points, polygons);
+  }
+  catch(const std::exception& e)
+  {
+    throw LS::Invalid_input_error("cannot read the faces of '" + filename + "': " + e.what());
+  }
+  if(!ok)
+    throw LS::Invalid_input_error("cannot read the faces of '" + filename + "' as a polygon soup");
+  Mesh_repairs r;
+  r.faces_read = polygons.size();
+  r.vertices_read = points.size();
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    for(std::size_t v : polygons[f])
+      if(v >= points.size())
+        throw LS::Invalid_input_error("'" + filename + "': face " + std::to_string(f) + " refers to vertex " +
+                                      std::to_string(v) + ", but the file has " + std::to_string(points.size()) +
+                                      " vertices");
+  PMP::repair_polygon_soup(points, polygons);
+  r.faces_removed = r.faces_read - polygons.size();
+  r.vertices_removed = r.vertices_read - points.size();
+  if(polygons.empty())
+    throw LS::Invalid_input_error("'" + filename + "': no face is left after repairing the polygon soup: each of its " +
+                                  std::to_string(r.faces_read) + " faces has fewer than 3 distinct vertices");
+  const std::size_t before = points.size();
+  r.manifold = PMP::orient_polygon_soup(points, polygons);
+  r.vertices_duplicated = points.size() - before;
+  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+    throw LS::Invalid_input_error("cannot make a polygon mesh of the faces of '" + filename +
+                                  "': CGAL's orient_polygon_soup() could not make the soup manifold");
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  for(Mesh::Face_index f : faces(mesh))
+    r.faces_triangulated += CGAL::halfedges_around_face(halfedge(f, mesh), mesh).size() != 3 ? 1 : 0;
+  if(r.faces_triangulated > 0 && !PMP::triangulate_faces(mesh))
+    throw LS::Invalid_input_error("cannot triangulate the faces of '" + filename + "' that are not triangles");
+  // segment_mesh() samples the normals on the side the faces' order gives: a closed mesh is turned
+  // outward (orient() needs it closed); an open one keeps the orientation of orient_polygon_soup().
+  if(CGAL::is_closed(mesh))
+    PMP::orient(mesh);
+  return r;
+}
+
+// Writes the mesh with its face property `f:label` and a face colour per segment (the palette of
+// the points), as PLY (binary; the properties `label`, `red`, `green`, `blue` of each face) or
+// as OFF (a colour after each face) by the extension of `output`.
+bool write_labelled_mesh(const std::string& output, Mesh& mesh, Mesh::Property_map<Mesh::Face_index, int> label)
+{
+  auto color = mesh.add_property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").first;
+  for(Mesh::Face_index f : faces(mesh))
+  {
+    const auto c = colour(std::size_t(label[f]));
+    color[f] = CGAL::IO::Color(c[0], c[1], c[2]);
+  }
+  std::ofstream out(output, std::ios::binary);
+  if(!out)
+    return false;
+  bool ok = false;
+  if(LS::internal::lower_extension(output) == "ply")
+  {
+    CGAL::IO::set_binary_mode(out);
+    ok = CGAL::IO::write_PLY(out, mesh, "segmented by lcch_segment: face property label");
+  }
+  else
+    ok = CGAL::IO::write_OFF(out, mesh, CGAL::parameters::stream_precision(17));
+  out.close();
+  return ok && out.good();
+}
+
+// lcch_segment on a mesh: segment_mesh() labels its faces, and the mesh is written.
+template <typename NamedParameters>
+int segment_mesh_file(const std::string& input, const std::string& output, bool sequential, bool force_normals,
+                      const NamedParameters& np)
+{
+  const std::string ext = LS::internal::lower_extension(output);
+  if(ext != "ply" && ext != "off")
+    throw LS::Invalid_input_error("the input '" + input + "' is a mesh, written as .ply or .off: cannot write '" +
+                                  output + "'");
+  Mesh mesh;
+  const Mesh_repairs r = read_mesh(input, mesh);
+  std::cout << "read a mesh of " << r.faces_read << " faces and " << r.vertices_read << " vertices from " << input
+            << "\n";
+  if(r.faces_removed > 0)
+    std::cerr << "lcch_segment: note: " << r.faces_removed
+              << " faces removed by CGAL's repair_polygon_soup() (fewer than 3 distinct vertices, or duplicates)\n";
+  if(r.vertices_removed > 0)
+    std::cerr << "lcch_segment: note: " << r.vertices_removed << " vertices merged with a duplicate or isolated, ignored\n";
+  if(!r.manifold)
+    std::cerr << "lcch_segment: warning: the faces of '" << input << "' are not a manifold surface (an edge of more "
+              << "than two faces, a pinched vertex, or faces that cannot be oriented consistently): CGAL's "
+              << "orient_polygon_soup() duplicated " << r.vertices_duplicated
+              << " vertices to make them a polygon mesh, which is segmented\n";
+  if(r.faces_triangulated > 0)
+    std::cerr << "lcch_segment: note: " << r.faces_triangulated
+              << " faces that are not triangles triangulated by CGAL's triangulate_faces()\n";
+  if(force_normals)
+    std::cerr << "lcch_segment: note: --estimate-normals ignored: the samples of a mesh take its face normals\n";
+  auto label = mesh.add_property_map<Mesh::Face_index, int>("f:label", -1).first;
+  CGAL::Real_timer timer;
+  timer.start();
+  const std::size_t K = sequential ? LS::segment_mesh<CGAL::Sequential_tag>(mesh, label, np)
+                                   : LS::segment_mesh<CGAL::Parallel_if_available_tag>(mesh, label, np);
+  std::cout << "segments: " << K << " on " << mesh.number_of_faces() << " triangles\n";
+  std::cout << "total: " << timer.time() << " s\n";
+  if(!write_labelled_mesh(output, mesh, label))
+  {
+    std::cerr << "lcch_segment: cannot write '" << output << "'\n";
+    return EXIT_FAILURE;
+  }
+  std::cout << "wrote " << mesh.number_of_faces() << " labelled faces to " << output << "\n";
+  return EXIT_SUCCESS;
 }
 
 } // namespace
@@ -270,12 +358,10 @@ int main(int argc, char** argv)
     // read_point_set() checks the file first (a PLY with integer coordinates would crash CGAL's
     // mesh reader), so it runs before the probe for faces.
     LS::read_point_set(input, points);
-    if(has_faces(input))
-    {
-      sample_mesh(input, mesh_samples, seed, points);
-      std::cout << "sampled " << points.size() << " points on the mesh " << input << "\n";
-    }
-    else
+    // A file whose header declares faces is a mesh, even when CGAL cannot read them: read_mesh()
+    // then names the problem instead of the file being segmented as points.
+    const bool mesh_input = LS::internal::declares_faces(input);
+    if(!mesh_input)
       std::cout << "read " << points.size() << " points from " << input << "\n";
     if(force_normals && points.has_normal_map())
       points.remove_normal_map();
@@ -293,12 +379,15 @@ int main(int argc, char** argv)
       return true;
     };
 
-    auto label = points.add_property_map<int>("segment", -1).first;
     LS::Segmentation_report report;
     const auto np = LP::combine(LP::callback(progress), LP::number_of_neighbors(k), LP::last_stage(last_stage),
                                 LP::segmentation_report(&report), LP::segmentation_options(options),
                                 LP::granularity(granularity), LP::simplification_size(simplification_size),
                                 LP::viewpoint(viewpoint));
+    if(mesh_input)
+      return segment_mesh_file(input, output, sequential, force_normals,
+                               LP::combine(np, LP::number_of_samples(mesh_samples), LP::random_seed(seed)));
+    auto label = points.add_property_map<int>("segment", -1).first;
     CGAL::Real_timer timer;
     timer.start();
     const std::size_t K = sequential ? LS::segment_point_set<CGAL::Sequential_tag>(points, label, np)

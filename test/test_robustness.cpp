@@ -15,6 +15,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <sys/wait.h>
 
@@ -973,6 +974,128 @@ void check_program_labels(const std::string& name, const std::string& content, s
   CHECK(std::size_t(*used.rbegin()) + 1 == used.size());
 }
 
+// A polygon soup as an OFF file holds it.
+struct Soup
+{
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::vector<std::size_t>> faces;
+};
+
+// A unit sphere centred at (cx, 0, 0) by latitude and longitude: triangle fans at the poles and,
+// between them, quads (or each quad as two triangles). 12 stacks and 16 slices: 178 vertices,
+// 192 faces of which 160 quads, or 352 triangles.
+Soup uv_sphere(bool quads, double cx = 0.)
+{
+  const std::size_t stacks = 12, slices = 16;
+  const double pi = std::acos(-1.);
+  Soup s;
+  s.points.push_back({cx, 0., 1.});
+  for(std::size_t i = 1; i < stacks; ++i)
+    for(std::size_t j = 0; j < slices; ++j)
+    {
+      const double t = pi * double(i) / double(stacks), p = 2. * pi * double(j) / double(slices);
+      s.points.push_back({cx + std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)});
+    }
+  s.points.push_back({cx, 0., -1.});
+  const std::size_t south = s.points.size() - 1;
+  const auto at = [&](std::size_t i, std::size_t j) { return 1 + (i - 1) * slices + j % slices; };
+  for(std::size_t j = 0; j < slices; ++j)
+    s.faces.push_back({0, at(1, j), at(1, j + 1)});
+  for(std::size_t i = 1; i + 1 < stacks; ++i)
+    for(std::size_t j = 0; j < slices; ++j)
+    {
+      const std::vector<std::size_t> q = {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
+      if(quads)
+        s.faces.push_back(q);
+      else
+      {
+        s.faces.push_back({q[0], q[1], q[2]});
+        s.faces.push_back({q[0], q[2], q[3]});
+      }
+    }
+  for(std::size_t j = 0; j < slices; ++j)
+    s.faces.push_back({south, at(stacks - 1, j + 1), at(stacks - 1, j)});
+  return s;
+}
+
+std::string off_text(const Soup& s)
+{
+  std::ostringstream out;
+  out.precision(17);
+  out << "OFF\n" << s.points.size() << " " << s.faces.size() << " 0\n";
+  for(const auto& p : s.points)
+    out << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for(const auto& f : s.faces)
+  {
+    out << f.size();
+    for(std::size_t v : f)
+      out << " " << v;
+    out << "\n";
+  }
+  return out.str();
+}
+
+typedef CGAL::Surface_mesh<Point> Mesh;
+
+// What lcch_segment wrote for a mesh: the run, the K it printed and the label of every face
+// (from the PLY's face property `label`, or from the OFF's face colours numbered by first appearance).
+struct Mesh_run
+{
+  Run run;
+  std::size_t printed_segments = 0;
+  std::vector<int> labels;
+};
+
+// lcch_segment exits 0, prints "segments: K", and writes a mesh of `faces` faces whose labels
+// are 0..K-1, all used (for an OFF output: K distinct face colours).
+Mesh_run check_program_mesh(const std::string& name, const std::string& content, std::size_t faces,
+                            const std::string& output_extension = "ply", const std::string& options = "-q --mesh-samples 3000")
+{
+  const std::string input = write_file(name, content);
+  const std::string output = (temporary_directory() / (name + ".out." + output_extension)).string();
+  std::filesystem::remove(output);
+  Mesh_run m;
+  m.run = run_lcch_segment(input, output, options);
+  INFO(name << ": status " << m.run.status << ", stdout: " << m.run.out << ", stderr: " << m.run.err);
+  REQUIRE(m.run.status == 0);
+  const std::size_t at = m.run.out.find("segments: ");
+  REQUIRE(at != std::string::npos);
+  m.printed_segments = std::size_t(std::stoul(m.run.out.substr(at + 10)));
+  Mesh mesh;
+  std::ifstream in(output, std::ios::binary);
+  if(output_extension == "ply")
+  {
+    REQUIRE(CGAL::IO::read_PLY(in, mesh));
+    auto label = mesh.property_map<Mesh::Face_index, int>("f:label");
+    REQUIRE(label.second);
+    REQUIRE(mesh.property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").second);
+    for(Mesh::Face_index f : mesh.faces())
+      m.labels.push_back(label.first[f]);
+  }
+  else
+  {
+    REQUIRE(CGAL::IO::read_OFF(in, mesh));
+    auto colour = mesh.property_map<Mesh::Face_index, CGAL::IO::Color>("f:color");
+    REQUIRE(colour.second);
+    std::vector<CGAL::IO::Color> seen;
+    for(Mesh::Face_index f : mesh.faces())
+    {
+      const auto it = std::find(seen.begin(), seen.end(), colour.first[f]);
+      m.labels.push_back(int(it - seen.begin()));
+      if(it == seen.end())
+        seen.push_back(colour.first[f]);
+    }
+  }
+  CHECK(mesh.number_of_faces() == faces);
+  CHECK(m.labels.size() == faces);
+  const std::set<int> used(m.labels.begin(), m.labels.end());
+  REQUIRE(!used.empty());
+  CHECK(*used.begin() == 0);
+  CHECK(std::size_t(*used.rbegin()) + 1 == used.size());
+  CHECK(used.size() == m.printed_segments);
+  return m;
+}
+
 } // namespace
 
 TEST_CASE("lcch_segment on hostile files: exit 1 with the problem named, or every point labelled in order",
@@ -999,7 +1122,8 @@ TEST_CASE("lcch_segment on hostile files: exit 1 with the problem named, or ever
   for(int i = 0; i < 40; ++i)
     identical += "0.5 0.5 0.5\n";
   check_program_error("identical.xyz", identical, "distinct points");
-  check_program_error("mesh_without_area.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n", "no area");
+  // A mesh is segmented by segment_mesh(), which names a mesh without area so.
+  check_program_error("mesh_without_area.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n", "zero area");
 
   // Labellings.
   const auto rows = sphere_rows(1500);
@@ -1071,6 +1195,138 @@ TEST_CASE("lcch_segment on hostile files: exit 1 with the problem named, or ever
   const Run unwritable = run_lcch_segment(write_file("x.xyz", text_rows(rows, 3)), "/nonexistent_dir/out.ply");
   CHECK(unwritable.status == 1);
   CHECK(unwritable.err.find("cannot write") != std::string::npos);
+}
+
+TEST_CASE("lcch_segment on a mesh segments its faces and writes the mesh: PLY with a face label, OFF with face colours",
+          "[robustness][program][mesh]")
+{
+  const auto has = [](const std::string& text, const std::string& words) {
+    INFO(text);
+    return text.find(words) != std::string::npos;
+  };
+  const Soup sphere = uv_sphere(false);
+  const Mesh_run clean = check_program_mesh("sphere.off", off_text(sphere), 352);
+  CHECK(clean.printed_segments == 1);
+  CHECK(has(clean.run.out, "read a mesh of 352 faces and 178 vertices"));
+  CHECK(clean.run.err.empty());
+  // The same mesh written as OFF: one colour per face, as many colours as segments.
+  check_program_mesh("sphere_to_off.off", off_text(sphere), 352, "off");
+  // A PLY mesh in.
+  std::ostringstream ply;
+  ply.precision(17);
+  ply << "ply\nformat ascii 1.0\nelement vertex " << sphere.points.size()
+      << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << sphere.faces.size()
+      << "\nproperty list uchar int vertex_indices\nend_header\n";
+  for(const auto& p : sphere.points)
+    ply << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for(const auto& f : sphere.faces)
+    ply << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  CHECK(check_program_mesh("sphere_mesh.ply", ply.str(), 352).labels == clean.labels);
+
+  SECTION("faces that are not triangles are triangulated, and the run says so")
+  {
+    const Mesh_run m = check_program_mesh("quads.off", off_text(uv_sphere(true)), 352);
+    CHECK(has(m.run.err, "160 faces that are not triangles triangulated"));
+  }
+  SECTION("a zero-area face takes a label")
+  {
+    // Face 100 (a, b, c) becomes (a, m, c), (m, b, c) and the flat (a, b, m), m the midpoint of ab.
+    Soup s = sphere;
+    const std::vector<std::size_t> t = s.faces[100];
+    const auto& a = s.points[t[0]];
+    const auto& b = s.points[t[1]];
+    s.points.push_back({0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])});
+    const std::size_t mi = s.points.size() - 1;
+    s.faces[100] = {t[0], mi, t[2]};
+    s.faces.push_back({mi, t[1], t[2]});
+    s.faces.push_back({t[0], t[1], mi});
+    const Mesh_run m = check_program_mesh("flat_face.off", off_text(s), 354);
+    CHECK(m.printed_segments == 1);
+    CHECK(!has(m.run.err, "not a manifold"));
+  }
+  SECTION("isolated vertices are ignored: the labels are those without them")
+  {
+    Soup s = sphere;
+    s.points.push_back({100., 100., 100.});
+    s.points.push_back({0., 0., 0.});
+    const Mesh_run m = check_program_mesh("isolated.off", off_text(s), 352);
+    CHECK(has(m.run.err, "2 vertices merged with a duplicate or isolated, ignored"));
+    CHECK(m.labels == clean.labels);
+  }
+  SECTION("two components: no segment spans both")
+  {
+    Soup s = sphere;
+    const Soup other = uv_sphere(false, 5.);
+    for(const auto& p : other.points)
+      s.points.push_back(p);
+    for(auto f : other.faces)
+    {
+      for(std::size_t& v : f)
+        v += sphere.points.size();
+      s.faces.push_back(f);
+    }
+    const Mesh_run m = check_program_mesh("two_spheres.off", off_text(s), 704);
+    CHECK(m.printed_segments >= 2);
+    const std::set<int> first(m.labels.begin(), m.labels.begin() + 352), second(m.labels.begin() + 352, m.labels.end());
+    std::vector<int> common;
+    std::set_intersection(first.begin(), first.end(), second.begin(), second.end(), std::back_inserter(common));
+    CHECK(common.empty());
+  }
+  SECTION("an open mesh: the sphere without its south cap")
+  {
+    Soup s = sphere;
+    s.faces.resize(s.faces.size() - 16);
+    check_program_mesh("open.off", off_text(s), 336);
+  }
+  SECTION("faces oriented inconsistently are reoriented: a sphere, one segment")
+  {
+    Soup s = sphere;
+    for(std::size_t f = 0; f < s.faces.size(); f += 2)
+      std::reverse(s.faces[f].begin(), s.faces[f].end());
+    const Mesh_run m = check_program_mesh("flipped.off", off_text(s), 352);
+    CHECK(m.printed_segments == 1);
+    CHECK(!has(m.run.err, "not a manifold"));
+  }
+  SECTION("a non-manifold soup (an edge of three faces) is made a mesh by duplicating vertices, segmented, and "
+          "the run says so on stderr")
+  {
+    Soup s = sphere;
+    s.points.push_back({0., 0., 2.});
+    s.faces.push_back({s.faces[0][0], s.faces[0][1], s.points.size() - 1});
+    const Mesh_run m = check_program_mesh("fin.off", off_text(s), 353);
+    CHECK(has(m.run.err, "are not a manifold surface"));
+    CHECK(has(m.run.err, "duplicated"));
+  }
+  SECTION("the sequential run gives the same labels")
+  {
+    CHECK(check_program_mesh("sphere_sequential.off", off_text(sphere), 352, "ply",
+                             "-q --mesh-samples 3000 --sequential").labels == clean.labels);
+  }
+}
+
+TEST_CASE("lcch_segment on a bad mesh: exit 1 with the problem named, no output", "[robustness][program][mesh]")
+{
+  // A file whose header declares faces is a mesh, even when its faces cannot be read: never
+  // segmented as points. CGAL's OFF reader rejects a face index out of range, its PLY reader not.
+  check_program_error("index_out_of_range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n",
+                      "cannot read the faces of");
+  check_program_error("index_out_of_range.ply",
+                      "ply\nformat ascii 1.0\nelement vertex 3\n" + xyz_float +
+                        "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n",
+                      "face 0 refers to vertex 9, but the file has 3 vertices");
+  check_program_error("two_vertex_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n",
+                      "no face is left after repairing");
+  check_program_error("all_degenerate.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 0 1\n3 1 1 1\n",
+                      "no face is left after repairing");
+  check_program_error("flat.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n3 0 1 2\n3 1 3 2\n", "zero area");
+  // A mesh is written as a mesh: an output that is neither PLY nor OFF is refused before any work.
+  const std::string input = write_file("sphere_for_xyz.off", off_text(uv_sphere(false)));
+  const std::string output = (temporary_directory() / "sphere_mesh_out.xyz").string();
+  std::filesystem::remove(output);
+  const Run r = run_lcch_segment(input, output);
+  CHECK(r.status == 1);
+  CHECK(r.err.find("written as .ply or .off") != std::string::npos);
+  CHECK(!std::filesystem::exists(output));
 }
 
 #endif

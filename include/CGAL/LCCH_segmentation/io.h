@@ -469,10 +469,11 @@ inline void check_ply(const std::string& filename)
     check_ply_binary_body(data, header, vertex, fail);
 }
 
-// The vertex count an OFF header declares, or -1 when the header is not a plain OFF/COFF/NOFF/
-// CNOFF one (other variants are left to CGAL's reader). CGAL's reader stops silently at the end of
-// the file, so a truncated OFF file would lose its last vertices without this count.
-inline long long off_declared_vertices(const std::string& filename)
+// The vertex and face counts an OFF header declares; false when the header is not a plain
+// OFF/COFF/NOFF/CNOFF one (other variants are left to CGAL's reader). CGAL's reader stops
+// silently at the end of the file, so a truncated OFF file would lose its last vertices without
+// this count.
+inline bool off_declared_counts(const std::string& filename, unsigned long long& vertices, unsigned long long& faces)
 {
   const std::string data = file_contents(filename);
   std::vector<std::string> words;
@@ -496,8 +497,8 @@ inline long long off_declared_vertices(const std::string& filename)
     words.push_back(data.substr(begin, pos - begin));
   }
   if(words.size() < 4 || !(words[0] == "OFF" || words[0] == "COFF" || words[0] == "NOFF" || words[0] == "CNOFF"))
-    return -1;
-  unsigned long long vertices = 0, faces = 0, edges = 0;
+    return false;
+  unsigned long long edges = 0;
   if(!parse_count(words[1], vertices) || !parse_count(words[2], faces) || !parse_count(words[3], edges))
     throw Invalid_input_error("cannot parse '" + filename + "' as off: malformed counts '" + words[1] + " " +
                               words[2] + " " + words[3] + "'");
@@ -505,7 +506,33 @@ inline long long off_declared_vertices(const std::string& filename)
   if(vertices > (data.size() - pos) / 6 + 1)
     throw Invalid_input_error("cannot parse '" + filename + "' as off: it declares " + std::to_string(vertices) +
                               " vertices, more than the file holds (truncated file)");
-  return static_cast<long long>(vertices);
+  return true;
+}
+
+// The vertex count an OFF header declares, or -1 when the header is not a plain one.
+inline long long off_declared_vertices(const std::string& filename)
+{
+  unsigned long long vertices = 0, faces = 0;
+  return off_declared_counts(filename, vertices, faces) ? static_cast<long long>(vertices) : -1;
+}
+
+// Whether a PLY or OFF file declares faces (a mesh rather than a point set), from its header.
+// The file must have passed read_point_set(); false for the other formats.
+inline bool declares_faces(const std::string& filename)
+{
+  const std::string ext = lower_extension(filename);
+  if(ext == "off")
+  {
+    unsigned long long vertices = 0, faces = 0;
+    return off_declared_counts(filename, vertices, faces) && faces > 0;
+  }
+  if(ext != "ply")
+    return false;
+  const Ply_header header = read_ply_header(file_contents(filename), Ply_failure{filename});
+  for(const Ply_element& e : header.elements)
+    if(e.name == "face" && e.count > 0)
+      return true;
+  return false;
 }
 
 } // namespace internal
