@@ -1302,6 +1302,13 @@ TEST_CASE("lcch_segment on a mesh segments its faces and writes the mesh: PLY wi
     CHECK(check_program_mesh("sphere_sequential.off", off_text(sphere), 352, "ply",
                              "-q --mesh-samples 3000 --sequential").labels == clean.labels);
   }
+  SECTION("--estimate-normals is ignored on a mesh, and the run says so")
+  {
+    const Mesh_run m = check_program_mesh("sphere_estimate.off", off_text(sphere), 352, "ply",
+                                          "-q --mesh-samples 3000 --estimate-normals");
+    CHECK(has(m.run.err, "--estimate-normals ignored"));
+    CHECK(m.labels == clean.labels);
+  }
 }
 
 TEST_CASE("lcch_segment on a bad mesh: exit 1 with the problem named, no output", "[robustness][program][mesh]")
