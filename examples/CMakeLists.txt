@@ -1,5 +1,5 @@
 # Example programs. Each is one translation unit.
-foreach(example IN ITEMS lcch_segment lcch_features generate_sample_shapes segment_stage_by_stage)
+foreach(example IN ITEMS lcch_segment lcch_features generate_sample_shapes segment_stage_by_stage segment_surface_mesh)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${example}.cpp)
     add_executable(${example} ${example}.cpp)
     target_link_libraries(${example} PRIVATE CGAL::LCCH_segmentation)

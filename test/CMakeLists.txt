@@ -41,6 +41,12 @@ if(TARGET test_robustness AND TARGET lcch_segment)
   target_compile_definitions(test_robustness PRIVATE LCCH_SEGMENT_EXECUTABLE="$<TARGET_FILE:lcch_segment>")
   add_dependencies(test_robustness lcch_segment)
 endif()
+# test_mesh runs the example segment_surface_mesh on data/dumbbell.off.
+if(TARGET test_mesh AND TARGET segment_surface_mesh)
+  target_compile_definitions(test_mesh PRIVATE
+    LCCH_SEGMENT_SURFACE_MESH_EXECUTABLE="$<TARGET_FILE:segment_surface_mesh>")
+  add_dependencies(test_mesh segment_surface_mesh)
+endif()
 # test_pipeline runs the manual's example of the stages chained by hand.
 if(TARGET test_pipeline)
   target_include_directories(test_pipeline PRIVATE ${PROJECT_SOURCE_DIR}/examples)

@@ -8,6 +8,8 @@
 #include <CGAL/LCCH_segmentation/segment_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/IO/Color.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
@@ -18,10 +20,16 @@
 #define LCCH_TEST_HAS_PSB_SAMPLING 1
 #endif
 
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <numeric>
 #include <set>
@@ -687,4 +695,54 @@ TEST_CASE("segment_mesh() with the refinement: never more segments than without,
     CHECK(LS::rand_index(refined.labels, soup.parts) >= LS::rand_index(plain.labels, soup.parts) - 0.01);
     CHECK(LS::rand_index(refined.labels, soup.parts) >= 0.97);
   }
+}
+
+TEST_CASE("data/dumbbell.off is the dumbbell of these tests; the example segment_surface_mesh finds its three parts",
+          "[mesh][example]")
+{
+  const std::string file = std::string(LCCH_SOURCE_DIR) + "/data/dumbbell.off";
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t> > faces;
+  REQUIRE(CGAL::IO::read_polygon_soup(file, points, faces));
+  const Soup soup = dumbbell();
+  REQUIRE(points.size() == soup.points.size());
+  CHECK(faces == soup.faces);
+  double largest = 0.;
+  for(std::size_t i = 0; i < points.size(); ++i)
+    largest = (std::max)(largest, std::sqrt(CGAL::squared_distance(points[i], soup.points[i])));
+  CHECK(largest < 1e-15); // written with 17 digits by data/make_dumbbell.py, the same formulas
+#ifdef LCCH_SEGMENT_SURFACE_MESH_EXECUTABLE
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "lcch_test_mesh_example";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path output = dir / "dumbbell_segments.off", log = dir / "stdout.txt";
+  std::filesystem::remove(output);
+  const std::string command = std::string("'") + LCCH_SEGMENT_SURFACE_MESH_EXECUTABLE + "' '" + file + "' '" +
+                              output.string() + "' > '" + log.string() + "'";
+  const int raw = std::system(command.c_str());
+  REQUIRE(WIFEXITED(raw));
+  CHECK(WEXITSTATUS(raw) == 0);
+  std::ifstream printed(log);
+  const std::string out((std::istreambuf_iterator<char>(printed)), std::istreambuf_iterator<char>());
+  INFO(out);
+  CHECK(out.find("Number of segments: 3\n") != std::string::npos);
+  Mesh mesh;
+  std::ifstream in(output);
+  REQUIRE(CGAL::IO::read_OFF(in, mesh));
+  CHECK(mesh.number_of_faces() == soup.faces.size());
+  const auto colour = mesh.property_map<Mesh::Face_index, CGAL::IO::Color>("f:color");
+  REQUIRE(colour.second);
+  // The colours are the segments: three, and they are the dumbbell's parts.
+  std::vector<CGAL::IO::Color> seen;
+  std::vector<int> labels;
+  for(Mesh::Face_index f : mesh.faces())
+  {
+    const auto it = std::find(seen.begin(), seen.end(), colour.first[f]);
+    labels.push_back(int(it - seen.begin()));
+    if(it == seen.end())
+      seen.push_back(colour.first[f]);
+  }
+  CHECK(seen.size() == 3);
+  CHECK(LS::rand_index(labels, soup.parts) >= 0.9);
+  std::filesystem::remove_all(dir);
+#endif
 }
