@@ -222,7 +222,7 @@ bool write_labelled_mesh(const std::string& output, Mesh& mesh, Mesh::Property_m
 // lcch_segment on a mesh: segment_mesh() labels its faces, and the mesh is written.
 template <typename NamedParameters>
 int segment_mesh_file(const std::string& input, const std::string& output, bool sequential, bool force_normals,
-                      const NamedParameters& np)
+                      bool show_progress, const NamedParameters& np)
 {
   const std::string ext = LS::internal::lower_extension(output);
   if(ext != "ply" && ext != "off")
@@ -252,6 +252,8 @@ int segment_mesh_file(const std::string& input, const std::string& output, bool 
   timer.start();
   const std::size_t K = sequential ? LS::segment_mesh<CGAL::Sequential_tag>(mesh, label, np)
                                    : LS::segment_mesh<CGAL::Parallel_if_available_tag>(mesh, label, np);
+  if(show_progress)
+    std::fprintf(stderr, "\n");
   std::cout << "segments: " << K << " on " << mesh.number_of_faces() << " triangles\n";
   std::cout << "total: " << timer.time() << " s\n";
   if(!write_labelled_mesh(output, mesh, label))
@@ -385,7 +387,7 @@ int main(int argc, char** argv)
                                 LP::granularity(granularity), LP::simplification_size(simplification_size),
                                 LP::viewpoint(viewpoint));
     if(mesh_input)
-      return segment_mesh_file(input, output, sequential, force_normals,
+      return segment_mesh_file(input, output, sequential, force_normals, show_progress,
                                LP::combine(np, LP::number_of_samples(mesh_samples), LP::random_seed(seed)));
     auto label = points.add_property_map<int>("segment", -1).first;
     CGAL::Real_timer timer;

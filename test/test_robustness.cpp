@@ -1321,6 +1321,9 @@ TEST_CASE("lcch_segment on a bad mesh: exit 1 with the problem named, no output"
                       "ply\nformat ascii 1.0\nelement vertex 3\n" + xyz_float +
                         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n",
                       "face 0 refers to vertex 9, but the file has 3 vertices");
+  // A huge face count in a few bytes is an error, never an allocation of that many faces.
+  check_program_error("huge_face_count.off", "OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+                      "declares 1000000000 faces, more than the file holds");
   check_program_error("two_vertex_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n",
                       "no face is left after repairing");
   check_program_error("all_degenerate.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 0 1\n3 1 1 1\n",

@@ -506,6 +506,11 @@ inline bool off_declared_counts(const std::string& filename, unsigned long long&
   if(vertices > (data.size() - pos) / 6 + 1)
     throw Invalid_input_error("cannot parse '" + filename + "' as off: it declares " + std::to_string(vertices) +
                               " vertices, more than the file holds (truncated file)");
+  // CGAL's reader resizes its faces to the declared count before reading them; a face takes at
+  // least two bytes ("0\n").
+  if(faces > (data.size() - pos) / 2 + 1)
+    throw Invalid_input_error("cannot parse '" + filename + "' as off: it declares " + std::to_string(faces) +
+                              " faces, more than the file holds (truncated file)");
   return true;
 }
 
