@@ -1129,6 +1129,9 @@ TEST_CASE("lcch_segment on hostile files: exit 1 with the problem named, or ever
   const auto rows = sphere_rows(1500);
   check_program_labels("sphere.xyz", text_rows(rows, 3), rows.size());
   check_program_labels("sphere.pwn", text_rows(rows, 6), rows.size());
+  // An OFF file without faces is a point set: every vertex labelled, in order.
+  check_program_labels("sphere_points.off", "OFF\n" + std::to_string(rows.size()) + " 0 0\n" + text_rows(rows, 3),
+                       rows.size());
   check_program_labels("sphere.ply", ascii_ply(xyz_float + "property float nx\nproperty float ny\nproperty float nz\n", rows.size(),
                                                 text_rows(rows, 6)),
                        rows.size());
