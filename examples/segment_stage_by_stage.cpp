@@ -33,9 +33,11 @@ namespace LP = CGAL::LCCH_segmentation::parameters;
 
 // The segment of every point of `points`, stage by stage. Without a normal map, normals are
 // estimated into one. `segment_point_set()` gives the same labels when the points are distinct
-// and no more than its `simplification_size`, and the normals are given: it first merges
-// duplicates and simplifies larger clouds, and estimated normals are rounded once more when
-// they are read back from the map.
+// and no more than its `simplification_size`, none is stray and the cloud does not read as noisy,
+// and the normals are given: it first merges duplicates, sets stray points apart
+// (`Segmentation_options::stray_distance`), simplifies larger clouds and smooths noisy ones
+// (`Segmentation_options::smoothing_noise_level`), and estimated normals are rounded once more
+// when they are read back from the map.
 template <typename PointSet>
 std::vector<std::size_t> segment_stage_by_stage(PointSet& points,
                                                 const LS::Segmentation_options& options = LS::Segmentation_options(),

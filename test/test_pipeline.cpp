@@ -502,11 +502,18 @@ TEST_CASE("The public stages chained by hand give segment_point_set()'s labels",
         points.add_normal_map();
         for(std::size_t i = 0; i < cloud.points.size(); ++i)
           points.insert(moved ? far_away(cloud.points[i]) : cloud.points[i], cloud.normals[i]);
-        LS::Segmentation_options options;
+        // segment_point_set() also sets stray points apart and smooths a noisy cloud before
+        // the stages (the clean table and cup read as noisy at 3000 points: their thin legs and
+        // wall put both sides in one neighborhood); the example chains the stages alone.
+        LS::Segmentation_options scan_handling_off;
+        scan_handling_off.smoothing_noise_level.reset();
+        scan_handling_off.stray_distance.reset();
+        LS::Segmentation_options options = scan_handling_off;
         LS::apply_granularity(options, granularity);
         std::vector<std::size_t> whole(points.size());
         const std::size_t K_whole =
-          LS::segment_point_set(points, CGAL::make_property_map(whole), LP::granularity(granularity));
+          LS::segment_point_set(points, CGAL::make_property_map(whole),
+                                LP::combine(LP::granularity(granularity), LP::segmentation_options(scan_handling_off)));
         const std::vector<std::size_t> by_hand = segment_stage_by_stage(points, options);
         CHECK(by_hand == whole);
         // The shapes of several parts have borders to place.
