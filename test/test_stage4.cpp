@@ -788,7 +788,7 @@ TEST_CASE("SDF merging: boundary regions, regions without values, non-adjacent r
       r = r == 1 ? 0 : (r == 5 ? 4 : r);
     CHECK(same_partition(merged, expected));
   }
-  SECTION("a region without any SDF value never merges")
+  SECTION("a region without any SDF value does not merge by thickness")
   {
     std::vector<double> sdf = f.sdf;
     for(std::size_t i = 0; i < sdf.size(); ++i)
@@ -881,10 +881,25 @@ TEST_CASE("SDF merging joins regions across a convex crease, whatever their thic
   CHECK(check_contiguous(LI::merge_regions_by_sdf(faces, 11, mergeable, f.graph, f.sdf, options)) == 10);
   options.minimum_convex_border_share = 1.5;
   CHECK(check_contiguous(LI::merge_regions_by_sdf(faces, 11, mergeable, f.graph, f.sdf, options, &features)) == 10);
+  // Without a value (the rays of a one-sided view escape), faces still join across the convex
+  // creases, but not with the legs: the top has no thickness to compare.
+  std::vector<double> escaped = f.sdf;
+  for(std::size_t i = 0; i < escaped.size(); ++i)
+    if(f.labels[i] == 0)
+      escaped[i] = LS::no_sdf_value;
+  options.threshold = 1.; // merge whatever may merge
+  options.minimum_convex_border_share = LS::Sdf_merging_options().minimum_convex_border_share;
+  const auto top_escaped = LI::merge_regions_by_sdf(faces, 11, mergeable, f.graph, escaped, options, &features);
+  CHECK(check_contiguous(top_escaped) == 5);
+  CHECK(same_partition(top_escaped, f.labels));
+  // Nor when no point has a value at all.
+  const std::vector<double> none(escaped.size(), LS::no_sdf_value);
+  const auto all_escaped = LI::merge_regions_by_sdf(faces, 11, mergeable, f.graph, none, options, &features);
+  CHECK(same_partition(all_escaped, f.labels));
+  options.threshold = 0.;
   // A boundary region never merges, not even across a convex crease.
   std::vector<char> frozen = mergeable;
   frozen[5] = 0;
-  options.minimum_convex_border_share = LS::Sdf_merging_options().minimum_convex_border_share;
   const auto partly = LI::merge_regions_by_sdf(faces, 11, frozen, f.graph, f.sdf, options, &features);
   CHECK(check_contiguous(partly) == 6);
 }

@@ -415,7 +415,8 @@ private:
 // regions that never merge (the boundary regions); `sdf` may hold `no_sdf_value`. Repeatedly
 // merges the adjacent pair of mergeable regions (adjacent: some graph edge joins them) whose
 // histograms are closest, while that distance is below the threshold; ties go to the pair
-// of smallest ids. Regions without any SDF value never merge. Returns the new region of every
+// of smallest ids. A region without any SDF value merges only across a convex border (with the
+// features). Returns the new region of every
 // point, ids contiguous in the order of first appearance by point index.
 inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size_t>& region_of_point,
                                                      std::size_t number_of_regions,
@@ -432,11 +433,11 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
   for(std::size_t r : region_of_point)
     CGAL_precondition(r < R);
   Sdf_region_histograms histograms(region_of_point, R, sdf, options);
-  if(histograms.empty())
-    return relabel_by_first_appearance(region_of_point, R);
   Sdf_region_borders borders(graph, region_of_point, R, features);
 
-  const auto candidate = [&](std::size_t r) { return mergeable[r] != 0 && histograms.has_values(r); };
+  // A region without a value (its rays escaped: an open or one-sided part) has no thickness to
+  // compare, but a convex border joins regions whatever their thickness.
+  const auto candidate = [&](std::size_t r) { return mergeable[r] != 0; };
   typedef std::tuple<double, std::size_t, std::size_t> Entry; // (distance, smaller id, larger id)
   std::set<Entry> queue;
   std::map<std::pair<std::size_t, std::size_t>, double> distance_of;
@@ -449,8 +450,11 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
     // unlike thickness through a narrow neck; other pairs merge on their SDF, if their border
     // is not a narrow neck.
     const bool narrow = borders.narrow_neck(a, b, options.minimum_neck);
+    const bool thicknesses = histograms.has_values(a) && histograms.has_values(b);
     const bool convex = borders.convex(a, b, options.minimum_convex_border_share) &&
-                        !(narrow && histograms.unlike(a, b, options.maximum_convex_thickness_ratio));
+                        !(narrow && thicknesses && histograms.unlike(a, b, options.maximum_convex_thickness_ratio));
+    if(!convex && !thicknesses)
+      return;
     if(!convex && narrow)
       return;
     const double d = convex ? -1. : histograms.distance(a, b);
@@ -510,7 +514,10 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
   joins them) that are not boundary regions merge, the pair whose SDF histograms are closest
   first, while that distance is below `Sdf_merging_options::threshold`. A merged region is a
   boundary region only if all its parts were; ids stay contiguous, in order of first appearance
-  by point index. Regions without any SDF value never merge.
+  by point index. A region without any SDF value (every ray of its points escaped, as on an open
+  or one-sided part) has no thickness to compare: it merges only across a convex border
+  (`Sdf_merging_options::minimum_convex_border_share`), which joins regions whatever their
+  thickness.
 
   \param graph the neighborhood graph (stage 0).
   \param features the concave-convex features over `graph` (stage 1), for the kinds of the
