@@ -405,15 +405,15 @@ int main(int argc, char** argv)
     if(report.stray_points > 0)
       std::cout << "stray points: " << report.stray_points
                 << " set apart; each takes the label of its nearest point that is not stray\n";
-    const std::size_t kept = report.distinct_points - report.stray_points;
-    if(report.working_points < kept)
+    const std::size_t kept = report.working_points + report.stray_points;
+    if(kept < report.distinct_points)
     {
       if(options.simplification_method == LS::Simplification_method::grid)
-        std::cout << "grid simplification: " << kept << " -> " << report.working_points
+        std::cout << "grid simplification: " << report.distinct_points << " -> " << kept
                   << " points (cell " << report.simplification_cell_size << ", " << report.simplification_seconds
                   << " s); every point takes the label of its cell's point\n";
       else
-        std::cout << "random simplification: " << kept << " -> " << report.working_points
+        std::cout << "random simplification: " << report.distinct_points << " -> " << kept
                   << " points (" << report.simplification_seconds
                   << " s); every point takes the label of its nearest kept point\n";
     }

@@ -62,8 +62,8 @@ struct Segmentation_report
   std::array<std::size_t, 6> regions{};     ///< number of regions (segments) after each stage (0 for 0-1)
   std::size_t input_points = 0;             ///< points of the input
   std::size_t distinct_points = 0;          ///< points left after merging exact duplicates
-  /// distinct points set apart as stray (`Segmentation_options::stray_distance`); each takes
-  /// the label of its nearest point that is not
+  /// points set apart as stray after the simplification (`Segmentation_options::stray_distance`);
+  /// each takes the label of its nearest point that is not
   std::size_t stray_points = 0;
   std::size_t working_points = 0;           ///< points the stages ran on (after strays and simplification)
   double simplification_cell_size = 0.;     ///< cell size of the grid simplification, 0 if none or random
@@ -273,8 +273,8 @@ std::vector<std::size_t> not_stray(const std::vector<Point>& points, std::size_t
   return indices;
 }
 
-// The points the stages run on: the distinct input points (duplicates collapsed) but the stray
-// ones, simplified when there are more than `simplification_size`, normalized in position;
+// The points the stages run on: the distinct input points (duplicates collapsed), simplified
+// when there are more than `simplification_size`, but the stray ones, normalized in position;
 // `representative[i]` is the working point of input point `i`; `normals` is empty when the input
 // has none.
 struct Working_cloud
@@ -329,8 +329,6 @@ Working_cloud working_cloud(const std::vector<Point>& all_points, const std::vec
     throw Invalid_input_error("the input has " + std::to_string(cloud.points.size()) +
                               " distinct points; at least " + std::to_string(k + 1) +
                               " are needed for neighborhoods of k = " + std::to_string(k) + " neighbors");
-  if(options.stray_distance)
-    report.stray_points = set_apart_stray_points<ConcurrencyTag>(cloud, kept, k, *options.stray_distance);
   // A point's representative becomes its nearest kept point (random) or the kept point of its
   // cell (grid).
   if(simplification_size > 0 && cloud.points.size() > simplification_size)
@@ -349,6 +347,10 @@ Working_cloud working_cloud(const std::vector<Point>& all_points, const std::vec
     kept.swap(kept_cells);
     report.simplification_seconds = timer.time();
   }
+  // After the simplification, which keeps the density the stray test is relative to, at a
+  // fraction of the cost on large clouds.
+  if(options.stray_distance)
+    report.stray_points = set_apart_stray_points<ConcurrencyTag>(cloud, kept, k, *options.stray_distance);
   report.working_points = cloud.points.size();
   if(!all_normals.empty())
   {

@@ -116,11 +116,11 @@ struct Segmentation_options
   /// they are. Default 0.1, just above what clean samples of the Princeton meshes read (0 to
   /// 0.094): Gaussian noise of about a ninth of the spacing; none: never.
   std::optional<double> smoothing_noise_level = 0.1;
-  /// Distinct points whose RMS distance to their `number_of_neighbors` nearest neighbors
-  /// exceeds this many average spacings (`CGAL::compute_average_spacing()` with the same k) are
-  /// stray: `CGAL::remove_outliers()` sets them apart, at most 10 % of the points (CGAL's
-  /// default), before any stage, and each takes the label of its nearest point that is not
-  /// stray. Default 5: every point of clean or noisy samples of the Princeton meshes stays below
+  /// Points whose RMS distance to their `number_of_neighbors` nearest neighbors exceeds this
+  /// many average spacings (`CGAL::compute_average_spacing()` with the same k), among the
+  /// distinct points left by the simplification, are stray: `CGAL::remove_outliers()` sets them
+  /// apart, at most 10 % of the points (CGAL's default), before any stage, and each takes the
+  /// label of its nearest point that is not stray. Default 5: every point of clean or noisy samples of the Princeton meshes stays below
   /// 4.4, and only a few on isolated slivers of unevenly dense, holed or one-sided ones exceed
   /// it; none: every point is kept.
   std::optional<double> stray_distance = 5.;
