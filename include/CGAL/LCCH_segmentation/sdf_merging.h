@@ -261,16 +261,13 @@ public:
         m_values[region_of_point[i]].push_back(sdf[i]);
         all.push_back(sdf[i]);
       }
-    m_empty = all.empty();
-    if(m_empty)
+    if(all.empty())
       return;
     m_global_range = quantile_range(all, options.range_quantile);
     for(std::size_t r = 0; r < R; ++r)
       update(r);
   }
 
-  // Whether no point has a value.
-  bool empty() const { return m_empty; }
   bool has_values(std::size_t r) const { return !m_values[r].empty(); }
   double distance(std::size_t a, std::size_t b) const { return earth_movers_distance(m_cumulative[a], m_cumulative[b]); }
   // Whether the median SDFs of a pair (both with values) differ by more than `ratio`.
@@ -304,7 +301,6 @@ private:
   std::vector<std::vector<double> > m_values, m_cumulative;
   std::vector<double> m_median;
   std::pair<double, double> m_global_range;
-  bool m_empty = true;
   const Sdf_merging_options& m_options;
 };
 
