@@ -1,17 +1,24 @@
-// lcch_render: draws a labelled point set (PLY) to a PNG, several views side by side, so that a
-// segmentation (or a ground truth) can be looked at without a display.
+// lcch_render: draws a labelled point set (PLY) or a labelled mesh (PLY or OFF with faces) to a
+// PNG, several views side by side, so that a segmentation (or a ground truth) can be looked at
+// without a display.
 //
 //   lcch_render INPUT.ply -o OUT.png [--label-property NAME] [--views N] [--size W]
 //
 // The points are coloured by an integer property (`label` by default; negative = grey) and
-// shaded from their normals when the file has some (nx, ny, nz), by depth otherwise. The
-// renderer is examples/render/render_png.h.
+// shaded from their normals when the file has some (nx, ny, nz), by depth otherwise. The faces
+// of a mesh are coloured by an integer face property (PLY) or by their colours (OFF: a segment
+// per distinct colour), flat shaded. The renderer is examples/render/render_png.h.
 
 #include "render/render_png.h"
+
+#include <CGAL/LCCH_segmentation/io.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh/IO/OFF.h>
+#include <CGAL/Surface_mesh/IO/PLY.h>
 
 #include <array>
 #include <cctype>
@@ -21,6 +28,7 @@
 #include <exception>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -30,6 +38,7 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef Kernel::Point_3 Point;
 typedef Kernel::Vector_3 Vector;
 typedef CGAL::Point_set_3<Point> Point_set;
+typedef CGAL::Surface_mesh<Point> Mesh;
 
 namespace {
 
@@ -39,6 +48,9 @@ void usage(std::ostream& out)
          "Draws the point set INPUT.ply to OUT.png, several views side by side (orthographic, z up),\n"
          "each point coloured by its label (an integer PLY property; negative or absent = grey) and\n"
          "shaded from its normal (nx, ny, nz) when the file has normals, by depth otherwise.\n"
+         "A PLY or OFF file that declares faces (as lcch_segment writes for a mesh) is drawn as a\n"
+         "mesh: each face coloured by its label (an integer PLY face property) or, for OFF, by its\n"
+         "colour (a segment per distinct colour), flat shaded.\n"
          "options:\n"
          "  -o FILE                 output PNG (required)\n"
          "  --label-property NAME   property holding the labels (default `label`; when the default is\n"
@@ -114,6 +126,120 @@ bool read_labels(const Point_set& points, const std::string& name, std::vector<i
          copy_labels<std::int16_t>(points, name, labels) || copy_labels<std::uint16_t>(points, name, labels) ||
          copy_labels<std::int8_t>(points, name, labels) || copy_labels<std::uint8_t>(points, name, labels) ||
          copy_labels<float>(points, name, labels) || copy_labels<double>(points, name, labels);
+}
+
+
+// Copies the face property `name` into `labels` if the mesh has it with type T; false otherwise.
+template <typename T>
+bool copy_face_labels(const Mesh& mesh, const std::string& name, std::vector<int>& labels)
+{
+  auto found = mesh.template property_map<Mesh::Face_index, T>("f:" + name);
+  if(!found.second)
+    return false;
+  labels.clear();
+  for(Mesh::Face_index f : mesh.faces())
+  {
+    const double v = static_cast<double>(found.first[f]);
+    if(!std::isfinite(v) || v != std::floor(v) || v < -2147483648.0 || v > 2147483647.0)
+      throw std::runtime_error("face property '" + name + "' holds " + std::to_string(v) +
+                               ", which is not an integer label");
+    labels.push_back(static_cast<int>(v));
+  }
+  return true;
+}
+
+bool read_face_labels(const Mesh& mesh, const std::string& name, std::vector<int>& labels)
+{
+  return copy_face_labels<std::int32_t>(mesh, name, labels) || copy_face_labels<std::uint32_t>(mesh, name, labels) ||
+         copy_face_labels<std::int16_t>(mesh, name, labels) || copy_face_labels<std::uint16_t>(mesh, name, labels) ||
+         copy_face_labels<std::int8_t>(mesh, name, labels) || copy_face_labels<std::uint8_t>(mesh, name, labels) ||
+         copy_face_labels<float>(mesh, name, labels) || copy_face_labels<double>(mesh, name, labels);
+}
+
+// A label per face from its colour (OFF), a label per distinct colour in the order the faces
+// meet them; false when the mesh has no face colours.
+bool face_labels_from_colours(const Mesh& mesh, std::vector<int>& labels)
+{
+  auto colours = mesh.property_map<Mesh::Face_index, CGAL::IO::Color>("f:color");
+  if(!colours.second)
+    return false;
+  std::map<std::array<unsigned char, 3>, int> ids;
+  labels.clear();
+  for(Mesh::Face_index f : mesh.faces())
+  {
+    const CGAL::IO::Color c = colours.first[f];
+    const auto it = ids.emplace(std::array<unsigned char, 3>{c.red(), c.green(), c.blue()}, int(ids.size())).first;
+    labels.push_back(it->second);
+  }
+  return true;
+}
+
+// A mesh file drawn with its face labels: the faces are fanned into triangles, which keep
+// their face's label.
+int render_mesh_file(const std::string& input, const std::string& output, const std::string& label_property,
+                     bool label_property_given, const std::string* title, bool legend,
+                     lcch_render::Render_options& options)
+{
+  Mesh mesh;
+  std::vector<int> face_labels;
+  try
+  {
+    // Surface_mesh's own readers keep the PLY face properties and the OFF face colours.
+    const bool ply = CGAL::LCCH_segmentation::internal::lower_extension(input) == "ply";
+    std::ifstream in(input, std::ios::binary);
+    if(!(ply ? CGAL::IO::read_PLY(in, mesh) : CGAL::IO::read_OFF(in, mesh)) || mesh.is_empty())
+      throw std::runtime_error("cannot read '" + input + "' as a polygon mesh (bad data, or faces that are not a "
+                               "manifold surface)");
+    const bool labelled =
+      ply ? read_face_labels(mesh, label_property, face_labels) : face_labels_from_colours(mesh, face_labels);
+    if(!labelled && label_property_given)
+      throw std::runtime_error("'" + input + "' has no numeric face property '" + label_property + "'");
+    if(!labelled)
+      std::cerr << "lcch_render: note: '" << input << "' has no face labels, the faces are drawn grey\n";
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "lcch_render: " << e.what() << "\n";
+    return 1;
+  }
+  std::vector<std::array<double, 3> > vertices(mesh.number_of_vertices());
+  for(Mesh::Vertex_index v : mesh.vertices())
+    vertices[v] = {mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()};
+  std::vector<std::array<std::size_t, 3> > triangles;
+  std::vector<int> triangle_labels;
+  std::size_t f = 0;
+  for(Mesh::Face_index face : mesh.faces())
+  {
+    std::vector<std::size_t> corners;
+    for(Mesh::Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(face), mesh))
+      corners.push_back(v);
+    for(std::size_t k = 1; k + 1 < corners.size(); ++k)
+    {
+      triangles.push_back({corners[0], corners[k], corners[k + 1]});
+      if(!face_labels.empty())
+        triangle_labels.push_back(face_labels[f]);
+    }
+    ++f;
+  }
+  std::set<int> distinct;
+  for(int l : face_labels)
+    if(l >= 0)
+      distinct.insert(l);
+  const std::string counts =
+    std::to_string(mesh.number_of_faces()) + " faces, " +
+    (face_labels.empty() ? std::string("no labels") : std::to_string(distinct.size()) + " labels");
+  if(title)
+    options.title = title->empty() ? base_name(input) + "  " + counts : *title;
+  options.legend = title && legend && !face_labels.empty();
+  std::string error;
+  if(!lcch_render::render_mesh(vertices, triangles, triangle_labels, options, output, &error))
+  {
+    std::cerr << "lcch_render: " << error << "\n";
+    return 1;
+  }
+  std::cout << "lcch_render: " << counts << ", " << options.views.size() << " views -> " << output << " ("
+            << lcch_render::image_width(options) << " x " << lcch_render::image_height(options) << ")\n";
+  return 0;
 }
 
 } // namespace
@@ -193,12 +319,31 @@ int main(int argc, char** argv)
     return 2;
   }
 
+  options.width = options.height = static_cast<int>(size);
+  options.views = lcch_render::standard_views(static_cast<std::size_t>(n_views));
+  // The title scale follows the view size, so that the band stays readable and not too large.
+  options.title_scale = size >= 300 ? 2 : 1;
+  try
+  {
+    if(std::ifstream(input) && CGAL::LCCH_segmentation::internal::declares_faces(input))
+    {
+      const std::string no_title_given;
+      return render_mesh_file(input, output, label_property, label_property_given,
+                              no_title ? nullptr : title_given ? &title : &no_title_given, !no_legend, options);
+    }
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "lcch_render: " << e.what() << "\n";
+    return 1;
+  }
+
   Point_set points;
   std::vector<int> labels;
   try
   {
     if(!has_ply_extension(input))
-      throw std::runtime_error("'" + input + "' is not a .ply file");
+      throw std::runtime_error("'" + input + "' is not a .ply file (or an .off mesh)");
     {
       std::ifstream probe(input, std::ios::binary);
       if(!probe)
@@ -282,8 +427,6 @@ int main(int argc, char** argv)
       unlabelled = true;
   }
   const std::string label_count = std::to_string(distinct.size()) + " labels" + (unlabelled ? " + unlabelled" : "");
-  options.width = options.height = static_cast<int>(size);
-  options.views = lcch_render::standard_views(static_cast<std::size_t>(n_views));
   if(!no_title)
   {
     if(title_given)
@@ -298,8 +441,6 @@ int main(int argc, char** argv)
     }
     options.legend = !no_legend && !labels.empty();
   }
-  // The title scale follows the view size, so that the band stays readable and not too large.
-  options.title_scale = size >= 300 ? 2 : 1;
 
   std::string error;
   if(!lcch_render::render_points(xyz, use_normals ? &normals : nullptr, labels, options, output, &error))

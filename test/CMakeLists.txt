@@ -41,11 +41,15 @@ if(TARGET test_robustness AND TARGET lcch_segment)
   target_compile_definitions(test_robustness PRIVATE LCCH_SEGMENT_EXECUTABLE="$<TARGET_FILE:lcch_segment>")
   add_dependencies(test_robustness lcch_segment)
 endif()
-# test_mesh runs the example segment_surface_mesh on data/dumbbell.off.
+# test_mesh runs the example segment_surface_mesh on data/dumbbell.off, and lcch_render on its output.
 if(TARGET test_mesh AND TARGET segment_surface_mesh)
   target_compile_definitions(test_mesh PRIVATE
     LCCH_SEGMENT_SURFACE_MESH_EXECUTABLE="$<TARGET_FILE:segment_surface_mesh>")
   add_dependencies(test_mesh segment_surface_mesh)
+  if(TARGET lcch_render)
+    target_compile_definitions(test_mesh PRIVATE LCCH_RENDER_EXECUTABLE="$<TARGET_FILE:lcch_render>")
+    add_dependencies(test_mesh lcch_render)
+  endif()
 endif()
 # test_pipeline runs the manual's example of the stages chained by hand.
 if(TARGET test_pipeline)

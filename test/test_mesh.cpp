@@ -13,6 +13,8 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh/IO/OFF.h>
+#include <CGAL/Surface_mesh/IO/PLY.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
 #if __has_include("psb/sampling.h")
@@ -34,6 +36,7 @@
 #include <numeric>
 #include <set>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -274,7 +277,7 @@ TEST_CASE("A dumbbell is segmented into its spheres and bar, a snowman into its 
   }
 }
 
-TEST_CASE("At the defaults, the mesh is sampled at 20000 points and the samples are segmented with face normals",
+TEST_CASE("At the defaults, the mesh is sampled at 20000 points, whose normals are estimated as a point set's",
           "[mesh][defaults]")
 {
   const Soup soup = dumbbell();
@@ -282,9 +285,22 @@ TEST_CASE("At the defaults, the mesh is sampled at 20000 points and the samples 
   const Outcome o = segment(to_mesh<Mesh>(soup), LP::segmentation_report(&report));
   check_labelling(o, soup.faces.size());
   CHECK(report.input_points == LS::default_number_of_samples);
-  CHECK(!report.normals_estimated);
+  CHECK(report.normals_estimated);
   CHECK(o.segments == 3);
   CHECK(LS::rand_index(o.labels, soup.parts) >= 0.97);
+}
+
+TEST_CASE("The mesh's orientation does not matter: inverted faces give the same parts", "[mesh][defaults]")
+{
+  const Soup soup = dumbbell();
+  Soup inverted = soup;
+  for(auto& f : inverted.faces)
+    std::swap(f[0], f[1]);
+  const Outcome outward = segment(to_mesh<Mesh>(soup), samples(6000));
+  const Outcome inward = segment(to_mesh<Mesh>(inverted), samples(6000));
+  check_labelling(inward, soup.faces.size());
+  CHECK(inward.segments == outward.segments);
+  CHECK(LS::rand_index(inward.labels, soup.parts) >= 0.97);
 }
 
 TEST_CASE("A face takes the majority label of its samples, ties to the smallest; a face without a sample the label "
@@ -327,8 +343,7 @@ TEST_CASE("With fewer samples than faces, segment_mesh() gives each face its sam
   std::vector<std::size_t> indices(n), sample_labels(n);
   std::iota(indices.begin(), indices.end(), std::size_t(0));
   LS::segment_point_set(indices, CGAL::make_property_map(sample_labels),
-                        CGAL::parameters::point_map(CGAL::make_property_map(s.points))
-                          .normal_map(CGAL::make_property_map(s.normals)));
+                        CGAL::parameters::point_map(CGAL::make_property_map(s.points)));
   std::vector<std::size_t> count(triangles.size(), 0);
   for(std::size_t f : s.faces)
     ++count[f];
@@ -743,6 +758,47 @@ TEST_CASE("data/dumbbell.off is the dumbbell of these tests; the example segment
   }
   CHECK(seen.size() == 3);
   CHECK(LS::rand_index(labels, soup.parts) >= 0.9);
+#ifdef LCCH_RENDER_EXECUTABLE
+  // lcch_render draws segmented meshes: the OFF by its face colours, a PLY by its face labels.
+  Mesh labelled;
+  {
+    std::ifstream again(output);
+    REQUIRE(CGAL::IO::read_OFF(again, labelled));
+  }
+  auto label = labelled.add_property_map<Mesh::Face_index, int>("f:label", 0).first;
+  std::size_t f = 0;
+  for(Mesh::Face_index face : labelled.faces())
+    label[face] = labels[f++];
+  auto colours = labelled.property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").first;
+  labelled.remove_property_map(colours);
+  const std::filesystem::path ply = dir / "dumbbell_segments.ply";
+  {
+    std::ofstream out_ply(ply, std::ios::binary);
+    REQUIRE(CGAL::IO::write_PLY(out_ply, labelled));
+  }
+  const auto render = [&](const std::filesystem::path& in, const std::string& extra) {
+    const std::filesystem::path png = dir / (in.filename().string() + ".png");
+    std::filesystem::remove(png);
+    const std::string call = std::string("'") + LCCH_RENDER_EXECUTABLE + "' '" + in.string() + "' -o '" + png.string() +
+                             "' " + extra + " > '" + log.string() + "' 2>&1";
+    const int status = std::system(call.c_str());
+    std::ifstream said(log);
+    const std::string text((std::istreambuf_iterator<char>(said)), std::istreambuf_iterator<char>());
+    return std::make_tuple(WIFEXITED(status) ? WEXITSTATUS(status) : -1, text, std::filesystem::exists(png));
+  };
+  for(const std::filesystem::path& in : {output, ply})
+  {
+    const auto [status, text, drawn] = render(in, "--views 2 --size 64");
+    INFO(text);
+    CHECK(status == 0);
+    CHECK(drawn);
+    CHECK(text.find("3008 faces, 3 labels") != std::string::npos);
+  }
+  const auto [status, text, drawn] = render(ply, "--label-property segment");
+  CHECK(status == 1);
+  CHECK(!drawn);
+  CHECK(text.find("no numeric face property 'segment'") != std::string::npos);
+#endif
   std::filesystem::remove_all(dir);
 #endif
 }

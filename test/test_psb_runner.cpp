@@ -23,6 +23,8 @@
 #include <CGAL/LCCH_segmentation/sample_shapes.h>
 #include <CGAL/LCCH_segmentation/segment_point_set.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <chrono>
 #include <cmath>
@@ -410,6 +412,19 @@ TEST_CASE("lcch parameters: the options by their names, a bad name or value is r
   CHECK_THAT(message({{"graph_cut.smoothness", "two"}}),
              Catch::Contains("graph_cut.smoothness") && Catch::Contains("expects a number"));
   CHECK_THAT(message({{"granularity", "fine"}}), Catch::Contains("granularity") && Catch::Contains("expects a number"));
+  // The refinement of segment_mesh() (the clean run's) by its own keys.
+  REQUIRE(m.mesh);
+  for (const auto& kv : psb::Method_parameters{{"mesh_refinement.refine_borders", "true"},
+                                               {"mesh_refinement.smoothness", "1"},
+                                               {"mesh_refinement.concavity_angle", "30"}})
+    CHECK_THAT(message({kv}), Catch::Contains("empty"));
+  CHECK_THAT(message({{"mesh_refinement.refine_borders", "yes"}}),
+             Catch::Contains("mesh_refinement.refine_borders") && Catch::Contains("true or false"));
+  psb::Mesh_run run;
+  run.points = 100;
+  run.params = {{"mesh_refinement.concavity_angle", "0"}};
+  psb::Stage_times mesh_times;
+  CHECK_THROWS_WITH(m.mesh->segment(cube(), run, mesh_times), Catch::Contains("concavity_angle"));
 }
 
 TEST_CASE("results CSV: round trip", "[psb_runner][results]") {
@@ -572,6 +587,58 @@ TEST_CASE("lcch without --param runs segment_point_set() at the library's defaul
                             CGAL::parameters::point_map(CGAL::make_property_map(cloud.points)));
     CHECK(std::set<int>(library.begin(), library.end()).size() > 1);
     CHECK(runner == library);
+  }
+}
+
+TEST_CASE("lcch's clean run is segment_mesh() on the mesh as a user calls it, refined or not; its corrupted runs "
+          "segment the points",
+          "[psb_runner][mesh]") {
+  using K = CGAL::Simple_cartesian<double>;
+  using Surface_mesh = CGAL::Surface_mesh<K::Point_3>;
+  namespace LS = CGAL::LCCH_segmentation;
+  namespace LP = CGAL::LCCH_segmentation::parameters;
+  const fs::path dir = fresh_dir("lcch_mesh");
+  fs::create_directories(dir / "off");
+  fs::create_directories(dir / "seg" / "1");
+  const fs::path off = fs::path(LCCH_SOURCE_DIR) / "data" / "dumbbell.off";
+  fs::copy_file(off, dir / "off" / "1.off");
+  Surface_mesh mesh;
+  REQUIRE(CGAL::IO::read_polygon_mesh(off.string(), mesh));
+  psb::write_seg((dir / "seg" / "1" / "1_0.seg").string(), std::vector<int>(mesh.number_of_faces(), 0));
+
+  for (const bool refine : {false, true}) {
+    INFO("refined: " << refine);
+    const std::string out = (dir / (refine ? "refined" : "plain")).string();
+    std::vector<std::string> args = {"--data", dir.string(), "--out", out, "--points", "4000", "--seed", "2",
+                                     "--methods", "lcch", "--corrupt", "noise:0.5", "--progress", "none"};
+    if (refine) args.insert(args.end(), {"--param", "mesh_refinement.refine_borders=true"});
+    std::ostringstream log;
+    const psb::Run_result r = psb::run_benchmark(psb::parse_arguments(args), log);
+    REQUIRE(r.failures == 0);
+    const std::vector<int> runner = psb::read_seg((fs::path(out) / "lcch" / "1.seg").string(), mesh.number_of_faces());
+
+    LS::Mesh_refinement_options refinement;
+    refinement.refine_borders = refine;
+    auto segments = mesh.add_property_map<Surface_mesh::Face_index, std::size_t>("f:segment", 0).first;
+    const std::size_t K_user =
+        LS::segment_mesh(mesh, segments,
+                         LP::combine(LP::number_of_samples(4000), LP::random_seed(psb::model_seed(2, 1)),
+                                     LP::mesh_refinement_options(refinement)));
+    std::vector<int> user;
+    for (auto f : mesh.faces()) user.push_back(static_cast<int>(segments[f]));
+    mesh.remove_property_map(segments);
+    CHECK(K_user > 1);
+    CHECK(runner == user);
+
+    // Under a corruption the points are no longer on the faces: the point pipeline runs on them.
+    std::size_t corrupted_rows = 0;
+    for (const auto& row : r.rows)
+      if (row.method == "lcch" && row.corruption == "noise:0.5") {
+        ++corrupted_rows;
+        CHECK(row.error.empty());
+        CHECK(row.points == 4000);
+      }
+    CHECK(corrupted_rows == 1);
   }
 }
 

@@ -27,7 +27,8 @@ struct Cgal_sdf_method : Mesh_method {
   std::size_t number_of_clusters = 5;  // CGAL's default
   double smoothing_lambda = 0.26;      // CGAL's default
 
-  std::vector<int> segment(const Mesh& mesh, Stage_times&) override {  // a peer: timed as a whole
+  // A peer: timed as a whole.
+  std::vector<int> segment(const Mesh& mesh, const Mesh_run&, Stage_times&) override {
     using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
     using Surface_mesh = CGAL::Surface_mesh<Kernel::Point_3>;
     using Face = Surface_mesh::Face_index;

@@ -1,8 +1,8 @@
 // Princeton Segmentation Benchmark runner: labels of sampled points back to the mesh faces.
 //
 // - A face takes the majority label of its samples, ties going to the smallest label.
-// - A face without samples takes the label of the sample nearest to its centroid (CGAL kd-tree,
-//   Orthogonal_k_neighbor_search with k = 1).
+// - A face without samples takes the label of the sample nearest to its centroid.
+//   Both are segment_mesh()'s transfer (CGAL/LCCH_segmentation/internal/mesh_sampling.h).
 // - fill_unlabelled() gives points a method left unlabelled (negative label, e.g. the points PCL
 //   drops) the label of the nearest labelled point.
 // - transfer_surface_labels_to_faces() leaves out the samples without a face (stray points).
@@ -11,6 +11,8 @@
 
 #include "psb/mesh.h"
 #include "psb/sampling.h"
+
+#include <CGAL/LCCH_segmentation/internal/mesh_sampling.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -98,9 +100,12 @@ inline std::vector<int> transfer_labels_to_faces(const Mesh& mesh, const Samples
   if (labels.size() != samples.size())
     throw std::invalid_argument("psb::transfer_labels_to_faces: " + std::to_string(labels.size()) +
                                 " labels for " + std::to_string(samples.size()) + " samples");
+  namespace LI = CGAL::LCCH_segmentation::internal;
   const std::size_t F = mesh.faces.size();
-  // Samples grouped by face (counting sort), then a vote per face over its few samples.
-  std::vector<std::size_t> offset(F + 1, 0);
+  LI::Mesh_samples package_samples;
+  package_samples.points.reserve(samples.size());
+  package_samples.faces.reserve(samples.size());
+  std::vector<std::size_t> package_labels(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const int f = samples.faces[i];
     if (f < 0 || static_cast<std::size_t>(f) >= F)
@@ -109,43 +114,21 @@ inline std::vector<int> transfer_labels_to_faces(const Mesh& mesh, const Samples
     if (labels[i] < 0)
       throw std::invalid_argument("psb::transfer_labels_to_faces: sample " + std::to_string(i) +
                                   " has no label (" + std::to_string(labels[i]) + ")");
-    ++offset[f + 1];
+    const Point3& p = samples.points[i];
+    package_samples.points.emplace_back(p[0], p[1], p[2]);
+    package_samples.faces.push_back(static_cast<std::size_t>(f));
+    package_labels[i] = static_cast<std::size_t>(labels[i]);
   }
-  for (std::size_t f = 0; f < F; ++f) offset[f + 1] += offset[f];
-  std::vector<int> by_face(samples.size());
-  {
-    std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
-    for (std::size_t i = 0; i < samples.size(); ++i) by_face[fill[samples.faces[i]]++] = labels[i];
-  }
-  std::vector<int> out(F, -1);
-  std::vector<std::size_t> empty;
-  for (std::size_t f = 0; f < F; ++f) {
-    const auto b = by_face.begin() + static_cast<std::ptrdiff_t>(offset[f]);
-    const auto e = by_face.begin() + static_cast<std::ptrdiff_t>(offset[f + 1]);
-    if (b == e) {
-      empty.push_back(f);
-      continue;
-    }
-    std::sort(b, e);  // runs of equal labels, smallest first: the first longest run wins ties
-    int best = *b;
-    std::ptrdiff_t best_count = 0;
-    for (auto run = b; run != e;) {
-      auto end = std::upper_bound(run, e, *run);
-      if (end - run > best_count) {
-        best_count = end - run;
-        best = *run;
-      }
-      run = end;
-    }
-    out[f] = best;
-  }
-  if (faces_without_samples) *faces_without_samples = empty.size();
-  if (!empty.empty()) {
-    if (samples.size() == 0) throw std::invalid_argument("psb::transfer_labels_to_faces: no samples");
-    const Nearest_point_index index(samples.points);
-    for (std::size_t f : empty) out[f] = labels[index.nearest(face_centroid(mesh, f))];
-  }
-  return out;
+  std::vector<int> face_samples(F, 0);
+  for (int f : samples.faces) face_samples[static_cast<std::size_t>(f)] = 1;
+  const std::size_t empty = static_cast<std::size_t>(std::count(face_samples.begin(), face_samples.end(), 0));
+  if (faces_without_samples) *faces_without_samples = empty;
+  if (empty > 0 && samples.size() == 0) throw std::invalid_argument("psb::transfer_labels_to_faces: no samples");
+  // The transfer of segment_mesh(): the majority of a face's samples, else the sample nearest
+  // to its centroid.
+  const std::vector<std::size_t> face_labels = LI::face_labels_from_samples<CGAL::Sequential_tag>(
+      mesh_triangles(mesh), package_samples, package_labels);
+  return std::vector<int>(face_labels.begin(), face_labels.end());
 }
 
 /// transfer_labels_to_faces() for samples some of which have no face (face -1: the stray points

@@ -1,16 +1,28 @@
-// Princeton Segmentation Benchmark runner: our method, "lcch", the package's whole pipeline
-// (CGAL::LCCH_segmentation::segment_point_set) with its defaults, or with --param key=value
-// overrides: the names of CGAL::LCCH_segmentation::option_names() (the settings of
-// Segmentation_options) and the pipeline's named parameters number_of_neighbors, granularity,
-// simplification_size and last_stage.
+// Princeton Segmentation Benchmark runner: our method, "lcch", the package's whole pipeline with
+// its defaults, or with --param key=value overrides: the names of
+// CGAL::LCCH_segmentation::option_names() (the settings of Segmentation_options), the pipeline's
+// named parameters number_of_neighbors, granularity, simplification_size and last_stage, and
+// mesh_refinement.refine_borders, .smoothness and .concavity_angle (Mesh_refinement_options).
+//
+// - On the clean run it is what a user with a mesh gets: CGAL::LCCH_segmentation::segment_mesh()
+//   on a CGAL::Surface_mesh built from the OFF faces in order, with --points samples from the
+//   runner's seed of the model, so it samples the very points the peers get (with the faces'
+//   normals) and takes the labels back to the faces itself. A face that Surface_mesh refuses (a
+//   non-manifold configuration) gets the label of the accepted face whose centroid is nearest.
+// - On a --corrupt condition, where the points are no longer samples of the faces, it is
+//   segment_point_set() on the corrupted points, and the runner takes the labels to the faces.
 #ifndef LCCH_PSB_LCCH_METHOD_H
 #define LCCH_PSB_LCCH_METHOD_H
 
+#include "psb/label_transfer.h"
+#include "psb/mesh.h"
 #include "psb/methods.h"
 
+#include <CGAL/LCCH_segmentation/segment_mesh.h>
 #include <CGAL/LCCH_segmentation/segment_point_set.h>
 
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <cstdlib>
 #include <memory>
@@ -44,39 +56,71 @@ struct Lcch_normal_map {
 /// True while "lcch" is a placeholder (the runner warns when it runs it).
 constexpr bool lcch_method_is_placeholder = false;
 
+/// The --param pairs of "lcch", read.
+struct Lcch_parameters {
+  CGAL::LCCH_segmentation::Segmentation_options options;
+  CGAL::LCCH_segmentation::Mesh_refinement_options refinement;
+  int neighbors = 16;
+  int simplification_size = int(CGAL::LCCH_segmentation::default_simplification_size);
+  int last_stage = 5;
+  double granularity = 0.5;
+};
+
+inline Lcch_parameters read_lcch_parameters(const Method_parameters& params) {
+  namespace LS = CGAL::LCCH_segmentation;
+  Lcch_parameters p;
+  const auto number = [&](const std::string& key, const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0')
+      throw std::invalid_argument("lcch: parameter " + key + " expects a number, got '" + text + "'");
+    return v;
+  };
+  for (const auto& kv : params) {
+    if (kv.first == "number_of_neighbors") p.neighbors = int(number(kv.first, kv.second));
+    else if (kv.first == "simplification_size") p.simplification_size = int(number(kv.first, kv.second));
+    else if (kv.first == "last_stage") p.last_stage = int(number(kv.first, kv.second));
+    else if (kv.first == "granularity") p.granularity = number(kv.first, kv.second);
+    else if (kv.first == "mesh_refinement.smoothness") p.refinement.smoothness = number(kv.first, kv.second);
+    else if (kv.first == "mesh_refinement.concavity_angle") p.refinement.concavity_angle = number(kv.first, kv.second);
+    else if (kv.first == "mesh_refinement.refine_borders") {
+      if (kv.second != "true" && kv.second != "false")
+        throw std::invalid_argument("lcch: parameter " + kv.first + " expects true or false, got '" + kv.second + "'");
+      p.refinement.refine_borders = kv.second == "true";
+    } else {
+      try {
+        LS::set_option(p.options, kv.first, kv.second);  // throws on an unknown name
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string("lcch: ") + e.what());
+      }
+    }
+  }
+  return p;
+}
+
+/// The pipeline's named parameters from `p`, the report going to `report`.
+inline auto lcch_named_parameters(const Lcch_parameters& p, CGAL::LCCH_segmentation::Segmentation_report* report) {
+  namespace LP = CGAL::LCCH_segmentation::parameters;
+  return LP::combine(LP::number_of_neighbors(p.neighbors), LP::segmentation_options(p.options),
+                     LP::granularity(p.granularity), LP::simplification_size(p.simplification_size),
+                     LP::last_stage(p.last_stage), LP::segmentation_report(report));
+}
+
+inline void add_report_times(const CGAL::LCCH_segmentation::Segmentation_report& report, Stage_times& times) {
+  namespace LS = CGAL::LCCH_segmentation;
+  for (std::size_t s = 0; s < report.seconds.size(); ++s)
+    times.add(std::string("stage") + std::to_string(s) + "_" + LS::Segmentation_report::stage_names[s],
+              report.seconds[s]);
+}
+
+/// "lcch" on points: segment_point_set() (the --corrupt conditions).
 struct Lcch_method : Point_method {
   std::vector<int> segment(const Point_list& points, const Point_list* normals, const Method_parameters& params,
                            Stage_times& times) override {
     namespace LS = CGAL::LCCH_segmentation;
-    namespace LP = CGAL::LCCH_segmentation::parameters;
     typedef CGAL::Simple_cartesian<double> K;
     typedef std::pair<K::Point_3, K::Vector_3> Pwn;
-
-    // The settings of Segmentation_options by their own names (LS::option_names()), and the
-    // pipeline's named parameters.
-    LS::Segmentation_options options;
-    int neighbors = 16, simplification_size = int(LS::default_simplification_size), last_stage = 5;
-    double granularity = 0.5;
-    const auto number = [&](const std::string& key, const std::string& text) {
-      char* end = nullptr;
-      const double v = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0')
-        throw std::invalid_argument("lcch: parameter " + key + " expects a number, got '" + text + "'");
-      return v;
-    };
-    for (const auto& kv : params) {
-      if (kv.first == "number_of_neighbors") neighbors = int(number(kv.first, kv.second));
-      else if (kv.first == "simplification_size") simplification_size = int(number(kv.first, kv.second));
-      else if (kv.first == "last_stage") last_stage = int(number(kv.first, kv.second));
-      else if (kv.first == "granularity") granularity = number(kv.first, kv.second);
-      else {
-        try {
-          LS::set_option(options, kv.first, kv.second);  // throws on an unknown name
-        } catch (const std::invalid_argument& e) {
-          throw std::invalid_argument(std::string("lcch: ") + e.what());
-        }
-      }
-    }
+    const Lcch_parameters p = read_lcch_parameters(params);
 
     std::vector<Pwn> pwn(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
@@ -87,27 +131,62 @@ struct Lcch_method : Point_method {
     std::vector<std::size_t> indices(points.size());
     for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = i;
     LS::Segmentation_report report;
-    const auto np = LP::combine(LP::number_of_neighbors(neighbors), LP::segmentation_options(options),
-                                LP::granularity(granularity), LP::simplification_size(simplification_size),
-                                LP::last_stage(last_stage), LP::segmentation_report(&report));
+    const auto np = lcch_named_parameters(p, &report);
     // An index range with maps into the copy: the labels land in `labels` by index.
     if (normals)
       LS::segment_point_set(indices, CGAL::make_property_map(labels),
-                            LP::combine(CGAL::parameters::point_map(Lcch_point_map<Pwn>{&pwn})
-                                          .normal_map(Lcch_normal_map<Pwn>{&pwn}),
-                                        np));
+                            LS::parameters::combine(CGAL::parameters::point_map(Lcch_point_map<Pwn>{&pwn})
+                                                        .normal_map(Lcch_normal_map<Pwn>{&pwn}),
+                                                    np));
     else
       LS::segment_point_set(indices, CGAL::make_property_map(labels),
-                            LP::combine(CGAL::parameters::point_map(Lcch_point_map<Pwn>{&pwn}), np));
-    for (std::size_t s = 0; s < report.seconds.size(); ++s)
-      times.add(std::string("stage") + std::to_string(s) + "_" + LS::Segmentation_report::stage_names[s],
-                report.seconds[s]);
+                            LS::parameters::combine(CGAL::parameters::point_map(Lcch_point_map<Pwn>{&pwn}), np));
+    add_report_times(report, times);
+    return labels;
+  }
+  bool takes_parameters() const override { return true; }
+};
+
+/// "lcch" on the mesh: segment_mesh() (the clean run).
+struct Lcch_mesh_method : Mesh_method {
+  std::vector<int> segment(const Mesh& mesh, const Mesh_run& run, Stage_times& times) override {
+    namespace LS = CGAL::LCCH_segmentation;
+    namespace LP = CGAL::LCCH_segmentation::parameters;
+    typedef CGAL::Simple_cartesian<double> K;
+    typedef CGAL::Surface_mesh<K::Point_3> Surface_mesh;
+    typedef Surface_mesh::Face_index Face;
+    const Lcch_parameters p = read_lcch_parameters(run.params);
+
+    Surface_mesh sm;
+    std::vector<Surface_mesh::Vertex_index> vertices;
+    vertices.reserve(mesh.vertices.size());
+    for (const auto& v : mesh.vertices) vertices.push_back(sm.add_vertex(K::Point_3(v[0], v[1], v[2])));
+    std::vector<Face> faces(mesh.faces.size());
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+      const auto& t = mesh.faces[f];
+      faces[f] = sm.add_face(vertices[t[0]], vertices[t[1]], vertices[t[2]]);
+    }
+    if (sm.number_of_faces() == 0) throw std::runtime_error("lcch: no face could be added to the Surface_mesh");
+
+    auto segments = sm.add_property_map<Face, std::size_t>("f:segment", 0).first;
+    LS::Segmentation_report report;
+    LS::segment_mesh(sm, segments,
+                     LP::combine(lcch_named_parameters(p, &report),
+                                 LP::number_of_samples(run.points), LP::random_seed(run.sampling_seed),
+                                 LP::mesh_refinement_options(p.refinement)));
+    add_report_times(report, times);
+
+    std::vector<int> labels(mesh.faces.size(), -1);
+    for (std::size_t f = 0; f < faces.size(); ++f)
+      if (faces[f] != Surface_mesh::null_face()) labels[f] = static_cast<int>(segments[faces[f]]);
+    if (sm.number_of_faces() < mesh.faces.size()) fill_unlabelled(face_centroids(mesh), labels);
     return labels;
   }
   bool takes_parameters() const override { return true; }
 };
 
 inline std::unique_ptr<Point_method> make_lcch_method() { return std::make_unique<Lcch_method>(); }
+inline std::unique_ptr<Mesh_method> make_lcch_mesh_method() { return std::make_unique<Lcch_mesh_method>(); }
 
 }  // namespace psb
 

@@ -286,6 +286,18 @@ inline double distance(const Point3& a, const Point3& b) {
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
+/// Diagonal of the axis-aligned bounding box of a point set (0 when empty).
+inline double bounding_box_diagonal(const std::vector<Point3>& points) {
+  if (points.empty()) return 0;
+  Point3 lo = points.front(), hi = points.front();
+  for (const auto& p : points)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  return distance(lo, hi);
+}
+
 /// Area of face f.
 inline double face_area(const Mesh& m, std::size_t f) {
   const Point3& a = m.vertices[m.faces[f][0]];

@@ -4,7 +4,9 @@
 // - Point_method: segments the point cloud sampled on the mesh (our method, the trivial
 //   "one_segment" reference, PCL's LCCP and CPC); the runner takes the point labels back to the
 //   faces (label_transfer.h).
-// - Mesh_method: segments the mesh itself (CGAL's Surface_mesh_segmentation, "cgal_sdf").
+// - Mesh_method: segments the mesh itself (CGAL's Surface_mesh_segmentation, "cgal_sdf"; our
+//   method on the clean samples, through segment_mesh(), which samples the mesh as the runner
+//   does).
 // The runner makes one instance per model (so a method may keep state in its object without
 // locking) and times the call; a method may also report its own stages in Stage_times.
 //
@@ -17,6 +19,7 @@
 #include <array>
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -92,11 +95,21 @@ struct Point_method {
   virtual bool takes_parameters() const { return false; }
 };
 
+/// What a mesh method gets besides the mesh: the run's sampling, for a method that samples the
+/// mesh itself (our method, through segment_mesh()), and the --param pairs.
+struct Mesh_run {
+  std::size_t points = 0;            ///< --points
+  std::uint64_t sampling_seed = 0;   ///< the seed of the runner's samples of this model
+  Method_parameters params;          ///< the --param pairs, for the methods that take_parameters()
+};
+
 /// A segmentation method over the triangle mesh.
 struct Mesh_method {
   virtual ~Mesh_method() = default;
   /// One non-negative label per face of `mesh`.
-  virtual std::vector<int> segment(const Mesh& mesh, Stage_times& times) = 0;
+  virtual std::vector<int> segment(const Mesh& mesh, const Mesh_run& run, Stage_times& times) = 0;
+  /// True for a method that receives the --param pairs (our method).
+  virtual bool takes_parameters() const { return false; }
 };
 
 /// The trivial reference: the whole shape is one segment.

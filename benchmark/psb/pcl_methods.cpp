@@ -3,7 +3,7 @@
 // PCL when this file is left out.
 #include "psb/pcl_methods.h"
 
-#include "psb/sampling.h"
+#include "psb/mesh.h"
 
 #include <pcl/console/print.h>
 #include <pcl/point_cloud.h>

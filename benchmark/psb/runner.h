@@ -6,13 +6,16 @@
 //   2. sample --points points uniformly by area, seeded by model_seed(--seed, model), each with
 //      its face; with --face-normals, each point takes its face's normal;
 //   3. run every method of --methods: point methods on those same points, their labels taken
-//      back to the faces (label_transfer.h); mesh methods on the mesh;
+//      back to the faces (label_transfer.h); mesh methods on the mesh; our method ("lcch") as
+//      segment_mesh() on the mesh, which samples the same points with the faces' normals and
+//      takes its labels to the faces itself (psb/lcch_method.h);
 //   4. write <out>/<method>/<N>.seg, score it against every human segmentation, and score the
 //      humans against each other (the "Human" column);
 //   5. with --thumbnails, draw <out>/thumbnails/<N>.png: the first human segmentation beside
 //      every method's labels (psb/thumbnails.h), shown per model in the summary;
 //   6. with --corrupt, for each condition: corrupt the samples of step 2 (psb/corruption.h), run
-//      every point method on them as in step 3 (stray points left out of the transfer), write
+//      every point method (lcch as segment_point_set()) on them as in step 3 (stray points left
+//      out of the transfer), write
 //      <out>/corrupted/<condition>/<method>/<N>.seg and score it; a condition with a one-sided
 //      view is scored on the faces that kept a sample, and so are the clean run's labels and the
 //      humans (the rows "clean@<condition>");
@@ -122,7 +125,7 @@ inline void print_usage(std::ostream& os) {
         "  --shard i/n        run only the models at positions i, i+n, i+2n, ... of the selection\n"
         "                     (0 <= i < n); writes results.shard-<i>-of-<n>.csv, no summary\n"
         "  --face-normals     give the point methods the normals of the sampled faces (default: they\n"
-        "                     estimate their own)\n"
+        "                     estimate their own; lcch's clean run, segment_mesh(), always uses them)\n"
         "  --param key=value  a parameter for our method (lcch), passed as a string (repeatable)\n"
         "  --thumbnails       draw thumbnails/<N>.png per model: the first human segmentation beside\n"
         "                     each method's labels (about 0.1 s per model); the summary shows them\n"
@@ -240,7 +243,8 @@ inline std::vector<std::string> method_names() {
   return names;
 }
 
-/// A fresh instance of a method: exactly one of the two pointers is set.
+/// A fresh instance of a method. A method with both pointers set ("lcch") segments the mesh on
+/// the clean run and the points on the --corrupt conditions.
 struct Method_instance {
   std::unique_ptr<Point_method> point;
   std::unique_ptr<Mesh_method> mesh;
@@ -248,8 +252,10 @@ struct Method_instance {
 
 inline Method_instance make_method(const std::string& name) {
   Method_instance m;
-  if (name == "lcch") m.point = make_lcch_method();
-  else if (name == "one_segment") m.point = std::make_unique<One_segment_method>();
+  if (name == "lcch") {
+    m.point = make_lcch_method();
+    m.mesh = make_lcch_mesh_method();
+  } else if (name == "one_segment") m.point = std::make_unique<One_segment_method>();
   else if (name == "cgal_sdf") m.mesh = make_cgal_sdf_method();
 #ifdef LCCH_HAVE_PCL
   else if (name == "pcl_lccp") m.point = make_pcl_lccp_method();
@@ -483,12 +489,17 @@ inline Result_row run_method(const std::string& name, const Runner_options& o, c
       r.scores = score_humans_through_points(data, *in.samples, &face_labels, in.scored);  // no time: not a method
     } else {
       Method_instance method = make_method(name);
-      if (method.point) {
+      if (method.point && !(method.mesh && in.corruption.empty())) {
         face_labels = run_point_method(*method.point, o, data, in, r);
       } else {
+        Mesh_run run;
+        run.points = o.points;
+        run.sampling_seed = model_seed(o.seed, data.model);
+        if (method.mesh->takes_parameters()) run.params = o.params;
+        if (method.point) r.points = in.samples->size();  // it samples the points the peers get
         Stage_times times;
         const auto start = std::chrono::steady_clock::now();
-        face_labels = method.mesh->segment(data.mesh, times);
+        face_labels = method.mesh->segment(data.mesh, run, times);
         const double t = seconds_since(start);
         if (times.empty()) times.add("segment", t);
         r.total_time = t;
@@ -731,7 +742,9 @@ inline std::vector<std::string> run_info(const Runner_options& o, const Run_resu
   for (const auto& m : o.methods) methods += (methods.empty() ? "" : ", ") + m;
   info.push_back("models: " + std::to_string(r.models.size()) + " (" + o.models + "), points per model: " +
                  std::to_string(o.points) + ", seed: " + std::to_string(o.seed) + ", normals: " +
-                 (o.face_normals ? "the faces'" : "estimated (by the method; the PCL peers get estimate_normals())") + ", threads: " + std::to_string(o.threads));
+                 (o.face_normals ? "the faces'" : "estimated (by the method; the PCL peers get estimate_normals())") +
+                 (std::count(o.methods.begin(), o.methods.end(), "lcch") ? " (lcch's clean run: segment_mesh(), the faces')" : "") +
+                 ", threads: " + std::to_string(o.threads));
   info.push_back("methods: " + methods);
   if (!o.corruptions.empty()) {
     std::string c;
