@@ -246,7 +246,8 @@ int segment_mesh_file(const std::string& input, const std::string& output, bool 
     std::cerr << "lcch_segment: note: " << r.faces_triangulated
               << " faces that are not triangles triangulated by CGAL's triangulate_faces()\n";
   if(force_normals)
-    std::cerr << "lcch_segment: note: --estimate-normals ignored: the samples of a mesh take its face normals\n";
+    std::cerr << "lcch_segment: note: --estimate-normals ignored: the normals of a mesh's samples are always "
+                 "estimated\n";
   auto label = mesh.add_property_map<Mesh::Face_index, int>("f:label", -1).first;
   CGAL::Real_timer timer;
   timer.start();
@@ -267,7 +268,8 @@ int segment_mesh_file(const std::string& input, const std::string& output, bool 
 
 } // namespace
 
-int main(int argc, char** argv)
+// The command line, read.
+struct Command_line
 {
   std::string input, output;
   int k = 16, last_stage = 5;
@@ -278,74 +280,154 @@ int main(int argc, char** argv)
   LS::Segmentation_options options;
   bool force_normals = false, sequential = false, quiet = false;
   std::optional<Point_set::Point_3> viewpoint;
+  bool answered = false; // --help or --list-options: printed, nothing to segment
+};
+
+// Throws std::invalid_argument naming what is wrong with the command line.
+Command_line parse_command_line(int argc, char** argv)
+{
+  Command_line c;
+  for(int a = 1; a < argc; ++a)
+  {
+    const std::string arg = argv[a];
+    const auto value = [&]() -> const char* {
+      if(a + 1 >= argc)
+        throw std::invalid_argument(arg + " needs a value");
+      return argv[++a];
+    };
+    if(arg == "-h" || arg == "--help")
+    {
+      usage(std::cout);
+      c.answered = true;
+      return c;
+    }
+    else if(arg == "-o")
+      c.output = value();
+    else if(arg == "-k")
+      c.k = int(parse_integer(arg, value(), -1e9, 1e9));
+    else if(arg == "--last-stage")
+      c.last_stage = int(parse_integer(arg, value(), -1e9, 1e9));
+    else if(arg == "--mesh-samples")
+      c.mesh_samples = std::size_t(parse_integer(arg, value(), 1., 1e9));
+    else if(arg == "--granularity")
+      c.granularity = parse_number(arg, value());
+    else if(arg == "--option")
+    {
+      const std::string assignment = value();
+      const std::size_t equal = assignment.find('=');
+      if(equal == std::string::npos || equal == 0)
+        throw std::invalid_argument("--option expects NAME=VALUE, got '" + assignment + "'");
+      LS::set_option(c.options, assignment.substr(0, equal), assignment.substr(equal + 1)); // names the problem
+    }
+    else if(arg == "--list-options")
+    {
+      for(const std::string& name : LS::option_names())
+        std::cout << name << " = " << LS::option_value(c.options, name) << "\n";
+      c.answered = true;
+      return c;
+    }
+    else if(arg == "--simplify")
+      c.simplification_size = int(parse_number(arg, value()));
+    else if(arg == "--simplify-method")
+      c.options.simplification_method = LS::simplification_method_from_string(value()); // the error lists the names
+    else if(arg == "--seed")
+      c.seed = (unsigned int)(parse_integer(arg, value(), 0., 4294967295.));
+    else if(arg == "--viewpoint")
+      c.viewpoint = parse_point(arg, value());
+    else if(arg == "--estimate-normals")
+      c.force_normals = true;
+    else if(arg == "--sequential")
+      c.sequential = true;
+    else if(arg == "-q" || arg == "--quiet")
+      c.quiet = true;
+    else if(!arg.empty() && arg[0] == '-')
+      throw std::invalid_argument("unknown option " + arg);
+    else if(c.input.empty())
+      c.input = arg;
+    else
+      throw std::invalid_argument("more than one input given: " + arg);
+  }
+  if(c.input.empty())
+    throw std::invalid_argument("no input file given");
+  if(c.output.empty())
+    throw std::invalid_argument("no output file given (-o OUTPUT.ply)");
+  if(c.last_stage < 2 || c.last_stage > 5)
+    throw std::invalid_argument("--last-stage expects 2, 3, 4 or 5");
+  if(c.mesh_samples < 1)
+    throw std::invalid_argument("--mesh-samples expects a positive count");
+  return c;
+}
+
+// What the segmentation of a point set did, on stdout.
+void print_report(const LS::Segmentation_report& report, const LS::Segmentation_options& options, std::size_t K,
+                  int last_stage, double seconds)
+{
+  std::cout << "segments: " << K << " (after stage " << last_stage << ")"
+            << (report.normals_estimated ? ", normals estimated" : ", normals from the input") << "\n";
+  std::cout << "noise: " << report.noise_level << " of the point spacing (RMS distance to local planes)\n";
+  if(report.distinct_points < report.input_points)
+    std::cout << "exact duplicates: " << report.input_points - report.distinct_points
+              << " points share the label of their first occurrence\n";
+  if(report.stray_points > 0)
+    std::cout << "stray points: " << report.stray_points
+              << " set apart; each takes the label of its nearest point that is not stray\n";
+  const std::size_t kept = report.working_points + report.stray_points;
+  if(kept < report.distinct_points)
+  {
+    if(options.simplification_method == LS::Simplification_method::grid)
+      std::cout << "grid simplification: " << report.distinct_points << " -> " << kept
+                << " points (cell " << report.simplification_cell_size << ", " << report.simplification_seconds
+                << " s); every point takes the label of its cell's point\n";
+    else
+      std::cout << "random simplification: " << report.distinct_points << " -> " << kept
+                << " points (" << report.simplification_seconds
+                << " s); every point takes the label of its nearest kept point\n";
+  }
+  for(int s = 0; s <= last_stage; ++s)
+  {
+    std::cout << "  stage " << s << " " << LS::Segmentation_report::stage_names[std::size_t(s)] << ": "
+              << report.seconds[std::size_t(s)] << " s";
+    if(s >= 2)
+      std::cout << ", " << report.regions[std::size_t(s)] << " regions";
+    std::cout << "\n";
+  }
+  std::cout << "total: " << seconds << " s\n";
+}
+
+// Writes the points with their segment as the property `label` and a colour per segment
+// (binary PLY).
+bool write_labelled_points(const std::string& output, Point_set& points, Point_set::Property_map<int> label)
+{
+  auto out_label = points.add_property_map<int>("label", -1).first;
+  auto red = points.add_property_map<unsigned char>("red", 0).first;
+  auto green = points.add_property_map<unsigned char>("green", 0).first;
+  auto blue = points.add_property_map<unsigned char>("blue", 0).first;
+  for(auto idx : points)
+  {
+    out_label[idx] = label[idx];
+    const auto c = colour(std::size_t(label[idx]));
+    red[idx] = c[0];
+    green[idx] = c[1];
+    blue[idx] = c[2];
+  }
+  points.remove_property_map(label);
+  if(!CGAL::IO::write_PLY(output, points, CGAL::parameters::use_binary_mode(true)))
+  {
+    std::cerr << "lcch_segment: cannot write '" << output << "'\n";
+    return false;
+  }
+  std::cout << "wrote " << points.size() << " labelled points to " << output << "\n";
+  return true;
+}
+
+int main(int argc, char** argv)
+{
+  Command_line c;
   try
   {
-    for(int a = 1; a < argc; ++a)
-    {
-      const std::string arg = argv[a];
-      const auto value = [&]() -> const char* {
-        if(a + 1 >= argc)
-          throw std::invalid_argument(arg + " needs a value");
-        return argv[++a];
-      };
-      if(arg == "-h" || arg == "--help")
-      {
-        usage(std::cout);
-        return EXIT_SUCCESS;
-      }
-      else if(arg == "-o")
-        output = value();
-      else if(arg == "-k")
-        k = int(parse_integer(arg, value(), -1e9, 1e9));
-      else if(arg == "--last-stage")
-        last_stage = int(parse_integer(arg, value(), -1e9, 1e9));
-      else if(arg == "--mesh-samples")
-        mesh_samples = std::size_t(parse_integer(arg, value(), 1., 1e9));
-      else if(arg == "--granularity")
-        granularity = parse_number(arg, value());
-      else if(arg == "--option")
-      {
-        const std::string assignment = value();
-        const std::size_t equal = assignment.find('=');
-        if(equal == std::string::npos || equal == 0)
-          throw std::invalid_argument("--option expects NAME=VALUE, got '" + assignment + "'");
-        LS::set_option(options, assignment.substr(0, equal), assignment.substr(equal + 1)); // names the problem
-      }
-      else if(arg == "--list-options")
-      {
-        for(const std::string& name : LS::option_names())
-          std::cout << name << " = " << LS::option_value(options, name) << "\n";
-        return EXIT_SUCCESS;
-      }
-      else if(arg == "--simplify")
-        simplification_size = int(parse_number(arg, value()));
-      else if(arg == "--simplify-method")
-        options.simplification_method = LS::simplification_method_from_string(value()); // the error lists the names
-      else if(arg == "--seed")
-        seed = (unsigned int)(parse_integer(arg, value(), 0., 4294967295.));
-      else if(arg == "--viewpoint")
-        viewpoint = parse_point(arg, value());
-      else if(arg == "--estimate-normals")
-        force_normals = true;
-      else if(arg == "--sequential")
-        sequential = true;
-      else if(arg == "-q" || arg == "--quiet")
-        quiet = true;
-      else if(!arg.empty() && arg[0] == '-')
-        throw std::invalid_argument("unknown option " + arg);
-      else if(input.empty())
-        input = arg;
-      else
-        throw std::invalid_argument("more than one input given: " + arg);
-    }
-    if(input.empty())
-      throw std::invalid_argument("no input file given");
-    if(output.empty())
-      throw std::invalid_argument("no output file given (-o OUTPUT.ply)");
-    if(last_stage < 2 || last_stage > 5)
-      throw std::invalid_argument("--last-stage expects 2, 3, 4 or 5");
-    if(mesh_samples < 1)
-      throw std::invalid_argument("--mesh-samples expects a positive count");
+    c = parse_command_line(argc, argv);
+    if(c.answered)
+      return EXIT_SUCCESS;
   }
   catch(const std::invalid_argument& e)
   {
@@ -359,17 +441,17 @@ int main(int argc, char** argv)
     Point_set points;
     // read_point_set() checks the file first (a PLY with integer coordinates would crash CGAL's
     // mesh reader), so it runs before the probe for faces.
-    LS::read_point_set(input, points);
+    LS::read_point_set(c.input, points);
     // A file whose header declares faces is a mesh, even when CGAL cannot read them: read_mesh()
     // then names the problem instead of the file being segmented as points.
-    const bool mesh_input = LS::internal::declares_faces(input);
+    const bool mesh_input = LS::internal::declares_faces(c.input);
     if(!mesh_input)
-      std::cout << "read " << points.size() << " points from " << input << "\n";
-    if(force_normals && points.has_normal_map())
+      std::cout << "read " << points.size() << " points from " << c.input << "\n";
+    if(c.force_normals && points.has_normal_map())
       points.remove_normal_map();
     auto truth = points.property_map<int>("label");
 
-    const bool show_progress = !quiet && isatty(STDERR_FILENO);
+    const bool show_progress = !c.quiet && isatty(STDERR_FILENO);
     std::function<bool(double)> progress = [&](double t) {
       if(show_progress)
       {
@@ -382,50 +464,21 @@ int main(int argc, char** argv)
     };
 
     LS::Segmentation_report report;
-    const auto np = LP::combine(LP::callback(progress), LP::number_of_neighbors(k), LP::last_stage(last_stage),
-                                LP::segmentation_report(&report), LP::segmentation_options(options),
-                                LP::granularity(granularity), LP::simplification_size(simplification_size),
-                                LP::viewpoint(viewpoint));
+    const auto np = LP::combine(LP::callback(progress), LP::number_of_neighbors(c.k),
+                                LP::last_stage(c.last_stage), LP::segmentation_report(&report), LP::segmentation_options(c.options),
+                                LP::granularity(c.granularity), LP::simplification_size(c.simplification_size),
+                                LP::viewpoint(c.viewpoint));
     if(mesh_input)
-      return segment_mesh_file(input, output, sequential, force_normals, show_progress,
-                               LP::combine(np, LP::number_of_samples(mesh_samples), LP::random_seed(seed)));
+      return segment_mesh_file(c.input, c.output, c.sequential, c.force_normals, show_progress,
+                               LP::combine(np, LP::number_of_samples(c.mesh_samples), LP::random_seed(c.seed)));
     auto label = points.add_property_map<int>("segment", -1).first;
     CGAL::Real_timer timer;
     timer.start();
-    const std::size_t K = sequential ? LS::segment_point_set<CGAL::Sequential_tag>(points, label, np)
-                                     : LS::segment_point_set<CGAL::Parallel_if_available_tag>(points, label, np);
+    const std::size_t K = c.sequential ? LS::segment_point_set<CGAL::Sequential_tag>(points, label, np)
+                                       : LS::segment_point_set<CGAL::Parallel_if_available_tag>(points, label, np);
     if(show_progress)
       std::fprintf(stderr, "\n");
-    std::cout << "segments: " << K << " (after stage " << last_stage << ")"
-              << (report.normals_estimated ? ", normals estimated" : ", normals from the input") << "\n";
-    std::cout << "noise: " << report.noise_level << " of the point spacing (RMS distance to local planes)\n";
-    if(report.distinct_points < report.input_points)
-      std::cout << "exact duplicates: " << report.input_points - report.distinct_points
-                << " points share the label of their first occurrence\n";
-    if(report.stray_points > 0)
-      std::cout << "stray points: " << report.stray_points
-                << " set apart; each takes the label of its nearest point that is not stray\n";
-    const std::size_t kept = report.working_points + report.stray_points;
-    if(kept < report.distinct_points)
-    {
-      if(options.simplification_method == LS::Simplification_method::grid)
-        std::cout << "grid simplification: " << report.distinct_points << " -> " << kept
-                  << " points (cell " << report.simplification_cell_size << ", " << report.simplification_seconds
-                  << " s); every point takes the label of its cell's point\n";
-      else
-        std::cout << "random simplification: " << report.distinct_points << " -> " << kept
-                  << " points (" << report.simplification_seconds
-                  << " s); every point takes the label of its nearest kept point\n";
-    }
-    for(int s = 0; s <= last_stage; ++s)
-    {
-      std::cout << "  stage " << s << " " << LS::Segmentation_report::stage_names[std::size_t(s)] << ": "
-                << report.seconds[std::size_t(s)] << " s";
-      if(s >= 2)
-        std::cout << ", " << report.regions[std::size_t(s)] << " regions";
-      std::cout << "\n";
-    }
-    std::cout << "total: " << timer.time() << " s\n";
+    print_report(report, c.options, K, c.last_stage, timer.time());
 
     if(truth.second)
     {
@@ -439,26 +492,8 @@ int main(int argc, char** argv)
       points.remove_property_map(truth.first);
     }
 
-    // Output: `label` holds the segment.
-    auto out_label = points.add_property_map<int>("label", -1).first;
-    auto red = points.add_property_map<unsigned char>("red", 0).first;
-    auto green = points.add_property_map<unsigned char>("green", 0).first;
-    auto blue = points.add_property_map<unsigned char>("blue", 0).first;
-    for(auto idx : points)
-    {
-      out_label[idx] = label[idx];
-      const auto c = colour(std::size_t(label[idx]));
-      red[idx] = c[0];
-      green[idx] = c[1];
-      blue[idx] = c[2];
-    }
-    points.remove_property_map(label);
-    if(!CGAL::IO::write_PLY(output, points, CGAL::parameters::use_binary_mode(true)))
-    {
-      std::cerr << "lcch_segment: cannot write '" << output << "'\n";
+    if(!write_labelled_points(c.output, points, label))
       return EXIT_FAILURE;
-    }
-    std::cout << "wrote " << points.size() << " labelled points to " << output << "\n";
   }
   catch(const LS::Invalid_input_error& e)
   {
