@@ -99,19 +99,19 @@ bool has_ply_extension(const std::string& path)
   return ext == "ply";
 }
 
-// Copies the property `name` into `labels` if the point set has it with type T; false otherwise.
+// Copies the property `name` into `labels` if `find(T())` finds it with type T (a pair of the
+// map and whether it exists, as Point_set_3 and Surface_mesh give); false otherwise.
 // Floating-point labels must be whole numbers.
-template <typename T>
-bool copy_labels(const Point_set& points, const std::string& name, std::vector<int>& labels)
+template <typename T, typename Keys, typename Find>
+bool copy_labels(const Keys& keys, const std::string& name, Find find, std::vector<int>& labels)
 {
-  auto found = points.template property_map<T>(name);
+  auto found = find(T());
   if(!found.second)
     return false;
   labels.clear();
-  labels.reserve(points.size());
-  for(Point_set::Index i : points)
+  for(auto key : keys)
   {
-    const double v = static_cast<double>(found.first[i]);
+    const double v = static_cast<double>(found.first[key]);
     if(!std::isfinite(v) || v != std::floor(v) || v < -2147483648.0 || v > 2147483647.0)
       throw std::runtime_error("property '" + name + "' holds " + std::to_string(v) +
                                ", which is not an integer label");
@@ -120,41 +120,29 @@ bool copy_labels(const Point_set& points, const std::string& name, std::vector<i
   return true;
 }
 
-bool read_labels(const Point_set& points, const std::string& name, std::vector<int>& labels)
+// The labels of `keys` from the property `name` of any integer or floating-point type.
+template <typename Keys, typename Find>
+bool read_labels(const Keys& keys, const std::string& name, Find find, std::vector<int>& labels)
 {
-  return copy_labels<std::int32_t>(points, name, labels) || copy_labels<std::uint32_t>(points, name, labels) ||
-         copy_labels<std::int16_t>(points, name, labels) || copy_labels<std::uint16_t>(points, name, labels) ||
-         copy_labels<std::int8_t>(points, name, labels) || copy_labels<std::uint8_t>(points, name, labels) ||
-         copy_labels<float>(points, name, labels) || copy_labels<double>(points, name, labels);
+  return copy_labels<std::int32_t>(keys, name, find, labels) || copy_labels<std::uint32_t>(keys, name, find, labels) ||
+         copy_labels<std::int16_t>(keys, name, find, labels) || copy_labels<std::uint16_t>(keys, name, find, labels) ||
+         copy_labels<std::int8_t>(keys, name, find, labels) || copy_labels<std::uint8_t>(keys, name, find, labels) ||
+         copy_labels<float>(keys, name, find, labels) || copy_labels<double>(keys, name, find, labels);
 }
 
-
-// Copies the face property `name` into `labels` if the mesh has it with type T; false otherwise.
-template <typename T>
-bool copy_face_labels(const Mesh& mesh, const std::string& name, std::vector<int>& labels)
+bool read_point_labels(const Point_set& points, const std::string& name, std::vector<int>& labels)
 {
-  auto found = mesh.template property_map<Mesh::Face_index, T>("f:" + name);
-  if(!found.second)
-    return false;
-  labels.clear();
-  for(Mesh::Face_index f : mesh.faces())
-  {
-    const double v = static_cast<double>(found.first[f]);
-    if(!std::isfinite(v) || v != std::floor(v) || v < -2147483648.0 || v > 2147483647.0)
-      throw std::runtime_error("face property '" + name + "' holds " + std::to_string(v) +
-                               ", which is not an integer label");
-    labels.push_back(static_cast<int>(v));
-  }
-  return true;
+  return read_labels(points, name, [&](auto type) { return points.template property_map<decltype(type)>(name); },
+                     labels);
 }
 
 bool read_face_labels(const Mesh& mesh, const std::string& name, std::vector<int>& labels)
 {
-  return copy_face_labels<std::int32_t>(mesh, name, labels) || copy_face_labels<std::uint32_t>(mesh, name, labels) ||
-         copy_face_labels<std::int16_t>(mesh, name, labels) || copy_face_labels<std::uint16_t>(mesh, name, labels) ||
-         copy_face_labels<std::int8_t>(mesh, name, labels) || copy_face_labels<std::uint8_t>(mesh, name, labels) ||
-         copy_face_labels<float>(mesh, name, labels) || copy_face_labels<double>(mesh, name, labels);
+  return read_labels(
+    mesh.faces(), name,
+    [&](auto type) { return mesh.template property_map<Mesh::Face_index, decltype(type)>("f:" + name); }, labels);
 }
+
 
 // A label per face from its colour (OFF), a label per distinct colour in the order the faces
 // meet them; false when the mesh has no face colours.
@@ -366,7 +354,7 @@ int main(int argc, char** argv)
                                "wrong property types)");
     if(points.empty())
       throw std::runtime_error("'" + input + "' holds no point");
-    if(!read_labels(points, label_property, labels))
+    if(!read_point_labels(points, label_property, labels))
     {
       if(label_property_given)
       {
