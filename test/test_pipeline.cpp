@@ -247,6 +247,41 @@ TEST_CASE("The report measures the noise: about 0.89 sigma per spacing, and near
   CHECK(clean < 0.886 * 0.125);
 }
 
+TEST_CASE("Smoothing repeats while the noise measured on the smoothed points exceeds the level, at most three "
+          "passes; a clean cloud is not smoothed",
+          "[pipeline][noise]")
+{
+  const std::size_t n = 8000;
+  const LS::Neighborhood_graph graph =
+    LS::build_neighborhood_graph(LS::generate_sample_shape<K>(LS::Sample_shape::sphere, n, 2).points);
+  const double diagonal = 2. * std::sqrt(3.); // of the unit sphere's box
+  const auto passes = [&](double sigma, const LS::Segmentation_options& options) {
+    const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::sphere, n, 2, sigma * graph.mean_spacing() / diagonal);
+    const Result r = segment(cloud.points, 2, options);
+    CHECK(r.report.smoothed == (r.report.smoothing_passes > 0));
+    return r.report.smoothing_passes;
+  };
+  const LS::Segmentation_options defaults;
+  CHECK(passes(0., defaults) == 0);
+  std::size_t last = 0;
+  for(double sigma : {0.25, 0.5, 1.})
+  {
+    INFO("sigma " << sigma << " spacings");
+    const std::size_t p = passes(sigma, defaults);
+    CHECK(p >= 1);
+    CHECK(p <= 3);
+    CHECK(p >= last);
+    last = p;
+  }
+  CHECK(last > 1); // a spacing of noise is not smoothed away in one pass
+  LS::Segmentation_options never;
+  never.smoothing_noise_level.reset();
+  CHECK(passes(1., never) == 0);
+  LS::Segmentation_options above_any;
+  above_any.smoothing_noise_level = 10.;
+  CHECK(passes(1., above_any) == 0);
+}
+
 // Stray points far from the surface have their neighbors on several parts. With
 // `stray_distance`, they are set apart before the stages, get the label of their nearest surface
 // point, and the surface keeps its clean labels.

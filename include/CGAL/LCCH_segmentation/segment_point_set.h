@@ -78,6 +78,9 @@ struct Segmentation_report
   double noise_level = 0.;
   /// Whether the working points were smoothed (`Segmentation_options::smoothing_noise_level`).
   bool smoothed = false;
+  /// The passes of smoothing: each while the noise measured on the points, smoothed or not, still
+  /// exceeded `Segmentation_options::smoothing_noise_level`; at most 3.
+  std::size_t smoothing_passes = 0;
   std::size_t number_of_segments = 0;       ///< segments of the output
 };
 
@@ -371,6 +374,39 @@ struct Stages_0_to_4
   std::vector<double> sdf; // empty unless stage 4 ran
 };
 
+// The noise of the points of `graph` in spacings (Segmentation_report::noise_level).
+inline double measured_noise_level(const Neighborhood_graph& graph)
+{
+  return graph.mean_spacing() > 0. ? std::sqrt(squared_noise_level(graph.points(), graph)) / graph.mean_spacing() : 0.;
+}
+
+// While the noise measured on the points of `graph` exceeds `level`, projects them onto their
+// local jets (CGAL::jet_smooth_point_set() with `k_normals` neighbors) and rebuilds the graph on
+// the projections. One pass leaves about a fifth of the noise, so noise of a spacing takes two.
+// The bound on the passes keeps a reading that does not fall (both sides of a thin part in one
+// neighborhood, at low density) from wearing the part away. Returns the number of passes.
+template <typename ConcurrencyTag>
+std::size_t smooth_while_noisy(Neighborhood_graph& graph, std::size_t k, std::size_t k_normals, double level,
+                               double noise)
+{
+  const std::size_t maximum_passes = 3;
+  std::size_t passes = 0;
+  for(; passes < maximum_passes && noise > level; ++passes)
+  {
+    check_point_count(graph.points(), k_normals);
+    const std::vector<Point>& before = graph.points();
+    std::vector<Point> smoothed = before;
+    CGAL::jet_smooth_point_set<ConcurrencyTag>(smoothed, static_cast<unsigned int>(k_normals));
+    // A degenerate neighborhood (collinear neighbors) has no jet: such a point stays.
+    for(std::size_t i = 0; i < smoothed.size(); ++i)
+      if(!(std::isfinite(smoothed[i].x()) && std::isfinite(smoothed[i].y()) && std::isfinite(smoothed[i].z())))
+        smoothed[i] = before[i];
+    graph = build_neighborhood_graph<ConcurrencyTag>(std::move(smoothed), k);
+    noise = measured_noise_level(graph);
+  }
+  return passes;
+}
+
 // Stages 0 to min(4, last_stage) on the working cloud. Throws Cancelled when the callback asks
 // to stop.
 template <typename ConcurrencyTag>
@@ -389,21 +425,12 @@ Stages_0_to_4 run_stages_0_to_4(const Working_cloud& cloud, std::size_t k, const
   };
   timer.start();
   r.graph = build_neighborhood_graph<ConcurrencyTag>(pts, k, progress.window(0., 0.1));
-  if(r.graph.mean_spacing() > 0.)
-    report.noise_level = std::sqrt(squared_noise_level(r.graph.points(), r.graph)) / r.graph.mean_spacing();
+  report.noise_level = measured_noise_level(r.graph);
   const std::size_t k_normals = number_of_normal_neighbors(options.number_of_normal_neighbors, k);
-  if(options.smoothing_noise_level && report.noise_level > *options.smoothing_noise_level)
-  {
-    check_point_count(pts, k_normals);
-    std::vector<Point> smoothed = pts;
-    CGAL::jet_smooth_point_set<ConcurrencyTag>(smoothed, static_cast<unsigned int>(k_normals));
-    // A degenerate neighborhood (collinear neighbors) has no jet: such a point stays.
-    for(std::size_t i = 0; i < smoothed.size(); ++i)
-      if(!(std::isfinite(smoothed[i].x()) && std::isfinite(smoothed[i].y()) && std::isfinite(smoothed[i].z())))
-        smoothed[i] = pts[i];
-    r.graph = build_neighborhood_graph<ConcurrencyTag>(std::move(smoothed), k);
-    report.smoothed = true;
-  }
+  if(options.smoothing_noise_level)
+    report.smoothing_passes = smooth_while_noisy<ConcurrencyTag>(r.graph, k, k_normals, *options.smoothing_noise_level,
+                                                                 report.noise_level);
+  report.smoothed = report.smoothing_passes > 0;
   r.normals = cloud.normals;
   if(r.normals.empty())
   {

@@ -112,9 +112,10 @@ struct Segmentation_options
   std::optional<std::size_t> number_of_normal_neighbors;
   /// When the measured noise (`Segmentation_report::noise_level`) exceeds this, stage 0 projects
   /// the working points onto their local jets (`CGAL::jet_smooth_point_set()`, with the jet
-  /// neighbors) and every stage runs on the projections; the labels go to the input points as
-  /// they are. Default 0.1, just above what clean samples of the Princeton meshes read (0 to
-  /// 0.094): Gaussian noise of about a ninth of the spacing; none: never.
+  /// neighbors), and projects the projections again while the noise measured on them still
+  /// exceeds it, at most three passes (`Segmentation_report::smoothing_passes`); every stage
+  /// runs on the last projections, and the labels go to the input points as they are. Default 0.1, Gaussian noise of about a ninth of the spacing: 167 of the 171 clean
+  /// samples of the Princeton meshes read below it (seed 1; the others up to 0.16); none: never.
   std::optional<double> smoothing_noise_level = 0.1;
   /// Points whose RMS distance to their `number_of_neighbors` nearest neighbors exceeds this
   /// many average spacings (`CGAL::compute_average_spacing()` with the same k), among the
