@@ -364,7 +364,10 @@ void print_report(const LS::Segmentation_report& report, const LS::Segmentation_
 {
   std::cout << "segments: " << K << " (after stage " << last_stage << ")"
             << (report.normals_estimated ? ", normals estimated" : ", normals from the input") << "\n";
-  std::cout << "noise: " << report.noise_level << " of the point spacing (RMS distance to local planes)\n";
+  std::cout << "noise: " << report.noise_level << " of the point spacing (RMS distance to local planes)";
+  if(report.smoothed)
+    std::cout << ", smoothed in " << report.smoothing_passes << (report.smoothing_passes > 1 ? " passes" : " pass");
+  std::cout << "\n";
   if(report.distinct_points < report.input_points)
     std::cout << "exact duplicates: " << report.input_points - report.distinct_points
               << " points share the label of their first occurrence\n";
