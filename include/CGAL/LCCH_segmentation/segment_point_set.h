@@ -382,9 +382,10 @@ inline double measured_noise_level(const Neighborhood_graph& graph)
 
 // While the noise measured on the points of `graph` exceeds `level`, projects them onto their
 // local jets (CGAL::jet_smooth_point_set() with `k_normals` neighbors) and rebuilds the graph on
-// the projections. One pass leaves about a fifth of the noise, so noise of a spacing takes two.
-// The bound on the passes keeps a reading that does not fall (both sides of a thin part in one
-// neighborhood, at low density) from wearing the part away. Returns the number of passes.
+// the projections. A pass roughly halves the reading, so noise of half a spacing mostly needs
+// one pass and noise of a spacing two or three. The bound keeps a reading that does not fall
+// (relief, or both sides of a thin part in one neighborhood at low density) from wearing the
+// shape away. Returns the number of passes.
 template <typename ConcurrencyTag>
 std::size_t smooth_while_noisy(Neighborhood_graph& graph, std::size_t k, std::size_t k_normals, double level,
                                double noise)
