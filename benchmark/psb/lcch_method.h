@@ -6,9 +6,10 @@
 //
 // - On the clean run it is what a user with a mesh gets: CGAL::LCCH_segmentation::segment_mesh()
 //   on a CGAL::Surface_mesh built from the OFF faces in order, with --points samples from the
-//   runner's seed of the model, so it samples the very points the peers get (with the faces'
-//   normals) and takes the labels back to the faces itself. A face that Surface_mesh refuses (a
-//   non-manifold configuration) gets the label of the accepted face whose centroid is nearest.
+//   runner's seed of the model, so it samples the very points the peers get (and estimates
+//   their normals) and takes the labels back to the faces itself. A face that Surface_mesh
+//   refuses (a non-manifold configuration) gets the label of the accepted face whose centroid
+//   is nearest.
 // - On a --corrupt condition, where the points are no longer samples of the faces, it is
 //   segment_point_set() on the corrupted points, and the runner takes the labels to the faces.
 #ifndef LCCH_PSB_LCCH_METHOD_H

@@ -7,7 +7,7 @@
 //      its face; with --face-normals, each point takes its face's normal;
 //   3. run every method of --methods: point methods on those same points, their labels taken
 //      back to the faces (label_transfer.h); mesh methods on the mesh; our method ("lcch") as
-//      segment_mesh() on the mesh, which samples the same points with the faces' normals and
+//      segment_mesh() on the mesh, which samples the same points, estimates their normals and
 //      takes its labels to the faces itself (psb/lcch_method.h);
 //   4. write <out>/<method>/<N>.seg, score it against every human segmentation, and score the
 //      humans against each other (the "Human" column);
