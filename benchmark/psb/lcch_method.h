@@ -18,12 +18,12 @@
 #include "psb/label_transfer.h"
 #include "psb/mesh.h"
 #include "psb/methods.h"
+#include "psb/surface_mesh.h"
 
 #include <CGAL/LCCH_segmentation/segment_mesh.h>
 #include <CGAL/LCCH_segmentation/segment_point_set.h>
 
 #include <CGAL/Simple_cartesian.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <cstdlib>
 #include <memory>
@@ -154,34 +154,17 @@ struct Lcch_mesh_method : Mesh_method {
     namespace LS = CGAL::LCCH_segmentation;
     namespace LP = CGAL::LCCH_segmentation::parameters;
     typedef CGAL::Simple_cartesian<double> K;
-    typedef CGAL::Surface_mesh<K::Point_3> Surface_mesh;
-    typedef Surface_mesh::Face_index Face;
     const Lcch_parameters p = read_lcch_parameters(run.params);
 
-    Surface_mesh sm;
-    std::vector<Surface_mesh::Vertex_index> vertices;
-    vertices.reserve(mesh.vertices.size());
-    for (const auto& v : mesh.vertices) vertices.push_back(sm.add_vertex(K::Point_3(v[0], v[1], v[2])));
-    std::vector<Face> faces(mesh.faces.size());
-    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-      const auto& t = mesh.faces[f];
-      faces[f] = sm.add_face(vertices[t[0]], vertices[t[1]], vertices[t[2]]);
-    }
-    if (sm.number_of_faces() == 0) throw std::runtime_error("lcch: no face could be added to the Surface_mesh");
-
-    auto segments = sm.add_property_map<Face, std::size_t>("f:segment", 0).first;
+    auto sm = to_surface_mesh<K::Point_3>(mesh, "lcch");
+    auto segments = sm.mesh.add_property_map<Psb_surface_mesh<K::Point_3>::Face, std::size_t>("f:segment", 0).first;
     LS::Segmentation_report report;
-    LS::segment_mesh(sm, segments,
+    LS::segment_mesh(sm.mesh, segments,
                      LP::combine(lcch_named_parameters(p, &report),
                                  LP::number_of_samples(run.points), LP::random_seed(run.sampling_seed),
                                  LP::mesh_refinement_options(p.refinement)));
     add_report_times(report, times);
-
-    std::vector<int> labels(mesh.faces.size(), -1);
-    for (std::size_t f = 0; f < faces.size(); ++f)
-      if (faces[f] != Surface_mesh::null_face()) labels[f] = static_cast<int>(segments[faces[f]]);
-    if (sm.number_of_faces() < mesh.faces.size()) fill_unlabelled(face_centroids(mesh), labels);
-    return labels;
+    return off_face_labels(mesh, sm, segments);
   }
   bool takes_parameters() const override { return true; }
 };
