@@ -733,14 +733,24 @@ struct Stages_01
   LS::Concave_convex_features features;
 };
 
-Stages_01 stages_01(LS::Sample_shape shape, std::size_t n)
+// Stages 0 and 1 on `n` samples of `shape`, less the samples within `hole_radius` of a point of
+// `holes`.
+Stages_01 stages_01(LS::Sample_shape shape, std::size_t n, const std::vector<K::Point_3>& holes = {},
+                    double hole_radius = 0.)
 {
   namespace LI = LS::internal;
   Stages_01 s;
   const auto cloud = LS::generate_sample_shape<K>(shape, n, 1);
-  for(const auto& q : cloud.points)
-    s.points.push_back(LI::to_internal_point(q));
-  s.truth = cloud.labels;
+  for(std::size_t i = 0; i < cloud.points.size(); ++i)
+  {
+    const bool in_hole = std::any_of(holes.begin(), holes.end(), [&](const K::Point_3& h) {
+      return CGAL::squared_distance(cloud.points[i], h) < hole_radius * hole_radius;
+    });
+    if(in_hole)
+      continue;
+    s.points.push_back(LI::to_internal_point(cloud.points[i]));
+    s.truth.push_back(cloud.labels[i]);
+  }
   s.graph = LI::build_neighborhood_graph<CGAL::Sequential_tag>(s.points, 16);
   LI::estimate_normals<CGAL::Sequential_tag>(s.graph, 16, s.normals);
   s.features = LI::compute_features<CGAL::Sequential_tag>(s.graph, s.normals, LS::Concave_convex_options());
@@ -976,6 +986,33 @@ TEST_CASE("The neck rule takes longer cuts only at clear necks: the table's legs
     options.neck_maximum_ratio = 100.;
     CHECK(LS::split_at_concave_cuts(s.graph, s.features, whole, {}, options) != whole);
   }
+}
+
+TEST_CASE("A cut that runs into holes is no neck: a pierced tube stays whole", "[pipeline][split]")
+{
+  // The C's tube (radius 0.25) pierced at its middle on its outer and inner side by holes of
+  // radius 0.15: the cut round the tube through both holes is light against the cuts beside it
+  // because of the holes, not of the shape. Its points reach the holes' rims, the border of the
+  // cloud, so the neck rule does not take it.
+  const Stages_01 pierced =
+    stages_01(LS::Sample_shape::c_shape, 6000, {K::Point_3(-0.95, 0., 0.), K::Point_3(-0.45, 0., 0.)}, 0.15);
+  const std::vector<std::size_t> whole(pierced.points.size(), 0);
+  LS::Concave_split_options options;
+  CHECK(options.closed_necks);
+  CHECK(LS::split_at_concave_cuts(pierced.graph, pierced.features, whole, {}, options) == whole);
+  // Without the rule the holes make a neck and the tube is cut there.
+  options.closed_necks = false;
+  CHECK(segment_count(LS::split_at_concave_cuts(pierced.graph, pierced.features, whole, {}, options)) == 2);
+  // Closed necks on a closed surface are still cut: the table's legs (no point of theirs lies on
+  // a border).
+  const Stages_01 table = stages_01(LS::Sample_shape::table, 6000);
+  const std::vector<std::size_t> one(table.points.size(), 0);
+  LS::Concave_split_options neck_only;
+  neck_only.maximum_normalized_cut = 0.;
+  neck_only.neck_maximum_normalized_cut = 2.;
+  neck_only.protrusion_maximum_normalized_cut = 0.;
+  CHECK(neck_only.closed_necks);
+  CHECK(segment_count(LS::split_at_concave_cuts(table.graph, table.features, one, {}, neck_only)) == 5);
 }
 
 TEST_CASE("Merging across weak cuts joins patches cut off along smooth lines, and keeps parts apart at "

@@ -15,6 +15,8 @@
 #include <CGAL/LCCH_segmentation/parameters.h>
 #include <CGAL/LCCH_segmentation/region_growing.h>
 
+#include <CGAL/linear_least_squares_fitting_3.h>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -80,6 +82,10 @@ struct Concave_split_options
   /// keeps the floor of a cavity (a cup's bottom, bounded by a concave ring inside a concave
   /// wall) in one piece with the walls. Default 0.1.
   double minimum_convex_share = 0.1;
+  /// The neck rule takes only closed cuts: a cut along which a point lies on the border of the
+  /// cloud (all its neighbors on one side of it in its tangent plane: the rim of a hole, the edge
+  /// of a scan) is not a neck, since a hole beside it, not the shape, makes it light. Default true.
+  bool closed_necks = true;
   /// Both parts of a cut hold at least this share of all the points. Default 0.02.
   double minimum_part_share = 0.02;
   /// Scale of the concavity in the edge weight, as in stage 5. Default 0.05.
@@ -399,18 +405,70 @@ inline Sweep_cut sweep_cut(const Split_segment& segment, const Split_cells& cell
   return best;
 }
 
-// Whether the splitting's bounds take the cut: short against the whole shape of `n` points,
-// or a clear neck, or short against the limb it cuts off.
-inline bool cut_is_short(const Sweep_cut& cut, std::size_t n, const Concave_split_options& options)
+enum class Cut_bound { none, short_cut, neck };
+
+// Which of the splitting's bounds takes the cut: short against the whole shape of `n` points, or
+// short against the limb it cuts off (`short_cut`), or a clear neck (`neck`), or none.
+inline Cut_bound cut_bound(const Sweep_cut& cut, std::size_t n, const Concave_split_options& options)
 {
   const std::size_t m = cut.order.size();
   const std::size_t smaller = (std::min)(cut.prefix, m - cut.prefix);
   const double score = cut.normalized_cut * std::sqrt(double(n));
   const double limb_score = cut.normalized_cut * std::sqrt(double(smaller));
-  return score <= options.maximum_normalized_cut ||
-         (score <= options.neck_maximum_normalized_cut && neck_ratio(cut.cut_at, cut.prefix) <= options.neck_maximum_ratio) ||
-         (limb_score <= options.protrusion_maximum_normalized_cut &&
-          double(smaller) <= options.protrusion_maximum_part_share * double(m));
+  if(score <= options.maximum_normalized_cut ||
+     (limb_score <= options.protrusion_maximum_normalized_cut &&
+      double(smaller) <= options.protrusion_maximum_part_share * double(m)))
+    return Cut_bound::short_cut;
+  if(score <= options.neck_maximum_normalized_cut && neck_ratio(cut.cut_at, cut.prefix) <= options.neck_maximum_ratio)
+    return Cut_bound::neck;
+  return Cut_bound::none;
+}
+
+// Whether point `i` lies on the border of the cloud: its neighbors, projected on their
+// least-squares plane (CGAL's linear_least_squares_fitting_3), leave an angular gap of more
+// than a half-turn round it, so they all lie on one side of it.
+inline bool is_border_point(const Neighborhood_graph& graph, std::size_t i)
+{
+  const std::vector<Point>& points = graph.points();
+  std::vector<Point> around{points[i]};
+  for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
+    around.push_back(points[graph.target(e)]);
+  if(around.size() < 4)
+    return true;
+  Kernel::Plane_3 plane;
+  CGAL::linear_least_squares_fitting_3(around.begin(), around.end(), plane, CGAL::Dimension_tag<0>());
+  const Vector u = plane.base1(), v = plane.base2();
+  const double lu = std::sqrt(u.squared_length()), lv = std::sqrt(v.squared_length());
+  if(!(lu > 0.) || !(lv > 0.))
+    return false;
+  std::vector<double> angle;
+  for(std::size_t a = 1; a < around.size(); ++a)
+  {
+    const Vector d = around[a] - points[i];
+    if(d.squared_length() > 0.)
+      angle.push_back(std::atan2((d * v) / lv, (d * u) / lu));
+  }
+  if(angle.size() < 3)
+    return true;
+  std::sort(angle.begin(), angle.end());
+  double gap = angle.front() + 2. * CGAL_PI - angle.back();
+  for(std::size_t a = 1; a < angle.size(); ++a)
+    gap = (std::max)(gap, angle[a] - angle[a - 1]);
+  return gap > CGAL_PI;
+}
+
+// Whether a point along the cut (with a neighbor across it, `side` as cut_runs_round_a_neck()
+// sets it) lies on the border of the cloud.
+inline bool cut_reaches_border(const Split_segment& segment, const std::vector<char>& side)
+{
+  for(std::size_t a = 0; a < segment.size(); ++a)
+  {
+    bool across = false;
+    segment.for_each_edge(a, [&](std::size_t b, double) { across = across || side[b] != side[a]; });
+    if(across && is_border_point(segment.graph, segment.members[a]))
+      return true;
+  }
+  return false;
 }
 
 // The side of every local point (1: among the first `prefix` of the sweep), and whether the
@@ -455,8 +513,9 @@ inline bool cut_runs_round_a_neck(const Split_segment& segment, const Concave_co
   neck along the sweep (`neck_maximum_ratio`), or when `sqrt(m)` times it is at most
   `protrusion_maximum_normalized_cut`, `m` the points of the smaller part, itself at most
   `protrusion_maximum_part_share` of the segment, and the points along it have at least
-  `minimum_convex_share` convex relations; both parts are then looked at again, until no cut is
-  taken. The cells only make
+  `minimum_convex_share` convex relations; a cut the neck rule alone takes must also be closed
+  (`closed_necks`: no point along it lies on the border of the cloud). Both parts are then looked
+  at again, until no cut is taken. The cells only make
   the eigenproblem smaller: a union of cells has the normalized cut of its points.
 
   Deterministic: the segments are taken in label order, the first iterate is each segment's
@@ -511,8 +570,11 @@ inline std::vector<std::size_t> split_at_concave_cuts(const Neighborhood_graph& 
     const std::vector<double> x =
       internal::fiedler_vector(cells.rows, cells.mass, internal::principal_axis_coordinates(cells, m), options.iterations);
     const internal::Sweep_cut cut = internal::sweep_cut(segment, cells, x, minimum_part);
-    if(cut.prefix == 0 || !internal::cut_is_short(cut, n, options) ||
-       !internal::cut_runs_round_a_neck(segment, features, cut, options.minimum_convex_share, side))
+    const internal::Cut_bound bound =
+      cut.prefix == 0 ? internal::Cut_bound::none : internal::cut_bound(cut, n, options);
+    if(bound == internal::Cut_bound::none ||
+       !internal::cut_runs_round_a_neck(segment, features, cut, options.minimum_convex_share, side) ||
+       (bound == internal::Cut_bound::neck && options.closed_necks && internal::cut_reaches_border(segment, side)))
       continue;
     const std::size_t fresh = K++;
     for(std::size_t a = 0; a < m; ++a)

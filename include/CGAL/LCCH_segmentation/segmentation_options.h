@@ -329,6 +329,7 @@ inline const std::vector<Option_entry>& option_entries()
     CGAL_LCCH_OPTION("splitting.protrusion_maximum_normalized_cut", splitting.protrusion_maximum_normalized_cut),
     CGAL_LCCH_OPTION("splitting.protrusion_maximum_part_share", splitting.protrusion_maximum_part_share),
     CGAL_LCCH_OPTION("splitting.minimum_convex_share", splitting.minimum_convex_share),
+    CGAL_LCCH_OPTION("splitting.closed_necks", splitting.closed_necks),
     CGAL_LCCH_OPTION("splitting.minimum_part_share", splitting.minimum_part_share),
     CGAL_LCCH_OPTION("splitting.concavity_scale", splitting.concavity_scale),
     CGAL_LCCH_OPTION("splitting.weight_floor", splitting.weight_floor),
