@@ -988,6 +988,41 @@ TEST_CASE("The neck rule takes longer cuts only at clear necks: the table's legs
   }
 }
 
+TEST_CASE("A border point has all its neighbors on one side of it, on the surface", "[pipeline][split]")
+{
+  namespace LI = LS::internal;
+  // A jittered 30 x 30 grid of spacing 1 in the plane z = 0. Three points of its edges stand half
+  // a spacing out of them, outside the hull of their neighbors; one more point floats a spacing
+  // above the plane, half a spacing out of the edge at y = 5.
+  std::mt19937 random(1);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  std::vector<LI::Point> points;
+  for(int x = 0; x < 30; ++x)
+    for(int y = 0; y < 30; ++y)
+      points.emplace_back(x + jitter(random), y + jitter(random), 0.);
+  const auto at = [](int x, int y) { return std::size_t(x * 30 + y); };
+  points[at(0, 25)] = LI::Point(-0.5, 25., 0.);
+  points[at(29, 15)] = LI::Point(29.5, 15., 0.);
+  points[at(15, 0)] = LI::Point(15., -0.5, 0.);
+  const std::size_t floating = points.size();
+  points.emplace_back(-0.5, 5., 1.);
+  const LS::Neighborhood_graph graph = LI::build_neighborhood_graph<CGAL::Sequential_tag>(points, 16);
+  CHECK_FALSE(LI::is_border_point(graph, at(15, 15)));
+  CHECK(LI::is_border_point(graph, at(0, 25)));
+  CHECK(LI::is_border_point(graph, at(29, 15)));
+  CHECK(LI::is_border_point(graph, at(15, 0)));
+  // The floating point's neighbors all lie on one side of it too, but it is off their plane: not
+  // on the surface.
+  CHECK_FALSE(LI::is_border_point(graph, floating));
+  // On a closed surface, the sphere, hardly any point reads as a border: at most 0.1 %, since a
+  // random sample can leave a half-turn empty round a point.
+  const Stages_01 sphere = stages_01(LS::Sample_shape::sphere, 6000);
+  std::size_t borders = 0;
+  for(std::size_t i = 0; i < sphere.points.size(); ++i)
+    borders += LI::is_border_point(sphere.graph, i) ? 1 : 0;
+  CHECK(borders <= sphere.points.size() / 1000);
+}
+
 TEST_CASE("A cut that runs into holes is no neck: a pierced tube stays whole", "[pipeline][split]")
 {
   // The C's tube (radius 0.25) pierced at its middle on its outer and inner side by holes of

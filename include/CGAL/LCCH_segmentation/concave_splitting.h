@@ -424,32 +424,39 @@ inline Cut_bound cut_bound(const Sweep_cut& cut, std::size_t n, const Concave_sp
   return Cut_bound::none;
 }
 
-// Whether point `i` lies on the border of the cloud: its neighbors, projected on their
-// least-squares plane (CGAL's linear_least_squares_fitting_3), leave an angular gap of more
-// than a half-turn round it, so they all lie on one side of it.
+// Whether point `i` lies on the border of the cloud: it lies on the least-squares plane of its
+// neighbors (CGAL's linear_least_squares_fitting_3), within three times their RMS distance to it,
+// and they leave an angular gap of more than a half-turn round it on that plane, so they all lie
+// on one side of it. A point floating off the surface (a stray point near it) is no border.
 inline bool is_border_point(const Neighborhood_graph& graph, std::size_t i)
 {
   const std::vector<Point>& points = graph.points();
-  std::vector<Point> around{points[i]};
+  std::vector<Point> around;
   for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
-    around.push_back(points[graph.target(e)]);
-  if(around.size() < 4)
+    if(points[graph.target(e)] != points[i])
+      around.push_back(points[graph.target(e)]);
+  if(around.size() < 3)
     return true;
   Kernel::Plane_3 plane;
   CGAL::linear_least_squares_fitting_3(around.begin(), around.end(), plane, CGAL::Dimension_tag<0>());
-  const Vector u = plane.base1(), v = plane.base2();
-  const double lu = std::sqrt(u.squared_length()), lv = std::sqrt(v.squared_length());
-  if(!(lu > 0.) || !(lv > 0.))
+  const Vector u = plane.base1(), v = plane.base2(), w = plane.orthogonal_vector();
+  const double lu = std::sqrt(u.squared_length()), lv = std::sqrt(v.squared_length()), lw = std::sqrt(w.squared_length());
+  if(!(lu > 0.) || !(lv > 0.) || !(lw > 0.))
+    return false;
+  const auto height = [&](const Point& q) { return ((q - plane.point()) * w) / lw; };
+  double spread = 0., radius = 0.;
+  for(const Point& q : around)
+  {
+    spread += CGAL::square(height(q));
+    radius = (std::max)(radius, CGAL::squared_distance(q, points[i]));
+  }
+  spread = std::sqrt(spread / double(around.size()));
+  // The floor, a millionth of the neighborhood's radius, only absorbs rounding on a plane.
+  if(std::abs(height(points[i])) > 3. * (std::max)(spread, 1e-6 * std::sqrt(radius)))
     return false;
   std::vector<double> angle;
-  for(std::size_t a = 1; a < around.size(); ++a)
-  {
-    const Vector d = around[a] - points[i];
-    if(d.squared_length() > 0.)
-      angle.push_back(std::atan2((d * v) / lv, (d * u) / lu));
-  }
-  if(angle.size() < 3)
-    return true;
+  for(const Point& q : around)
+    angle.push_back(std::atan2(((q - points[i]) * v) / lv, ((q - points[i]) * u) / lu));
   std::sort(angle.begin(), angle.end());
   double gap = angle.front() + 2. * CGAL_PI - angle.back();
   for(std::size_t a = 1; a < angle.size(); ++a)
