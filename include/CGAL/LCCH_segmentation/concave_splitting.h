@@ -83,8 +83,9 @@ struct Concave_split_options
   /// wall) in one piece with the walls. Default 0.1.
   double minimum_convex_share = 0.1;
   /// The neck rule takes only closed cuts: a cut along which a point lies on the border of the
-  /// cloud (all its neighbors on one side of it in its tangent plane: the rim of a hole, the edge
-  /// of a scan) is not a neck, since a hole beside it, not the shape, makes it light. Default true.
+  /// cloud (on its neighbors' least-squares plane, with all of them on one side of it there: the
+  /// rim of a hole, the edge of a scan) is not a neck, since a hole beside it, not the shape,
+  /// makes it light. Default true.
   bool closed_necks = true;
   /// Both parts of a cut hold at least this share of all the points. Default 0.02.
   double minimum_part_share = 0.02;
