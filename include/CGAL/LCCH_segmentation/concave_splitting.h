@@ -425,6 +425,15 @@ inline Cut_bound cut_bound(const Sweep_cut& cut, std::size_t n, const Concave_sp
   return Cut_bound::none;
 }
 
+// Whether local point `a` lies along the cut given by `side` (1 on one side, 0 on the other):
+// it has a neighbor in the segment across it.
+inline bool is_along_cut(const Split_segment& segment, const std::vector<char>& side, std::size_t a)
+{
+  bool across = false;
+  segment.for_each_edge(a, [&](std::size_t b, double) { across = across || side[b] != side[a]; });
+  return across;
+}
+
 // Whether point `i` lies on the border of the cloud: it lies on the least-squares plane of its
 // neighbors (CGAL's linear_least_squares_fitting_3), within three times their RMS distance to it,
 // and they leave an angular gap of more than a half-turn round it on that plane, so they all lie
@@ -470,12 +479,8 @@ inline bool is_border_point(const Neighborhood_graph& graph, std::size_t i)
 inline bool cut_reaches_border(const Split_segment& segment, const std::vector<char>& side)
 {
   for(std::size_t a = 0; a < segment.size(); ++a)
-  {
-    bool across = false;
-    segment.for_each_edge(a, [&](std::size_t b, double) { across = across || side[b] != side[a]; });
-    if(across && is_border_point(segment.graph, segment.members[a]))
+    if(is_along_cut(segment, side, a) && is_border_point(segment.graph, segment.members[a]))
       return true;
-  }
   return false;
 }
 
@@ -494,9 +499,7 @@ inline bool cut_runs_round_a_neck(const Split_segment& segment, const Concave_co
   std::size_t along = 0;
   for(std::size_t a = 0; a < m; ++a)
   {
-    bool across = false;
-    segment.for_each_edge(a, [&](std::size_t b, double) { across = across || side[b] != side[a]; });
-    if(!across)
+    if(!is_along_cut(segment, side, a))
       continue;
     const std::size_t i = segment.members[a];
     convex += features.share(i, Relation_class::convex) + features.share(i, Relation_class::weak_convex);

@@ -114,8 +114,9 @@ struct Segmentation_options
   /// the working points onto their local jets (`CGAL::jet_smooth_point_set()`, with the jet
   /// neighbors), and projects the projections again while the noise measured on them still
   /// exceeds it, at most three passes (`Segmentation_report::smoothing_passes`); every stage
-  /// runs on the last projections, and the labels go to the input points as they are. Default 0.1, Gaussian noise of about a ninth of the spacing: 167 of the 171 clean
-  /// samples of the Princeton meshes read below it (seed 1; the others up to 0.16); none: never.
+  /// runs on the last projections, and the labels go to the input points as they are. Default
+  /// 0.1, Gaussian noise of about a ninth of the spacing: 167 of the 171 clean samples of the
+  /// Princeton meshes read below it (seed 1; the others up to 0.16); none: never.
   std::optional<double> smoothing_noise_level = 0.1;
   /// Points whose RMS distance to their `number_of_neighbors` nearest neighbors exceeds this
   /// many average spacings (`CGAL::compute_average_spacing()` with the same k), among the
