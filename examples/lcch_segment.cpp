@@ -364,7 +364,8 @@ void print_report(const LS::Segmentation_report& report, const LS::Segmentation_
 {
   std::cout << "segments: " << K << " (after stage " << last_stage << ")"
             << (report.normals_estimated ? ", normals estimated" : ", normals from the input") << "\n";
-  std::cout << "noise: " << report.noise_level << " of the point spacing (RMS distance to local planes)";
+  std::cout << "noise: " << report.noise_level << " of the point spacing (RMS distance to local planes; "
+            << report.lower_quartile_noise_level << " at the lower quartile)";
   if(report.smoothed)
     std::cout << ", smoothed in " << report.smoothing_passes << (report.smoothing_passes > 1 ? " passes" : " pass");
   std::cout << "\n";

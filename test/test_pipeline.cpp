@@ -210,35 +210,52 @@ TEST_CASE("End to end with Gaussian noise of 0.5 % of the bounding-box diagonal"
   }
 }
 
-TEST_CASE("The report measures the noise: about 0.89 sigma per spacing, and near 0 on clean samples",
+TEST_CASE("The report measures the noise: about 0.89 sigma per spacing at the median, 0.77 at the lower quartile, "
+          "and near 0 on clean samples",
           "[pipeline][noise]")
 {
   // A point and its 16 neighbors off their least-squares plane by Gaussian noise of standard
   // deviation sigma: 14 degrees of freedom of 17 remain, and the median of chi-square(14) is
-  // 13.34, so the median RMS distance is sqrt(13.34 / 17) sigma = 0.886 sigma.
+  // 13.34, so the median RMS distance is sqrt(13.34 / 17) sigma = 0.886 sigma; its lower
+  // quartile is 10.17, so sqrt(10.17 / 17) sigma = 0.773 sigma.
   const std::size_t n = 8000;
+  struct Measured
+  {
+    double median, lower_quartile, spacing;
+  };
   const auto measured = [&](double noise) {
     const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::sphere, n, 2, noise);
     const Result r = segment(cloud.points, 2);
     const LS::Neighborhood_graph graph = LS::build_neighborhood_graph(cloud.points);
-    return std::make_pair(r.report.noise_level, graph.mean_spacing());
+    CHECK(r.report.lower_quartile_noise_level <= r.report.noise_level);
+    return Measured{r.report.noise_level, r.report.lower_quartile_noise_level, graph.mean_spacing()};
   };
   const double diagonal = 2. * std::sqrt(3.); // of the unit sphere's box
-  const auto [clean, spacing] = measured(0.);
-  double last = clean;
+  const Measured clean_sample = measured(0.);
+  const double clean = clean_sample.median, spacing = clean_sample.spacing;
+  double last = clean, last_quartile = clean_sample.lower_quartile;
   for(double sigma : {0.125, 0.25, 0.5, 1.})
   {
     INFO("sigma " << sigma << " spacings");
-    const auto [level, noisy_spacing] = measured(sigma * spacing / diagonal);
-    const double expected = 0.886 * sigma * spacing / noisy_spacing;
+    const Measured noisy = measured(sigma * spacing / diagonal);
+    const double expected = 0.886 * sigma * spacing / noisy.spacing;
+    const double expected_quartile = 0.773 * sigma * spacing / noisy.spacing;
     // At a spacing of noise, the nearest neighbors found are those nearest the plane too: the
     // level still grows, but falls short.
     if(sigma < 1.)
-      CHECK(level == Approx(expected).epsilon(0.1));
+    {
+      CHECK(noisy.median == Approx(expected).epsilon(0.1));
+      CHECK(noisy.lower_quartile == Approx(expected_quartile).epsilon(0.1));
+    }
     else
-      CHECK(level < expected);
-    CHECK(level > last);
-    last = level;
+    {
+      CHECK(noisy.median < expected);
+      CHECK(noisy.lower_quartile < expected_quartile);
+    }
+    CHECK(noisy.median > last);
+    CHECK(noisy.lower_quartile > last_quartile);
+    last = noisy.median;
+    last_quartile = noisy.lower_quartile;
   }
   // Clean, only the curvature term: a paraboloid of curvature kappa over a disc of radius rho
   // is off its plane by kappa rho^2 / (4 sqrt(3)) RMS; with neighbors within rho = 2 spacings
@@ -280,6 +297,33 @@ TEST_CASE("Smoothing repeats while the noise measured on the smoothed points exc
   LS::Segmentation_options above_any;
   above_any.smoothing_noise_level = 10.;
   CHECK(passes(1., above_any) == 0);
+}
+
+TEST_CASE("Smoothing starts only when the quietest quarter of the neighborhoods is noisy: the thin top of a "
+          "sparse table is not smoothed",
+          "[pipeline][noise]")
+{
+  // At 2,000 points the top's two sides, 0.1 apart, share neighborhoods: their points lie off
+  // any one plane by half the thickness. The legs and the rest of the top read clean.
+  const auto table = LS::generate_sample_shape<K>(LS::Sample_shape::table, 2000, 1);
+  const LS::Segmentation_options defaults;
+  const Result r = segment(table.points, 5, defaults);
+  CHECK(r.report.noise_level > *defaults.smoothing_noise_level);
+  CHECK(r.report.lower_quartile_noise_level < *defaults.smoothing_noise_level);
+  CHECK(r.report.smoothing_passes == 0);
+  CHECK_FALSE(r.report.smoothed);
+  CHECK(r.segments == 5);
+  // Smoothed anyway (a level of 0), the top's two sides are drawn together and its parts blur.
+  LS::Segmentation_options always;
+  always.smoothing_noise_level = 0.;
+  const Result worn = segment(table.points, 5, always);
+  CHECK(worn.report.smoothing_passes == 3);
+  CHECK(LS::rand_index(r.labels, table.labels) > LS::rand_index(worn.labels, table.labels));
+  // Noise on the same table raises the quiet quarter too, and it is smoothed.
+  const auto noisy = LS::generate_sample_shape<K>(LS::Sample_shape::table, 2000, 1, 0.01);
+  const Result rn = segment(noisy.points, 2, defaults);
+  CHECK(rn.report.lower_quartile_noise_level > *defaults.smoothing_noise_level);
+  CHECK(rn.report.smoothing_passes >= 1);
 }
 
 // Stray points far from the surface have their neighbors on several parts. With

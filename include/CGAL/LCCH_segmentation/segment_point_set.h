@@ -76,10 +76,15 @@ struct Segmentation_report
   /// about half a spacing (beyond, the neighbors found are those nearest the plane, and it
   /// falls short); on clean samples of a smooth surface only the small curvature term.
   double noise_level = 0.;
+  /// The same reading at the lower quartile of the neighborhoods instead of their median. Noise
+  /// raises it with `noise_level`; relief, or the two sides of a thin part at a low density,
+  /// raise `noise_level` only.
+  double lower_quartile_noise_level = 0.;
   /// Whether the working points were smoothed (`Segmentation_options::smoothing_noise_level`).
   bool smoothed = false;
-  /// The passes of smoothing: each while the noise measured on the points, smoothed or not, still
-  /// exceeded `Segmentation_options::smoothing_noise_level`; at most 3.
+  /// The passes of smoothing: none unless `lower_quartile_noise_level` exceeded
+  /// `Segmentation_options::smoothing_noise_level`, then each while the noise measured on the
+  /// points, smoothed or not, still exceeded it; at most 3.
   std::size_t smoothing_passes = 0;
   std::size_t number_of_segments = 0;       ///< segments of the output
 };
@@ -374,25 +379,44 @@ struct Stages_0_to_4
   std::vector<double> sdf; // empty unless stage 4 ran
 };
 
-// The noise of the points of `graph` in spacings (Segmentation_report::noise_level).
-inline double measured_noise_level(const Neighborhood_graph& graph)
+// The noise of the points of `graph` in spacings, read at the median of the local plane
+// residuals (Segmentation_report::noise_level) and at their lower quartile.
+struct Noise_readings
 {
-  return graph.mean_spacing() > 0. ? std::sqrt(squared_noise_level(graph.points(), graph)) / graph.mean_spacing() : 0.;
+  double median = 0.;
+  double lower_quartile = 0.;
+};
+
+inline Noise_readings measured_noise(const Neighborhood_graph& graph)
+{
+  const double spacing = graph.mean_spacing();
+  std::vector<double> residuals = local_plane_residuals(graph.points(), graph);
+  if(!(spacing > 0.) || residuals.empty())
+    return {};
+  const double squared_median = median(residuals);
+  const auto quartile = residuals.begin() + std::ptrdiff_t(residuals.size() / 4);
+  std::nth_element(residuals.begin(), quartile, residuals.end());
+  return {std::sqrt(squared_median) / spacing, std::sqrt(*quartile) / spacing};
 }
 
-// While the noise measured on the points of `graph` exceeds `level`, projects them onto their
-// local jets (CGAL::jet_smooth_point_set() with `k_normals` neighbors) and rebuilds the graph on
-// the projections. A pass roughly halves the reading, so noise of half a spacing mostly needs
-// one pass and noise of a spacing two or three. The bound keeps a reading that does not fall
-// (relief, or both sides of a thin part in one neighborhood at low density) from wearing the
-// shape away. Returns the number of passes.
+// Smooths the points of `graph` when they are noisy: it projects them onto their local jets
+// (CGAL::jet_smooth_point_set() with `k_normals` neighbors) and rebuilds the graph on the
+// projections when the reading at the lower quartile exceeds `level`, and again while the
+// median reading still does. Noise moves every point, so it raises the quiet quarter of the
+// neighborhoods as well; relief, or both sides of a thin part in one neighborhood where the
+// sampling is sparse, raises only some, and smoothing would wear such a shape away. A pass
+// roughly halves the reading, so noise of half a spacing mostly needs one pass and noise of a
+// spacing two or three; the bound stops a reading that does not fall. Returns the number of
+// passes.
 template <typename ConcurrencyTag>
 std::size_t smooth_while_noisy(Neighborhood_graph& graph, std::size_t k, std::size_t k_normals, double level,
-                               double noise)
+                               const Noise_readings& input)
 {
+  if(!(input.lower_quartile > level))
+    return 0;
   const std::size_t maximum_passes = 3;
   std::size_t passes = 0;
-  for(; passes < maximum_passes && noise > level; ++passes)
+  for(double noise = input.median; passes < maximum_passes && noise > level; ++passes)
   {
     check_point_count(graph.points(), k_normals);
     const std::vector<Point>& before = graph.points();
@@ -403,7 +427,7 @@ std::size_t smooth_while_noisy(Neighborhood_graph& graph, std::size_t k, std::si
       if(!(std::isfinite(smoothed[i].x()) && std::isfinite(smoothed[i].y()) && std::isfinite(smoothed[i].z())))
         smoothed[i] = before[i];
     graph = build_neighborhood_graph<ConcurrencyTag>(std::move(smoothed), k);
-    noise = measured_noise_level(graph);
+    noise = measured_noise(graph).median;
   }
   return passes;
 }
@@ -426,11 +450,13 @@ Stages_0_to_4 run_stages_0_to_4(const Working_cloud& cloud, std::size_t k, const
   };
   timer.start();
   r.graph = build_neighborhood_graph<ConcurrencyTag>(pts, k, progress.window(0., 0.1));
-  report.noise_level = measured_noise_level(r.graph);
+  const Noise_readings noise = measured_noise(r.graph);
+  report.noise_level = noise.median;
+  report.lower_quartile_noise_level = noise.lower_quartile;
   const std::size_t k_normals = number_of_normal_neighbors(options.number_of_normal_neighbors, k);
   if(options.smoothing_noise_level)
-    report.smoothing_passes = smooth_while_noisy<ConcurrencyTag>(r.graph, k, k_normals, *options.smoothing_noise_level,
-                                                                 report.noise_level);
+    report.smoothing_passes =
+      smooth_while_noisy<ConcurrencyTag>(r.graph, k, k_normals, *options.smoothing_noise_level, noise);
   report.smoothed = report.smoothing_passes > 0;
   r.normals = cloud.normals;
   if(r.normals.empty())

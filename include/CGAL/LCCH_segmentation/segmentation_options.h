@@ -110,13 +110,15 @@ struct Segmentation_options
   /// neighborhood graph of `number_of_neighbors`. Default: none given, `number_of_neighbors`,
   /// at least 6.
   std::optional<std::size_t> number_of_normal_neighbors;
-  /// When the measured noise (`Segmentation_report::noise_level`) exceeds this, stage 0 projects
-  /// the working points onto their local jets (`CGAL::jet_smooth_point_set()`, with the jet
-  /// neighbors), and projects the projections again while the noise measured on them still
-  /// exceeds it, at most three passes (`Segmentation_report::smoothing_passes`); every stage
-  /// runs on the last projections, and the labels go to the input points as they are. Default
-  /// 0.1, Gaussian noise of about a ninth of the spacing: 167 of the 171 clean samples of the
-  /// Princeton meshes read below it (seed 1; the others up to 0.16); none: never.
+  /// When the noise measured in the quietest quarter of the neighborhoods
+  /// (`Segmentation_report::lower_quartile_noise_level`) exceeds this, stage 0 projects the
+  /// working points onto their local jets (`CGAL::jet_smooth_point_set()`, with the jet
+  /// neighbors), and projects the projections again while the median noise measured on them
+  /// (`Segmentation_report::noise_level`) still exceeds it, at most three passes
+  /// (`Segmentation_report::smoothing_passes`); every stage runs on the last projections, and
+  /// the labels go to the input points as they are. Default 0.1: Gaussian noise of about an
+  /// eighth of the spacing reads that, and clean samples of the Princeton meshes, even sampled
+  /// 10:1 unevenly, read below it; none: never.
   std::optional<double> smoothing_noise_level = 0.1;
   /// Points whose RMS distance to their `number_of_neighbors` nearest neighbors exceeds this
   /// many average spacings (`CGAL::compute_average_spacing()` with the same k), among the

@@ -148,10 +148,9 @@ inline double adaptive_threshold(std::vector<double> costs, double q)
   return at(q);
 }
 
-// The noise of the samples: the median, over every 8th point, of the mean squared distance of
-// the point and its neighbors to their least-squares plane. On a clean smooth surface it is the
-// tiny curvature term (kappa h^2 / 2)^2; region fits cannot measure it, as they include misfit.
-inline double squared_noise_level(const std::vector<Point>& points, const Neighborhood_graph& graph)
+// For every 8th point, the mean squared distance of the point and its neighbors to their
+// least-squares plane.
+inline std::vector<double> local_plane_residuals(const std::vector<Point>& points, const Neighborhood_graph& graph)
 {
   std::vector<double> residuals;
   for(std::size_t i = 0; i < points.size(); i += 8)
@@ -163,7 +162,15 @@ inline double squared_noise_level(const std::vector<Point>& points, const Neighb
     plane.fit(points, local, 1e30); // a plane preference so large that the plane is kept
     residuals.push_back(plane.mean_squared_distance(points, local));
   }
-  return median(std::move(residuals));
+  return residuals;
+}
+
+// The noise of the samples: the median of the local plane residuals. On a clean smooth surface
+// it is the tiny curvature term (kappa h^2 / 2)^2; region fits cannot measure it, as they
+// include misfit.
+inline double squared_noise_level(const std::vector<Point>& points, const Neighborhood_graph& graph)
+{
+  return median(local_plane_residuals(points, graph));
 }
 
 // The regions of stage 3 as they merge: their points, their proxies and their adjacency, as
