@@ -1187,7 +1187,7 @@ TEST_CASE("The merging's options reach it; bad values name the option", "[pipeli
   CHECK_THAT(message_of({{"weak_cut_merging.concavity_scale", "0"}}), Catch::Contains("weak_cut_merging.concavity_scale"));
 }
 
-TEST_CASE("Pieces of like thickness merge when their border is long against the smaller one",
+TEST_CASE("Pieces of like thickness, or of unknown thickness, merge when their border is long against the smaller one",
           "[pipeline][merge]")
 {
   const double inf = std::numeric_limits<double>::infinity();
@@ -1222,8 +1222,21 @@ TEST_CASE("Pieces of like thickness merge when their border is long against the 
   LS::Weak_cut_merging_options wide = options;
   wide.like_thickness_ratio = 1.6;
   CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, unlike, wide)) == 1);
+  // A half without a shape diameter (its rays escaped, as on the open side of a scan) has no
+  // thickness to set it apart: it counts as alike, and the halves merge; with the rule off they
+  // stay apart.
+  std::vector<double> one_unknown = equal;
+  for(std::size_t i = 0; i < n; ++i)
+    if(halves[i] == 1)
+      one_unknown[i] = LS::no_sdf_value;
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, one_unknown, options)) == 1);
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves,
+                                         std::vector<double>(n, LS::no_sdf_value), options)) == 1);
+  off = options;
+  off.like_thickness_ratio = 0.;
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, one_unknown, off)) == 2);
   // Parts behind concave creases stay apart: the table's legs and the snowman's balls, with
-  // one thickness everywhere.
+  // one thickness everywhere, or none known on one of the parts.
   for(LS::Sample_shape shape : {LS::Sample_shape::table, LS::Sample_shape::snowman})
   {
     INFO(LS::to_string(shape));
@@ -1231,6 +1244,11 @@ TEST_CASE("Pieces of like thickness merge when their border is long against the 
     const std::vector<std::size_t> truth(s.truth.begin(), s.truth.end());
     const std::vector<double> one_thickness(truth.size(), 0.1);
     CHECK(LS::rand_index(LS::merge_across_weak_cuts(s.graph, s.features, truth, one_thickness, options), truth) == 1.);
+    std::vector<double> part_unknown = one_thickness;
+    for(std::size_t i = 0; i < truth.size(); ++i)
+      if(truth[i] == 1)
+        part_unknown[i] = LS::no_sdf_value;
+    CHECK(LS::rand_index(LS::merge_across_weak_cuts(s.graph, s.features, truth, part_unknown, options), truth) == 1.);
   }
   // A shape diameter per point or none: another size is an error that says so.
   std::vector<double> short_sdf(n - 1, 0.1);

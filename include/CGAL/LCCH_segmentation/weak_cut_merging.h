@@ -50,7 +50,8 @@ struct Weak_cut_merging_options
   /// border measured against the segment it would cut off. Pieces of one body of one thickness
   /// (a noisy sphere cut into patches) meet along borders as long as the pieces are wide,
   /// while a part cut off along a concave crease or a neck scores low whatever its size. A
-  /// ratio below 1 holds for no pair. Default 1.2.
+  /// segment none of whose points has a shape diameter (a one-sided view, whose rays escape)
+  /// counts as alike to any. A ratio below 1 holds for no pair. Default 1.2.
   double like_thickness_ratio = 1.2;
   /// The bound of pairs of like thickness (see `like_thickness_ratio`). Default 0.5.
   double like_minimum_part_normalized_cut = 0.5;
@@ -162,11 +163,15 @@ public:
       m_median[a] = median(m_values[a]);
   }
 
-  // Whether the medians of a and b differ by at most `ratio`.
+  // Whether the medians of a and b differ by at most `ratio`. A segment without a shape
+  // diameter (the rays of its points escaped through the open side of a scan) has no thickness
+  // to tell it apart, so it is alike to any.
   bool alike(std::size_t a, std::size_t b, double ratio) const
   {
-    if(m_values.empty() || !(m_median[a] > 0.) || !(m_median[b] > 0.))
+    if(m_values.empty())
       return false;
+    if(!(m_median[a] > 0.) || !(m_median[b] > 0.))
+      return true;
     const double high = (std::max)(m_median[a], m_median[b]), low = (std::min)(m_median[a], m_median[b]);
     return high / low <= ratio;
   }
@@ -265,8 +270,9 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
   or a patch cut off along a line that is hardly concave, joins its neighbor; parts separated
   by a concave crease or a neck stay apart. When `sdf` is given, a pair whose median shape
   diameters (over the points with a value; the medians of merged segments are taken again)
-  differ by at most `like_thickness_ratio` also qualifies when `sqrt(m)` times its normalized
-  cut is at least `like_minimum_part_normalized_cut`, `m` the points of the smaller segment.
+  differ by at most `like_thickness_ratio`, or one of which has no point with a value, also
+  qualifies when `sqrt(m)` times its normalized cut is at least
+  `like_minimum_part_normalized_cut`, `m` the points of the smaller segment.
 
   Deterministic: ties are broken by the smaller labels.
 
