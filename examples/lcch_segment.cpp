@@ -363,7 +363,9 @@ void print_report(const LS::Segmentation_report& report, const LS::Segmentation_
                   int last_stage, double seconds)
 {
   std::cout << "segments: " << K << " (after stage " << last_stage << ")"
-            << (report.normals_estimated ? ", normals estimated" : ", normals from the input") << "\n";
+            << (report.normals_estimated ? ", normals estimated from " + std::to_string(report.normal_neighbors) + " neighbors"
+                                         : std::string(", normals from the input"))
+            << "\n";
   std::cout << "noise: " << report.noise_level << " of the point spacing (RMS distance to local planes; "
             << report.lower_quartile_noise_level << " at the lower quartile)";
   if(report.smoothed)

@@ -326,6 +326,65 @@ TEST_CASE("Smoothing starts only when the quietest quarter of the neighborhoods 
   CHECK(rn.report.smoothing_passes >= 1);
 }
 
+TEST_CASE("On a smoothed cloud the normals take neighborhoods whose radius grows with the noise", "[pipeline][noise]")
+{
+  const std::size_t n = 8000;
+  const LS::Neighborhood_graph graph =
+    LS::build_neighborhood_graph(LS::generate_sample_shape<K>(LS::Sample_shape::sphere, n, 2).points);
+  const double diagonal = 2. * std::sqrt(3.); // of the unit sphere's box
+  const auto sphere = [&](double sigma) {
+    return LS::generate_sample_shape<K>(LS::Sample_shape::sphere, n, 2, sigma * graph.mean_spacing() / diagonal).points;
+  };
+  const LS::Segmentation_options defaults;
+  const double level = *defaults.smoothing_noise_level;
+  // Clean, the jets take the graph's 16 neighbors.
+  CHECK(segment(sphere(0.), 2).report.normal_neighbors == 16);
+  std::size_t last = 16;
+  for(double sigma : {0.25, 0.5, 1.})
+  {
+    INFO("sigma " << sigma << " spacings");
+    const Result r = segment(sphere(sigma), 2);
+    REQUIRE(r.report.smoothed);
+    // 16 neighbors at the level, their number as the square of the radius, the radius as the
+    // noise measured before smoothing.
+    const double ratio = r.report.noise_level / level;
+    CHECK(double(r.report.normal_neighbors) == Approx(std::round(16. * ratio * ratio)).margin(0.5));
+    CHECK(r.report.normal_neighbors > last);
+    last = r.report.normal_neighbors;
+  }
+  // A number given is used as it is, and a cloud that is not smoothed keeps the graph's.
+  LS::Segmentation_options given;
+  given.number_of_normal_neighbors = 20;
+  CHECK(segment(sphere(1.), 2, given).report.normal_neighbors == 20);
+  LS::Segmentation_options never;
+  never.smoothing_noise_level.reset();
+  CHECK(segment(sphere(1.), 2, never).report.normal_neighbors == 16);
+}
+
+TEST_CASE("Noise does not read as relief: with the widened normals a noisy cup and table keep their parts",
+          "[pipeline][noise]")
+{
+  // Normals fitted over the graph's 16 neighbors on noisy points tilt from neighbor to
+  // neighbor, and the tilts read as concave and convex relations that cut smooth walls into
+  // patches.
+  LS::Segmentation_options fixed;
+  fixed.number_of_normal_neighbors = 16;
+  for(LS::Sample_shape shape : {LS::Sample_shape::cup, LS::Sample_shape::table})
+  {
+    INFO(LS::to_string(shape));
+    const auto cloud = LS::generate_sample_shape<K>(shape, 6000, 1, 0.01);
+    const Result widened = segment(cloud.points);
+    const Result narrow = segment(cloud.points, 5, fixed);
+    CHECK(widened.report.normal_neighbors > 16);
+    CHECK(narrow.report.normal_neighbors == 16);
+    check_segments(cloud.points, widened);
+    const double ri = LS::rand_index(widened.labels, cloud.labels);
+    CHECK(ri >= 0.85);
+    CHECK(ri > LS::rand_index(narrow.labels, cloud.labels) + 0.1);
+    CHECK(widened.segments < narrow.segments);
+  }
+}
+
 // Stray points far from the surface have their neighbors on several parts. With
 // `stray_distance`, they are set apart before the stages, get the label of their nearest surface
 // point, and the surface keeps its clean labels.
@@ -1425,6 +1484,7 @@ TEST_CASE("By default, above simplification_size points the stages run on a rand
   CHECK(with_normals.distinct_points == 30000);
   CHECK(with_normals.working_points == 8000);
   CHECK_FALSE(with_normals.normals_estimated);
+  CHECK(with_normals.normal_neighbors == 0);
   std::vector<int> ps_labels;
   for(auto idx : ps)
     ps_labels.push_back(ps_label[idx]);

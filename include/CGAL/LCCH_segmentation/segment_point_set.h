@@ -86,6 +86,9 @@ struct Segmentation_report
   /// `Segmentation_options::smoothing_noise_level`, then each while the noise measured on the
   /// points, smoothed or not, still exceeded it; at most 3.
   std::size_t smoothing_passes = 0;
+  /// The neighbors of the jets the normals were estimated from, 0 when the input had normals:
+  /// `Segmentation_options::number_of_normal_neighbors`, widened on a smoothed cloud.
+  std::size_t normal_neighbors = 0;
   std::size_t number_of_segments = 0;       ///< segments of the output
 };
 
@@ -432,6 +435,24 @@ std::size_t smooth_while_noisy(Neighborhood_graph& graph, std::size_t k, std::si
   return passes;
 }
 
+// The neighbors of the jets the normals are estimated from. Noise sets the finest detail a
+// normal can resolve, so on a cloud noisy enough to be smoothed the radius of the default
+// neighborhoods grows in proportion to the noise measured before smoothing, from the
+// `k_jets` of a cloud at the smoothing level, and their number as the square of the radius.
+// The smoothing itself keeps `k_jets`: wider jets would wear thin parts and creases away.
+// A number the user gives is taken as it is, and a level of 0 (smooth any cloud) gives no
+// reference noise to scale from.
+inline std::size_t widened_normal_neighbors(const Segmentation_options& options, std::size_t k_jets,
+                                            const Noise_readings& noise, bool smoothed, std::size_t points)
+{
+  if(options.number_of_normal_neighbors || !smoothed || !options.smoothing_noise_level ||
+     !(*options.smoothing_noise_level > 0.) || points <= k_jets)
+    return k_jets;
+  const double ratio = noise.median / *options.smoothing_noise_level;
+  const double widened = std::round(double(k_jets) * ratio * ratio);
+  return std::size_t((std::max)(double(k_jets), (std::min)(widened, double(points - 1))));
+}
+
 // Stages 0 to min(4, last_stage) on the working cloud. Throws Cancelled when the callback asks
 // to stop.
 template <typename ConcurrencyTag>
@@ -453,17 +474,19 @@ Stages_0_to_4 run_stages_0_to_4(const Working_cloud& cloud, std::size_t k, const
   const Noise_readings noise = measured_noise(r.graph);
   report.noise_level = noise.median;
   report.lower_quartile_noise_level = noise.lower_quartile;
-  const std::size_t k_normals = number_of_normal_neighbors(options.number_of_normal_neighbors, k);
+  const std::size_t k_jets = number_of_normal_neighbors(options.number_of_normal_neighbors, k);
   if(options.smoothing_noise_level)
     report.smoothing_passes =
-      smooth_while_noisy<ConcurrencyTag>(r.graph, k, k_normals, *options.smoothing_noise_level, noise);
+      smooth_while_noisy<ConcurrencyTag>(r.graph, k, k_jets, *options.smoothing_noise_level, noise);
   report.smoothed = report.smoothing_passes > 0;
   r.normals = cloud.normals;
   if(r.normals.empty())
   {
+    const std::size_t k_normals = widened_normal_neighbors(options, k_jets, noise, report.smoothed, pts.size());
     check_point_count(pts, k_normals);
     estimate_normals<ConcurrencyTag>(r.graph, k_normals, r.normals, progress.window(0.1, 0.3), cloud.viewpoint);
     report.normals_estimated = true;
+    report.normal_neighbors = k_normals;
   }
   end_stage(0, 0, 0.3);
   r.features = compute_features<ConcurrencyTag>(r.graph, r.normals, options.features);
