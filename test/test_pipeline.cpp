@@ -359,6 +359,12 @@ TEST_CASE("On a smoothed cloud the normals take neighborhoods whose radius grows
   LS::Segmentation_options never;
   never.smoothing_noise_level.reset();
   CHECK(segment(sphere(1.), 2, never).report.normal_neighbors == 16);
+  // A small cloud: the neighbors are at most all the other points.
+  const auto small = LS::generate_sample_shape<K>(LS::Sample_shape::sphere, 60, 1, 0.08);
+  const Result r = segment(small.points);
+  REQUIRE(r.report.smoothed);
+  CHECK(r.report.normal_neighbors == 59);
+  CHECK(std::count(r.labels.begin(), r.labels.end(), -1) == 0);
 }
 
 TEST_CASE("Noise does not read as relief: with the widened normals a noisy cup and table keep their parts",
