@@ -326,7 +326,7 @@ TEST_CASE("Smoothing starts only when the quietest quarter of the neighborhoods 
   CHECK(rn.report.smoothing_passes >= 1);
 }
 
-TEST_CASE("On a smoothed cloud the normals take neighborhoods whose radius grows with the noise", "[pipeline][noise]")
+TEST_CASE("On a smoothed cloud the normals take neighbors in proportion to the noise", "[pipeline][noise]")
 {
   const std::size_t n = 8000;
   const LS::Neighborhood_graph graph =
@@ -345,10 +345,9 @@ TEST_CASE("On a smoothed cloud the normals take neighborhoods whose radius grows
     INFO("sigma " << sigma << " spacings");
     const Result r = segment(sphere(sigma), 2);
     REQUIRE(r.report.smoothed);
-    // 16 neighbors at the level, their number as the square of the radius, the radius as the
-    // noise measured before smoothing.
+    // 16 neighbors at the level, in proportion to the noise measured before smoothing.
     const double ratio = r.report.noise_level / level;
-    CHECK(double(r.report.normal_neighbors) == Approx(std::round(16. * ratio * ratio)).margin(0.5));
+    CHECK(double(r.report.normal_neighbors) == Approx(std::round(16. * ratio)).margin(0.5));
     CHECK(r.report.normal_neighbors > last);
     last = r.report.normal_neighbors;
   }
@@ -367,18 +366,19 @@ TEST_CASE("On a smoothed cloud the normals take neighborhoods whose radius grows
   CHECK(std::count(r.labels.begin(), r.labels.end(), -1) == 0);
 }
 
-TEST_CASE("Noise does not read as relief: with the widened normals a noisy cup and table keep their parts",
+TEST_CASE("Noise does not read as relief: with the widened normals the noisy table and C shape keep their parts",
           "[pipeline][noise]")
 {
   // Normals fitted over the graph's 16 neighbors on noisy points tilt from neighbor to
-  // neighbor, and the tilts read as concave and convex relations that cut smooth walls into
-  // patches.
+  // neighbor, and the tilts read as concave and convex relations that cut smooth parts into
+  // patches. Noise of 1 % of the diagonal, 6,000 points.
   LS::Segmentation_options fixed;
   fixed.number_of_normal_neighbors = 16;
-  for(LS::Sample_shape shape : {LS::Sample_shape::cup, LS::Sample_shape::table})
+  const auto noisy = [](LS::Sample_shape shape) { return LS::generate_sample_shape<K>(shape, 6000, 1, 0.01); };
+  for(LS::Sample_shape shape : {LS::Sample_shape::table, LS::Sample_shape::c_shape})
   {
     INFO(LS::to_string(shape));
-    const auto cloud = LS::generate_sample_shape<K>(shape, 6000, 1, 0.01);
+    const auto cloud = noisy(shape);
     const Result widened = segment(cloud.points);
     const Result narrow = segment(cloud.points, 5, fixed);
     CHECK(widened.report.normal_neighbors > 16);
@@ -388,6 +388,18 @@ TEST_CASE("Noise does not read as relief: with the widened normals a noisy cup a
     CHECK(ri >= 0.85);
     CHECK(ri > LS::rand_index(narrow.labels, cloud.labels) + 0.1);
     CHECK(widened.segments < narrow.segments);
+  }
+  // Shapes that 16 neighbors already keep whole are kept whole. (The noisy cup falls into
+  // patches with 16 neighbors and with the widened ones alike. Neighbors growing as the square
+  // of the noise, about 200 here, keep it whole, but on the Princeton models they reach across
+  // thin walls and lose more than they gain.)
+  for(LS::Sample_shape shape : {LS::Sample_shape::snowman, LS::Sample_shape::dumbbell, LS::Sample_shape::torus})
+  {
+    INFO(LS::to_string(shape));
+    const auto cloud = noisy(shape);
+    const Result widened = segment(cloud.points);
+    CHECK(widened.segments == std::size_t(cloud.number_of_parts));
+    CHECK(LS::rand_index(widened.labels, cloud.labels) >= 0.95);
   }
 }
 

@@ -435,13 +435,14 @@ std::size_t smooth_while_noisy(Neighborhood_graph& graph, std::size_t k, std::si
   return passes;
 }
 
-// The neighbors of the jets the normals are estimated from. Noise sets the finest detail a
-// normal can resolve, so on a cloud noisy enough to be smoothed the radius of the default
-// neighborhoods grows in proportion to the noise measured before smoothing, from the
-// `k_jets` of a cloud at the smoothing level, and their number as the square of the radius.
-// The smoothing itself keeps `k_jets`: wider jets would wear thin parts and creases away.
-// A number the user gives is taken as it is, and a level of 0 (smooth any cloud) gives no
-// reference noise to scale from.
+// The neighbors of the jets the normals are estimated from. Noise sigma tilts a plane fitted
+// to k neighbors within a radius rho by about sigma / (rho sqrt(k)), that is sigma / k at a
+// given density, where rho^2 grows as k: so on a cloud noisy enough to be smoothed, the
+// neighbors grow in proportion to the noise measured before smoothing, from the `k_jets` of a
+// cloud at the smoothing level, and the normals tilt no more than there. The smoothing itself
+// keeps `k_jets`: wider jets would wear thin parts and creases away. A number the user gives
+// is taken as it is, and a level of 0 (smooth any cloud) gives no reference noise to scale
+// from.
 inline std::size_t widened_normal_neighbors(const Segmentation_options& options, std::size_t k_jets,
                                             const Noise_readings& noise, bool smoothed, std::size_t points)
 {
@@ -449,7 +450,7 @@ inline std::size_t widened_normal_neighbors(const Segmentation_options& options,
      !(*options.smoothing_noise_level > 0.) || points <= k_jets)
     return k_jets;
   const double ratio = noise.median / *options.smoothing_noise_level;
-  const double widened = std::round(double(k_jets) * ratio * ratio);
+  const double widened = std::round(double(k_jets) * ratio);
   return std::size_t((std::max)(double(k_jets), (std::min)(widened, double(points - 1))));
 }
 

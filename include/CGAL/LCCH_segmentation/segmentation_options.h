@@ -110,9 +110,10 @@ struct Segmentation_options
   /// are oriented along the neighborhood graph of `number_of_neighbors`. Default: none given,
   /// `number_of_neighbors`, at least 6; on a cloud that is smoothed (see
   /// `smoothing_noise_level`), the normals' jets then take that times
-  /// `(noise_level / smoothing_noise_level)^2` neighbors (`Segmentation_report::noise_level`,
-  /// measured before smoothing): the radius of their neighborhoods grows with the noise, so
-  /// that noise does not read as relief. A number given is used as it is.
+  /// `noise_level / smoothing_noise_level` neighbors (`Segmentation_report::noise_level`,
+  /// measured before smoothing): the tilt noise gives a fitted plane falls as its neighbors,
+  /// so the normals of a noisy cloud tilt no more than those of one at the level, and noise
+  /// does not read as relief. A number given is used as it is.
   std::optional<std::size_t> number_of_normal_neighbors;
   /// When the noise measured in the quietest quarter of the neighborhoods
   /// (`Segmentation_report::lower_quartile_noise_level`) exceeds this, stage 0 projects the
