@@ -264,17 +264,26 @@ TEST_CASE("The report measures the noise: about 0.89 sigma per spacing at the me
   CHECK(clean < 0.886 * 0.125);
 }
 
+namespace {
+
+// The generator's unit sphere, n points (seed 2), with Gaussian noise of `sigma` times the mean
+// spacing of its clean sample.
+std::vector<Point> noisy_sphere(std::size_t n, double sigma)
+{
+  const LS::Neighborhood_graph clean =
+    LS::build_neighborhood_graph(LS::generate_sample_shape<K>(LS::Sample_shape::sphere, n, 2).points);
+  const double diagonal = 2. * std::sqrt(3.); // of the unit sphere's box
+  return LS::generate_sample_shape<K>(LS::Sample_shape::sphere, n, 2, sigma * clean.mean_spacing() / diagonal).points;
+}
+
+} // namespace
+
 TEST_CASE("Smoothing repeats while the noise measured on the smoothed points exceeds the level, at most three "
           "passes; a clean cloud is not smoothed",
           "[pipeline][noise]")
 {
-  const std::size_t n = 8000;
-  const LS::Neighborhood_graph graph =
-    LS::build_neighborhood_graph(LS::generate_sample_shape<K>(LS::Sample_shape::sphere, n, 2).points);
-  const double diagonal = 2. * std::sqrt(3.); // of the unit sphere's box
   const auto passes = [&](double sigma, const LS::Segmentation_options& options) {
-    const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::sphere, n, 2, sigma * graph.mean_spacing() / diagonal);
-    const Result r = segment(cloud.points, 2, options);
+    const Result r = segment(noisy_sphere(8000, sigma), 2, options);
     CHECK(r.report.smoothed == (r.report.smoothing_passes > 0));
     return r.report.smoothing_passes;
   };
@@ -328,13 +337,7 @@ TEST_CASE("Smoothing starts only when the quietest quarter of the neighborhoods 
 
 TEST_CASE("On a smoothed cloud the normals take neighbors in proportion to the noise", "[pipeline][noise]")
 {
-  const std::size_t n = 8000;
-  const LS::Neighborhood_graph graph =
-    LS::build_neighborhood_graph(LS::generate_sample_shape<K>(LS::Sample_shape::sphere, n, 2).points);
-  const double diagonal = 2. * std::sqrt(3.); // of the unit sphere's box
-  const auto sphere = [&](double sigma) {
-    return LS::generate_sample_shape<K>(LS::Sample_shape::sphere, n, 2, sigma * graph.mean_spacing() / diagonal).points;
-  };
+  const auto sphere = [](double sigma) { return noisy_sphere(8000, sigma); };
   const LS::Segmentation_options defaults;
   const double level = *defaults.smoothing_noise_level;
   // Clean, the jets take the graph's 16 neighbors.
