@@ -17,6 +17,9 @@
 // --oracle-weights G,L adds a column "<name>+oracle_merge[gce=G,lce=L]": the oracle merge that
 // lowers 1 - RI + G GCE + L LCE instead, one point of the trade-off between the Rand index and
 // the consistency errors that a (greedy) merging of the folder's segments reaches.
+// With --cut-distances, OUT/cut_distances.md splits each column's CD by how far its cut vertices,
+// and the humans', lie from the other cut, in sample spacings sqrt(area / N) (N: --points): the
+// near bins are where the cuts run, the far ones cuts that only one side draws.
 #include "psb/dataset.h"
 #include "psb/evaluate.h"
 #include "psb/mesh.h"
@@ -30,8 +33,10 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -56,6 +61,10 @@ void usage(std::ostream& os) {
         "  --oracle-weights G,L\n"
         "                    also score each folder after the oracle merge that lowers\n"
         "                    1-RI + G GCE + L LCE (G, L >= 0; repeatable, a column each)\n"
+        "  --cut-distances   also write cut_distances.md: CD split by the distance of each cut\n"
+        "                    vertex to the other cut, in sample spacings\n"
+        "  --points N        samples per model that set the spacing sqrt(area / N) of\n"
+        "                    --cut-distances (default 20000, the runner's)\n"
         "  --threads N       worker threads over models (default: all cores)\n"
         "  -h, --help        this text\n";
 }
@@ -89,12 +98,85 @@ Weighted_oracle parse_oracle_weights(const std::string& text) {
   return w;
 }
 
+// The bins of --cut-distances, in sample spacings.
+const std::vector<double> cut_distance_bounds = {1, 2, 3, 5, 10};
+
+std::string bound_text(double b) {
+  std::ostringstream o;
+  o << b;
+  return o.str();
+}
+
+// The mean over `comparisons` of their CD parts (none when none has a value).
+std::optional<psb::CutDiscrepancyParts> mean_parts(const std::vector<psb::CutDiscrepancyParts>& comparisons) {
+  if (comparisons.empty()) return std::nullopt;
+  psb::CutDiscrepancyParts m = comparisons.front();
+  for (std::size_t c = 1; c < comparisons.size(); ++c)
+    for (std::size_t k = 0; k < m.from_a.size(); ++k) {
+      m.from_a[k] += comparisons[c].from_a[k];
+      m.from_b[k] += comparisons[c].from_b[k];
+      m.share_a[k] += comparisons[c].share_a[k];
+      m.share_b[k] += comparisons[c].share_b[k];
+    }
+  const double n = static_cast<double>(comparisons.size());
+  for (auto* v : {&m.from_a, &m.from_b, &m.share_a, &m.share_b})
+    for (double& x : *v) x /= n;
+  return m;
+}
+
+// `s` against every human segmentation of `d` but the one at `skip` (none: SIZE_MAX).
+std::optional<psb::CutDiscrepancyParts> model_parts(const psb::ModelData& d, const psb::Segmentation& s,
+                                                     std::size_t skip, double spacing) {
+  std::vector<double> bounds;
+  for (double b : cut_distance_bounds) bounds.push_back(b * spacing);
+  std::vector<psb::CutDiscrepancyParts> all;
+  for (std::size_t h = 0; h < d.humans.size(); ++h)
+    if (h != skip)
+      if (auto p = psb::cut_discrepancy_parts(d.context, s, d.humans[h], bounds)) all.push_back(std::move(*p));
+  return mean_parts(all);
+}
+
+void write_cut_distances(const std::string& path, const std::vector<std::string>& names,
+                         const std::vector<std::vector<psb::CutDiscrepancyParts>>& per_column, std::size_t points) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << "# CD by the distance of each cut vertex to the other cut\n\n"
+      << "Distances along mesh edges, in sample spacings sqrt(area / " << points
+      << ") of each model; mean over the models with a CD value (and, per model, over the comparisons "
+         "with the humans). \"Its own\": the column's cut vertices, measured to the human's cut; "
+         "\"the humans'\": a human's cut vertices, measured to the column's. Each part is that bin's "
+         "share of CD; the parts of a column sum to its CD.\n";
+  for (std::size_t m = 0; m < names.size(); ++m) {
+    const auto mean = mean_parts(per_column[m]);
+    out << "\n## " << names[m] << " (" << per_column[m].size() << " models)\n\n";
+    if (!mean) continue;
+    out << "| distance | CD part: its own | its vertices | CD part: the humans' | their vertices |\n"
+        << "|---|---|---|---|---|\n";
+    double total = 0;
+    char row[256];
+    for (std::size_t k = 0; k < mean->from_a.size(); ++k) {
+      const std::string label = k == 0 ? "<= " + bound_text(cut_distance_bounds[0])
+                                : k < cut_distance_bounds.size()
+                                    ? bound_text(cut_distance_bounds[k - 1]) + " to " +
+                                          bound_text(cut_distance_bounds[k])
+                                    : "> " + bound_text(cut_distance_bounds.back());
+      std::snprintf(row, sizeof row, "| %s | %.4f | %.3f | %.4f | %.3f |\n", label.c_str(), mean->from_a[k],
+                    mean->share_a[k], mean->from_b[k], mean->share_b[k]);
+      out << row;
+      total += mean->from_a[k] + mean->from_b[k];
+    }
+    std::snprintf(row, sizeof row, "\nCD: %.4f\n", total);
+    out << row;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   psb::Data_folders data;
   std::string out_dir, selection = "all";
-  bool human = false, oracle = false;
+  bool human = false, oracle = false, cut_distances = false;
+  std::size_t points = 20000;
   std::vector<Folder> folders;
   std::vector<Weighted_oracle> weighted;
   unsigned threads = 0;
@@ -116,6 +198,11 @@ int main(int argc, char** argv) {
         selection = value();
       } else if (a == "--human") {
         human = true;
+      } else if (a == "--cut-distances") {
+        cut_distances = true;
+      } else if (a == "--points") {
+        points = static_cast<std::size_t>(std::stoul(value()));
+        if (points == 0) throw std::invalid_argument("--points must be positive");
       } else if (a == "--oracle-merge") {
         oracle = true;
       } else if (a == "--oracle-weights") {
@@ -162,6 +249,7 @@ int main(int argc, char** argv) {
       std::optional<psb::ModelScores> human;
       std::vector<std::optional<psb::ModelScores>> folders;
       std::vector<std::string> warnings;
+      std::vector<std::optional<psb::CutDiscrepancyParts>> parts;  // Human, then the folders
     };
     const auto per_model = psb::for_each_model(
         models,
@@ -170,17 +258,27 @@ int main(int argc, char** argv) {
           const psb::ModelData d = psb::load_model(data, id);
           if (d.humans.empty()) r.warnings.push_back("model " + std::to_string(id) + ": no human segmentation");
           if (human) r.human = psb::score_humans(d);
+          const double spacing = std::sqrt(d.context.total_area / static_cast<double>(points));
+          if (cut_distances && human) {
+            std::vector<psb::CutDiscrepancyParts> all;
+            for (std::size_t h = 0; h < d.humans.size(); ++h)
+              if (auto p = model_parts(d, d.humans[h], h, spacing)) all.push_back(std::move(*p));
+            r.parts.push_back(mean_parts(all));
+          }
           for (const auto& f : folders) {
             const std::string path = (std::filesystem::path(f.dir) / (std::to_string(id) + ".seg")).string();
             if (!std::filesystem::exists(path)) {
               r.warnings.push_back(f.name + ": no " + path);
               r.folders.emplace_back();
+              if (cut_distances) r.parts.emplace_back();
               if (oracle) r.folders.emplace_back();
               for (std::size_t w = 0; w < weighted.size(); ++w) r.folders.emplace_back();
               continue;
             }
             const std::vector<int> labels = psb::read_seg(path, d.context.num_faces);
             r.folders.emplace_back(psb::score_against_humans(d, labels));
+            if (cut_distances)
+              r.parts.push_back(model_parts(d, psb::prepare(d.context, labels), std::size_t(-1), spacing));
             if (oracle) {
               if (d.humans.empty())
                 r.folders.emplace_back();
@@ -225,6 +323,18 @@ int main(int argc, char** argv) {
     const std::string md = (std::filesystem::path(out_dir) / "summary.md").string();
     psb::write_csv(csv, methods);
     psb::write_markdown(md, methods);
+    if (cut_distances) {
+      std::vector<std::string> names;
+      if (human) names.push_back("Human");
+      for (const auto& f : folders) names.push_back(f.name);
+      std::vector<std::vector<psb::CutDiscrepancyParts>> per_column(names.size());
+      for (const auto& r : per_model)
+        for (std::size_t m = 0; m < r.parts.size(); ++m)
+          if (r.parts[m]) per_column[m].push_back(*r.parts[m]);
+      const std::string path = (std::filesystem::path(out_dir) / "cut_distances.md").string();
+      write_cut_distances(path, names, per_column, points);
+      std::printf("wrote %s\n", path.c_str());
+    }
 
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("%zu models scored in %.2f s (%zu warnings); wrote %s and %s\n", models.size(), seconds, warnings,

@@ -188,6 +188,46 @@ TEST_CASE("psb: cube, top vs bottom", "[psb]") {
   check_same(psb::compare(c.mesh, by_side(c, {1, 1, 1, 1, 1, 0}), by_side(c, {1, 1, 1, 1, 0, 1})), s);
 }
 
+TEST_CASE("psb: CD split by the distance of each cut vertex to the other cut", "[psb]") {
+  const Cube c = cube();
+  const psb::MeshContext ctx(c.mesh);
+  // a: the top, the -x side and the rest; b: the top and the rest. a's cut vertices are the z = 1
+  // square (4, 5, 6, 7), on b's cut, and the -x side's 0 and 2, one vertical edge below it; b's
+  // are 4, 5, 6, 7, on a's. CD = (0 + 1 + 1) / (6 + 4) / radius.
+  const psb::Segmentation a = psb::prepare(ctx, by_side(c, {2, 1, 1, 1, 1, 0}));
+  const psb::Segmentation b = psb::prepare(ctx, by_side(c, {1, 1, 1, 1, 1, 0}));
+  REQUIRE(psb::cut_discrepancy(ctx, a, b).has_value());
+  CHECK(*psb::cut_discrepancy(ctx, a, b) == Approx(0.2 / cube_radius));
+
+  const auto parts = psb::cut_discrepancy_parts(ctx, a, b, {0.5, 2.0});
+  REQUIRE(parts.has_value());
+  REQUIRE(parts->from_a.size() == 3);
+  // On the other cut: the four vertices of each side, at no cost.
+  CHECK(parts->share_a[0] == Approx(0.4));
+  CHECK(parts->share_b[0] == Approx(0.4));
+  CHECK(parts->from_a[0] == 0.0);
+  // One edge away: a's two extra vertices carry the whole CD.
+  CHECK(parts->share_a[1] == Approx(0.2));
+  CHECK(parts->from_a[1] == Approx(0.2 / cube_radius));
+  CHECK(parts->share_b[1] == 0.0);
+  CHECK(parts->from_a[2] == 0.0);
+  CHECK(parts->share_a[2] + parts->share_b[2] == 0.0);
+
+  // With the bins swapped the same terms land in the other side's vectors.
+  const auto swapped = psb::cut_discrepancy_parts(ctx, b, a, {0.5, 2.0});
+  REQUIRE(swapped.has_value());
+  CHECK(swapped->from_b[1] == Approx(parts->from_a[1]));
+  CHECK(swapped->share_a[0] == Approx(parts->share_b[0]));
+
+  // A single bin holds everything; no cut on one side gives no value, like CD.
+  const auto one = psb::cut_discrepancy_parts(ctx, a, b, {});
+  REQUIRE(one.has_value());
+  CHECK(one->from_a[0] + one->from_b[0] == Approx(*psb::cut_discrepancy(ctx, a, b)));
+  const psb::Segmentation whole = psb::prepare(ctx, std::vector<int>(12, 0));
+  CHECK_FALSE(psb::cut_discrepancy_parts(ctx, a, whole, {1.0}).has_value());
+  CHECK_THROWS_AS(psb::cut_discrepancy_parts(ctx, a, b, {2.0, 0.5}), std::invalid_argument);
+}
+
 TEST_CASE("psb: cube, two vs three segments (a refinement)", "[psb]") {
   const Cube c = cube();
   const psb::MeshContext ctx(c.mesh);
@@ -291,6 +331,18 @@ TEST_CASE("psb: identical segmentations score 0, symmetric metrics are symmetric
       const psb::Scores ba = psb::compare(ctx, b, a);
       REQUIRE(ab.cd.has_value() == ba.cd.has_value());
       if (ab.cd) CHECK(*ab.cd == Approx(*ba.cd));
+      // CD's parts by distance add up to it.
+      const auto parts = psb::cut_discrepancy_parts(ctx, a, b, {0.5, 1.0, 1.5});
+      REQUIRE(parts.has_value() == ab.cd.has_value());
+      if (parts) {
+        double cd = 0, share = 0;
+        for (std::size_t k = 0; k < 4; ++k) {
+          cd += parts->from_a[k] + parts->from_b[k];
+          share += parts->share_a[k] + parts->share_b[k];
+        }
+        CHECK(cd == Approx(*ab.cd));
+        CHECK(share == Approx(1.0));
+      }
       CHECK(ab.hd == Approx(ba.hd));
       CHECK(ab.rm == Approx(ba.rf));  // the directional ones swap
       CHECK(ab.rf == Approx(ba.rm));

@@ -244,6 +244,50 @@ inline std::optional<double> cut_discrepancy(const MeshContext& ctx, const Segme
   return sum / static_cast<double>(count) / ctx.average_radius;
 }
 
+/// CD split by how far each cut vertex lies from the other side's cut: a diagnostic of how much
+/// of the discrepancy is where the two cuts run (distances of a few sample spacings) and how much
+/// is cuts that only one side has (distances of many). Bin k holds the vertices at a distance d
+/// with bounds[k-1] < d <= bounds[k], the last bin those above bounds.back() (bounds increasing).
+struct CutDiscrepancyParts {
+  std::vector<double> from_a, from_b;          ///< per bin, that side's vertices' share of CD
+  std::vector<double> share_a, share_b;        ///< per bin, that side's share of all cut vertices
+};
+
+/// The terms of cut_discrepancy(ctx, a, b) by bin: the four vectors have bounds.size() + 1
+/// entries, and from_a and from_b together sum to the CD, share_a and share_b to 1. std::nullopt
+/// exactly when cut_discrepancy() has no value.
+inline std::optional<CutDiscrepancyParts> cut_discrepancy_parts(const MeshContext& ctx, const Segmentation& a,
+                                                                const Segmentation& b,
+                                                                const std::vector<double>& bounds) {
+  if (!std::is_sorted(bounds.begin(), bounds.end()))
+    throw std::invalid_argument("psb::cut_discrepancy_parts: the bounds must increase");
+  if (!a.has_cut() || !b.has_cut()) return std::nullopt;
+  if (a.distance_to_cut.empty() || b.distance_to_cut.empty())
+    throw std::invalid_argument("psb::cut_discrepancy_parts: segmentation prepared without distances");
+  CutDiscrepancyParts p;
+  for (auto* v : {&p.from_a, &p.from_b, &p.share_a, &p.share_b}) v->assign(bounds.size() + 1, 0.0);
+  std::size_t count = 0;
+  const auto add = [&](const Segmentation& from, const Segmentation& to, std::vector<double>& sum,
+                       std::vector<double>& number) {
+    for (int v : from.cut_vertices) {
+      const double d = to.distance_to_cut[v];
+      if (!std::isfinite(d)) continue;
+      const std::size_t k = static_cast<std::size_t>(std::lower_bound(bounds.begin(), bounds.end(), d) - bounds.begin());
+      sum[k] += d;
+      number[k] += 1;
+      ++count;
+    }
+  };
+  add(a, b, p.from_a, p.share_a);
+  add(b, a, p.from_b, p.share_b);
+  if (count == 0 || !(ctx.average_radius > 0)) return std::nullopt;
+  for (auto* v : {&p.from_a, &p.from_b})
+    for (double& x : *v) x /= static_cast<double>(count) * ctx.average_radius;
+  for (auto* v : {&p.share_a, &p.share_b})
+    for (double& x : *v) x /= static_cast<double>(count);
+  return p;
+}
+
 // ------------------------------------------------------------------------------------------
 // Contingency table (overlaps of the segments of two labellings)
 // ------------------------------------------------------------------------------------------
