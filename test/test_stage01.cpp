@@ -532,6 +532,34 @@ TEST_CASE("With a viewpoint, the normals of a one-sided scan face the scanner, w
   CHECK_THROWS_WITH(normals_from(Vector(0., 0., 0.), Point(std::nan(""), 0., 0.)), Catch::Contains("is not finite"));
 }
 
+TEST_CASE("Without a viewpoint, the normals of a one-sided scan face the scanner: its surface bends away from them",
+          "[stage0][normals][scan]")
+{
+  // Every generator shape scanned from 14 positions round it, half above and half below. Seen
+  // from below, the table is its flat top's underside and the legs' sides: an open surface that
+  // a vote by the divergence theorem oriented away from the scanner.
+  for(int s = 0; s <= int(LS::Sample_shape::cup); ++s)
+    for(int v = 0; v < 14; ++v)
+    {
+      const double azimuth = 2. * CGAL_PI * double(v) / 7., elevation = v % 2 ? 0.9 : -0.5;
+      LS::Scan_options<K> scan;
+      scan.viewpoints = {Point(3.5 * std::cos(azimuth) * std::cos(elevation),
+                               3.5 * std::sin(azimuth) * std::cos(elevation), 3.5 * std::sin(elevation))};
+      scan.resolution = 100;
+      const auto cloud = LS::scan_sample_shape(LS::Sample_shape(s), scan, 3);
+      INFO(LS::to_string(LS::Sample_shape(s)) << " seen from " << scan.viewpoints[0]);
+      REQUIRE(cloud.points.size() > 500);
+      Pwn_vector pts;
+      for(const Point& p : cloud.points)
+        pts.emplace_back(p, Vector(0., 0., 0.));
+      LS::estimate_normals(pts, pwn_parameters());
+      std::size_t facing = 0;
+      for(std::size_t i = 0; i < pts.size(); ++i)
+        facing += pts[i].second * cloud.normals[i] > 0.; // the scan's exact normals face the scanner
+      CHECK(double(facing) / double(pts.size()) >= 0.99);
+    }
+}
+
 TEST_CASE("estimate_normals on the graph of stage 0 gives the normals it gives alone", "[stage0][normals]")
 {
   const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::snowman, 3000, 4);

@@ -37,18 +37,20 @@ namespace LCCH_segmentation {
 namespace internal {
 
 // Flips, per connected component of `graph`, all normals when they point inward. The test is
-// the divergence theorem: for a closed surface with outward normals, the integral of
-// n . (p - c) over the surface is three times the enclosed volume, positive whatever the point
-// c, so it holds for shapes whose centroid lies outside them (a torus, a "C"). Each point
-// stands for the area pi * spacing^2 around it, so uneven sampling does not bias the vote.
+// the sign of the surface's bending: seen from outside, a solid's surface bends away from its
+// normals more than toward them (its total mean curvature is positive, on a closed surface as on
+// the part of it a scan sees, whose silhouette bends away from the scanner), so with outward
+// normals the relation values (n_i - n_j) . (p_i - p_j) / |p_i - p_j| of stage 1 sum to a
+// positive number, and flipping every normal negates each of them. Each point's relations weigh
+// its spacing, so that a dense patch does not outvote a sparse one of the same area.
 inline void orient_outward(const std::vector<Point>& points, const Neighborhood_graph& graph,
                            std::vector<Vector>& normals)
 {
   std::vector<std::size_t> component;
   const std::size_t count = graph.connected_components(component);
-  // Far outliers do not vote: one point 1,000 sizes away stands for a million times the area of
-  // a point of the shape, and its normal would decide the shape's orientation. A component of
-  // outliers only votes with all its points.
+  // Far outliers do not vote: a point 1,000 sizes away weighs a thousand points of the shape,
+  // and its relations would decide the shape's orientation. A component of outliers only votes
+  // with all its points.
   std::vector<char> voter = isolated_points(graph, 20.);
   std::vector<char> has_inlier(count, 0);
   for(std::size_t i = 0; i < points.size(); ++i)
@@ -56,30 +58,24 @@ inline void orient_outward(const std::vector<Point>& points, const Neighborhood_
       has_inlier[component[i]] = 1;
   for(std::size_t i = 0; i < points.size(); ++i)
     voter[i] = !voter[i] || !has_inlier[component[i]];
-  std::vector<double> weight(count, 0.), cx(count, 0.), cy(count, 0.), cz(count, 0.);
+  std::vector<double> bending(count, 0.);
   for(std::size_t i = 0; i < points.size(); ++i)
   {
     if(!voter[i])
       continue;
-    const double a = graph.spacing(i) * graph.spacing(i) + 1e-300;
-    const std::size_t c = component[i];
-    weight[c] += a;
-    cx[c] += a * points[i].x();
-    cy[c] += a * points[i].y();
-    cz[c] += a * points[i].z();
-  }
-  std::vector<double> flux(count, 0.);
-  for(std::size_t i = 0; i < points.size(); ++i)
-  {
-    if(!voter[i])
-      continue;
-    const std::size_t c = component[i];
-    const Point centroid(cx[c] / weight[c], cy[c] / weight[c], cz[c] / weight[c]);
-    const double a = graph.spacing(i) * graph.spacing(i);
-    flux[c] += a * (normals[i] * (points[i] - centroid));
+    double sum = 0.;
+    for(std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e)
+    {
+      const std::size_t j = graph.target(e);
+      const Vector d = points[i] - points[j];
+      const double length = std::sqrt(d.squared_length());
+      if(length > 0.)
+        sum += ((normals[i] - normals[j]) * d) / length;
+    }
+    bending[component[i]] += graph.spacing(i) * sum;
   }
   for(std::size_t i = 0; i < points.size(); ++i)
-    if(flux[component[i]] < 0.)
+    if(bending[component[i]] < 0.)
       normals[i] = -normals[i];
 }
 
@@ -398,11 +394,13 @@ void prepare_normal_map(CGAL::Point_set_3<P, V>& points)
   by propagation along a minimum spanning tree of the kNN graph (BGL's Kruskal), as
   `CGAL::mst_orient_normals()` does but with edges that leave the tangent planes penalized, so
   that the orientation does not jump across thin walls; then one outward flip per connected
-  component of the neighborhood graph, decided by the divergence theorem: the area-weighted sum of
-  \f$n_i \cdot (p_i - c)\f$ over a closed surface is three times its volume, positive for
-  outward normals whatever the reference point \f$c\f$, so the rule holds for shapes whose
-  centroid lies outside them (a torus, a "C"). On an open surface the flip is a majority vote
-  with no guarantee.
+  component of the neighborhood graph, decided by the surface's bending: with outward normals a
+  solid's surface bends away from them more than toward them, on a closed surface as on the part of
+  it that a scan sees, so the relation values \f$(n_i - n_j) \cdot (p_i - p_j) / |p_i - p_j|\f$ of
+  the graph's edges (stage 1's), each point's weighted by its spacing, sum to a positive number.
+  The rule holds for shapes whose centroid lies outside them (a torus, a "C") and for one-sided
+  views of solids; it fails on a surface seen from inside (a room, a bowl from within), for which
+  the `viewpoint` is the guarantee.
 
   This function does not report progress: it reads no `callback`.
 
@@ -445,7 +443,7 @@ void prepare_normal_map(CGAL::Point_set_3<P, V>& points)
       \cgalParamDescription{the position a scan was taken from: the normals of each connected part
                             point toward it instead of outward of a closed surface}
       \cgalParamType{a `Point_3` of any CGAL kernel, with finite coordinates}
-      \cgalParamDefault{none: outward, by the divergence test}
+      \cgalParamDefault{none: outward, by the bending vote}
     \cgalParamNEnd
     \cgalParamNBegin{geom_traits}
       \cgalParamDescription{the kernel whose `Vector_3` is the type of the normals written to
@@ -519,7 +517,7 @@ void estimate_normals(PointRange& points, const NamedParameters& np = parameters
       \cgalParamDescription{the position a scan was taken from: the normals of each connected part
                             point toward it instead of outward of a closed surface}
       \cgalParamType{a `Point_3` of any CGAL kernel, with finite coordinates}
-      \cgalParamDefault{none: outward, by the divergence test}
+      \cgalParamDefault{none: outward, by the bending vote}
     \cgalParamNEnd
     \cgalParamNBegin{geom_traits}
       \cgalParamDescription{the kernel whose `Vector_3` is the type of the normals written to

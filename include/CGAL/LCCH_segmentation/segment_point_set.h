@@ -632,8 +632,8 @@ Segmentation_options segmentation_options(const NamedParameters& np)
                             (per connected part of the cloud) instead of outward of a closed
                             surface; normals given with the points are taken as they are}
       \cgalParamType{a `Point_3` of any CGAL kernel, with finite coordinates}
-      \cgalParamDefault{none: each part's normals point outward by the divergence test, right for
-                        closed surfaces and for most one-sided views}
+      \cgalParamDefault{none: each part's normals point outward by the bending vote of
+                        `estimate_normals()`, right for closed surfaces and for one-sided views of solids}
     \cgalParamNEnd
     \cgalParamNBegin{geom_traits}
       \cgalParamDescription{unused: every stage runs in double precision on a copy of the positions
