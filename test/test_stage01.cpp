@@ -156,6 +156,20 @@ Normal_quality normal_quality(LS::Sample_shape shape, std::size_t n, unsigned in
   return q;
 }
 
+// The share of the points of `cloud` whose normal, estimated without the exact ones, lies on
+// the side of the exact one.
+double share_oriented(const LS::Labeled_point_cloud<K>& cloud)
+{
+  Pwn_vector pts;
+  for(const Point& p : cloud.points)
+    pts.emplace_back(p, Vector(0., 0., 0.));
+  LS::estimate_normals(pts, pwn_parameters());
+  std::size_t oriented = 0;
+  for(std::size_t i = 0; i < pts.size(); ++i)
+    oriented += pts[i].second * cloud.normals[i] > 0.;
+  return double(oriented) / double(pts.size());
+}
+
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -442,15 +456,7 @@ TEST_CASE("Normals do not flip across a thin wall: the cup, with noise", "[stage
   // The cup's wall is 0.08 thick, about two sample spacings at 10,000 points: the two sides
   // are kNN neighbors with parallel normals. An orientation tree that crosses the wall flips
   // whole regions (CGAL's mst_orient_normals oriented 60 % of these points correctly).
-  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::cup, 10000, 1, 0.002);
-  Pwn_vector pts;
-  for(const Point& p : cloud.points)
-    pts.emplace_back(p, Vector(0., 0., 0.));
-  LS::estimate_normals(pts, pwn_parameters());
-  std::size_t oriented = 0;
-  for(std::size_t i = 0; i < pts.size(); ++i)
-    oriented += pts[i].second * cloud.normals[i] > 0.;
-  CHECK(double(oriented) / double(pts.size()) >= 0.99);
+  CHECK(share_oriented(LS::generate_sample_shape<K>(LS::Sample_shape::cup, 10000, 1, 0.002)) >= 0.99);
 }
 
 TEST_CASE("Every disconnected object gets outward normals", "[stage0][normals]")
@@ -549,14 +555,7 @@ TEST_CASE("Without a viewpoint, the normals of a one-sided scan face the scanner
       const auto cloud = LS::scan_sample_shape(LS::Sample_shape(s), scan, 3);
       INFO(LS::to_string(LS::Sample_shape(s)) << " seen from " << scan.viewpoints[0]);
       REQUIRE(cloud.points.size() > 500);
-      Pwn_vector pts;
-      for(const Point& p : cloud.points)
-        pts.emplace_back(p, Vector(0., 0., 0.));
-      LS::estimate_normals(pts, pwn_parameters());
-      std::size_t facing = 0;
-      for(std::size_t i = 0; i < pts.size(); ++i)
-        facing += pts[i].second * cloud.normals[i] > 0.; // the scan's exact normals face the scanner
-      CHECK(double(facing) / double(pts.size()) >= 0.99);
+      CHECK(share_oriented(cloud) >= 0.99); // the scan's exact normals face the scanner
     }
 }
 
