@@ -38,11 +38,12 @@ namespace internal {
 
 // Flips, per connected component of `graph`, all normals when they point inward. The test is
 // the sign of the surface's bending: seen from outside, a solid's surface bends away from its
-// normals more than toward them (its total mean curvature is positive, on a closed surface as on
-// the part of it a scan sees, whose silhouette bends away from the scanner), so with outward
-// normals the relation values (n_i - n_j) . (p_i - p_j) / |p_i - p_j| of stage 1 sum to a
-// positive number, and flipping every normal negates each of them. Each point's relations weigh
-// its spacing, so that a dense patch does not outvote a sparse one of the same area.
+// normals more than toward them (its total mean curvature is positive: always where it is
+// convex, and on closed shapes unless deep pits riddle them; on the part of a solid a scan sees,
+// the silhouette bends away from the scanner), so with outward normals the relation values
+// (n_i - n_j) . (p_i - p_j) / |p_i - p_j| of stage 1 sum to a positive number, and flipping
+// every normal negates each of them. Each point's relations weigh its spacing, so that a dense
+// patch does not outvote a sparse one of the same area.
 inline void orient_outward(const std::vector<Point>& points, const Neighborhood_graph& graph,
                            std::vector<Vector>& normals)
 {
