@@ -124,9 +124,11 @@ std::optional<psb::CutDiscrepancyParts> mean_parts(const std::vector<psb::CutDis
   return m;
 }
 
-// `s` against every human segmentation of `d` but the one at `skip` (none: SIZE_MAX).
+// `s` against every human segmentation of `d` but the one at `skip` (none: SIZE_MAX), with
+// the spacing of `points` samples on the mesh.
 std::optional<psb::CutDiscrepancyParts> model_parts(const psb::ModelData& d, const psb::Segmentation& s,
-                                                     std::size_t skip, double spacing) {
+                                                     std::size_t skip, std::size_t points) {
+  const double spacing = std::sqrt(d.context.total_area / static_cast<double>(points));
   std::vector<double> bounds;
   for (double b : cut_distance_bounds) bounds.push_back(b * spacing);
   std::vector<psb::CutDiscrepancyParts> all;
@@ -136,8 +138,22 @@ std::optional<psb::CutDiscrepancyParts> model_parts(const psb::ModelData& d, con
   return mean_parts(all);
 }
 
+// Human mode: every human segmentation against the other ones, as psb::score_humans().
+std::optional<psb::CutDiscrepancyParts> humans_parts(const psb::ModelData& d, std::size_t points) {
+  std::vector<psb::CutDiscrepancyParts> all;
+  for (std::size_t h = 0; h < d.humans.size(); ++h)
+    if (auto p = model_parts(d, d.humans[h], h, points)) all.push_back(std::move(*p));
+  return mean_parts(all);
+}
+
+// `per_model[i][m]`: model i's parts for column m (none without a value).
 void write_cut_distances(const std::string& path, const std::vector<std::string>& names,
-                         const std::vector<std::vector<psb::CutDiscrepancyParts>>& per_column, std::size_t points) {
+                         const std::vector<std::vector<std::optional<psb::CutDiscrepancyParts>>>& per_model,
+                         std::size_t points) {
+  std::vector<std::vector<psb::CutDiscrepancyParts>> per_column(names.size());
+  for (const auto& model : per_model)
+    for (std::size_t m = 0; m < model.size(); ++m)
+      if (model[m]) per_column[m].push_back(*model[m]);
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   out << "# CD by the distance of each cut vertex to the other cut\n\n"
@@ -258,13 +274,7 @@ int main(int argc, char** argv) {
           const psb::ModelData d = psb::load_model(data, id);
           if (d.humans.empty()) r.warnings.push_back("model " + std::to_string(id) + ": no human segmentation");
           if (human) r.human = psb::score_humans(d);
-          const double spacing = std::sqrt(d.context.total_area / static_cast<double>(points));
-          if (cut_distances && human) {
-            std::vector<psb::CutDiscrepancyParts> all;
-            for (std::size_t h = 0; h < d.humans.size(); ++h)
-              if (auto p = model_parts(d, d.humans[h], h, spacing)) all.push_back(std::move(*p));
-            r.parts.push_back(mean_parts(all));
-          }
+          if (cut_distances && human) r.parts.push_back(humans_parts(d, points));
           for (const auto& f : folders) {
             const std::string path = (std::filesystem::path(f.dir) / (std::to_string(id) + ".seg")).string();
             if (!std::filesystem::exists(path)) {
@@ -278,7 +288,7 @@ int main(int argc, char** argv) {
             const std::vector<int> labels = psb::read_seg(path, d.context.num_faces);
             r.folders.emplace_back(psb::score_against_humans(d, labels));
             if (cut_distances)
-              r.parts.push_back(model_parts(d, psb::prepare(d.context, labels), std::size_t(-1), spacing));
+              r.parts.push_back(model_parts(d, psb::prepare(d.context, labels), std::size_t(-1), points));
             if (oracle) {
               if (d.humans.empty())
                 r.folders.emplace_back();
@@ -327,12 +337,10 @@ int main(int argc, char** argv) {
       std::vector<std::string> names;
       if (human) names.push_back("Human");
       for (const auto& f : folders) names.push_back(f.name);
-      std::vector<std::vector<psb::CutDiscrepancyParts>> per_column(names.size());
-      for (const auto& r : per_model)
-        for (std::size_t m = 0; m < r.parts.size(); ++m)
-          if (r.parts[m]) per_column[m].push_back(*r.parts[m]);
+      std::vector<std::vector<std::optional<psb::CutDiscrepancyParts>>> parts;
+      for (const auto& r : per_model) parts.push_back(r.parts);
       const std::string path = (std::filesystem::path(out_dir) / "cut_distances.md").string();
-      write_cut_distances(path, names, per_column, points);
+      write_cut_distances(path, names, parts, points);
       std::printf("wrote %s\n", path.c_str());
     }
 
