@@ -186,173 +186,189 @@ void write_cut_distances(const std::string& path, const std::vector<std::string>
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// What the command line asks for.
+struct Score_options {
   psb::Data_folders data;
   std::string out_dir, selection = "all";
-  bool human = false, oracle = false, cut_distances = false;
+  bool help = false, human = false, oracle = false, cut_distances = false;
   std::size_t points = 20000;
   std::vector<Folder> folders;
   std::vector<Weighted_oracle> weighted;
   unsigned threads = 0;
-  try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      const auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument("missing value after " + a);
-        return argv[++i];
-      };
-      if (a == "-h" || a == "--help") {
-        usage(std::cout);
-        return 0;
-      } else if (a == "--data") {
-        data.dirs.push_back(value());
-      } else if (a == "--out") {
-        out_dir = value();
-      } else if (a == "--models") {
-        selection = value();
-      } else if (a == "--human") {
-        human = true;
-      } else if (a == "--cut-distances") {
-        cut_distances = true;
-      } else if (a == "--points") {
-        points = static_cast<std::size_t>(std::stoul(value()));
-        if (points == 0) throw std::invalid_argument("--points must be positive");
-      } else if (a == "--oracle-merge") {
-        oracle = true;
-      } else if (a == "--oracle-weights") {
-        Weighted_oracle w = parse_oracle_weights(value());
-        for (const auto& x : weighted)
-          if (x.weights.gce == w.weights.gce && x.weights.lce == w.weights.lce)
-            throw std::invalid_argument("--oracle-weights " + w.suffix.substr(w.suffix.find('[')) + " given twice");
-        weighted.push_back(std::move(w));
-      } else if (a == "--seg-folder") {
-        const std::string d = value();
-        folders.push_back({d, std::filesystem::path(d).lexically_normal().filename().string()});
-        if (folders.back().name.empty() || folders.back().name == ".")
-          folders.back().name = std::filesystem::path(d).lexically_normal().parent_path().filename().string();
-      } else if (a == "--method") {
-        const std::string n = value();
-        if (folders.empty()) throw std::invalid_argument("--method must follow a --seg-folder");
-        folders.back().name = n;
-      } else if (a == "--threads") {
-        threads = static_cast<unsigned>(std::stoul(value()));
-      } else {
-        throw std::invalid_argument("unknown argument '" + a + "'");
-      }
+};
+
+// Throws std::invalid_argument, naming the argument, on a bad command line.
+Score_options parse_arguments(int argc, char** argv) {
+  Score_options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument("missing value after " + a);
+      return argv[++i];
+    };
+    if (a == "-h" || a == "--help") {
+      o.help = true;
+      return o;
+    } else if (a == "--data") {
+      o.data.dirs.push_back(value());
+    } else if (a == "--out") {
+      o.out_dir = value();
+    } else if (a == "--models") {
+      o.selection = value();
+    } else if (a == "--human") {
+      o.human = true;
+    } else if (a == "--cut-distances") {
+      o.cut_distances = true;
+    } else if (a == "--points") {
+      o.points = static_cast<std::size_t>(std::stoul(value()));
+      if (o.points == 0) throw std::invalid_argument("--points must be positive");
+    } else if (a == "--oracle-merge") {
+      o.oracle = true;
+    } else if (a == "--oracle-weights") {
+      Weighted_oracle w = parse_oracle_weights(value());
+      for (const auto& x : o.weighted)
+        if (x.weights.gce == w.weights.gce && x.weights.lce == w.weights.lce)
+          throw std::invalid_argument("--oracle-weights " + w.suffix.substr(w.suffix.find('[')) + " given twice");
+      o.weighted.push_back(std::move(w));
+    } else if (a == "--seg-folder") {
+      const std::string d = value();
+      o.folders.push_back({d, std::filesystem::path(d).lexically_normal().filename().string()});
+      if (o.folders.back().name.empty() || o.folders.back().name == ".")
+        o.folders.back().name = std::filesystem::path(d).lexically_normal().parent_path().filename().string();
+    } else if (a == "--method") {
+      const std::string n = value();
+      if (o.folders.empty()) throw std::invalid_argument("--method must follow a --seg-folder");
+      o.folders.back().name = n;
+    } else if (a == "--threads") {
+      o.threads = static_cast<unsigned>(std::stoul(value()));
+    } else {
+      throw std::invalid_argument("unknown argument '" + a + "'");
     }
-    if (data.empty()) throw std::invalid_argument("--data is required");
-    if (out_dir.empty()) throw std::invalid_argument("--out is required");
-    if (!human && folders.empty()) throw std::invalid_argument("give --human and/or --seg-folder DIR");
-    if (oracle && folders.empty()) throw std::invalid_argument("--oracle-merge needs a --seg-folder");
-    if (!weighted.empty() && folders.empty()) throw std::invalid_argument("--oracle-weights needs a --seg-folder");
+  }
+  if (o.data.empty()) throw std::invalid_argument("--data is required");
+  if (o.out_dir.empty()) throw std::invalid_argument("--out is required");
+  if (!o.human && o.folders.empty()) throw std::invalid_argument("give --human and/or --seg-folder DIR");
+  if (o.oracle && o.folders.empty()) throw std::invalid_argument("--oracle-merge needs a --seg-folder");
+  if (!o.weighted.empty() && o.folders.empty()) throw std::invalid_argument("--oracle-weights needs a --seg-folder");
+  return o;
+}
+
+// One model's scores: the humans', then per folder its own and its oracle merges' (each empty
+// when the folder has no file for the model), and with --cut-distances the CD parts of the
+// humans and of every folder.
+struct Model_scores {
+  std::optional<psb::ModelScores> human;
+  std::vector<std::optional<psb::ModelScores>> folders;
+  std::vector<std::string> warnings;
+  std::vector<std::optional<psb::CutDiscrepancyParts>> parts;  // Human, then the folders
+};
+
+Model_scores score_model(const Score_options& o, int id) {
+  Model_scores r;
+  const psb::ModelData d = psb::load_model(o.data, id);
+  if (d.humans.empty()) r.warnings.push_back("model " + std::to_string(id) + ": no human segmentation");
+  if (o.human) r.human = psb::score_humans(d);
+  if (o.cut_distances && o.human) r.parts.push_back(humans_parts(d, o.points));
+  for (const auto& f : o.folders) {
+    const std::string path = (std::filesystem::path(f.dir) / (std::to_string(id) + ".seg")).string();
+    if (!std::filesystem::exists(path)) {
+      r.warnings.push_back(f.name + ": no " + path);
+      r.folders.emplace_back();
+      if (o.cut_distances) r.parts.emplace_back();
+      if (o.oracle) r.folders.emplace_back();
+      for (std::size_t w = 0; w < o.weighted.size(); ++w) r.folders.emplace_back();
+      continue;
+    }
+    const std::vector<int> labels = psb::read_seg(path, d.context.num_faces);
+    r.folders.emplace_back(psb::score_against_humans(d, labels));
+    if (o.cut_distances) r.parts.push_back(model_parts(d, psb::prepare(d.context, labels), std::size_t(-1), o.points));
+    const auto oracle_scores = [&](const psb::Oracle_merge_weights& weights) -> std::optional<psb::ModelScores> {
+      if (d.humans.empty()) return std::nullopt;
+      return psb::score_against_humans(d, psb::oracle_merge(d.context, labels, d.humans, weights).labels);
+    };
+    if (o.oracle) r.folders.push_back(oracle_scores(psb::Oracle_merge_weights{}));
+    for (const auto& w : o.weighted) r.folders.push_back(oracle_scores(w.weights));
+  }
+  return r;
+}
+
+// Writes OUT/per_model.csv, OUT/summary.md and, with --cut-distances, OUT/cut_distances.md, and
+// prints the mean 1-RI of every column.
+void write_outputs(const Score_options& o, const std::vector<Model_scores>& per_model, std::size_t scored,
+                   double seconds) {
+  std::vector<psb::MethodResults> methods;
+  if (o.human) methods.push_back({"Human", {}});
+  for (const auto& f : o.folders) {
+    methods.push_back({f.name, {}});
+    if (o.oracle) methods.push_back({f.name + "+oracle_merge", {}});
+    for (const auto& w : o.weighted) methods.push_back({f.name + w.suffix, {}});
+  }
+  std::size_t warnings = 0;
+  for (const auto& r : per_model) {
+    std::size_t k = 0;
+    if (o.human) methods[k++].models.push_back(*r.human);
+    for (const auto& s : r.folders) {
+      if (s) methods[k].models.push_back(*s);
+      ++k;
+    }
+    for (const auto& w : r.warnings) {
+      std::cerr << "psb_score: warning: " << w << "\n";
+      ++warnings;
+    }
+  }
+
+  std::filesystem::create_directories(o.out_dir);
+  const std::string csv = (std::filesystem::path(o.out_dir) / "per_model.csv").string();
+  const std::string md = (std::filesystem::path(o.out_dir) / "summary.md").string();
+  psb::write_csv(csv, methods);
+  psb::write_markdown(md, methods);
+  if (o.cut_distances) {
+    std::vector<std::string> names;
+    if (o.human) names.push_back("Human");
+    for (const auto& f : o.folders) names.push_back(f.name);
+    std::vector<std::vector<std::optional<psb::CutDiscrepancyParts>>> parts;
+    for (const auto& r : per_model) parts.push_back(r.parts);
+    const std::string path = (std::filesystem::path(o.out_dir) / "cut_distances.md").string();
+    write_cut_distances(path, names, parts, o.points);
+    std::printf("wrote %s\n", path.c_str());
+  }
+
+  std::printf("%zu models scored in %.2f s (%zu warnings); wrote %s and %s\n", scored, seconds, warnings, csv.c_str(),
+              md.c_str());
+  std::printf("%-10s", "All");
+  for (const auto& m : methods) {
+    const auto ri = psb::category_mean(m.models, "All", psb::Metric::RI);
+    std::printf("  %s 1-RI %.4f", m.name.c_str(), ri ? *ri : -1.0);
+  }
+  std::printf("\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Score_options o;
+  try {
+    o = parse_arguments(argc, argv);
   } catch (const std::exception& e) {
     std::cerr << "psb_score: " << e.what() << "\n";
     usage(std::cerr);
     return 2;
   }
-
+  if (o.help) {
+    usage(std::cout);
+    return 0;
+  }
   try {
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<int> available = data.models();
-    if (available.empty()) throw std::runtime_error("no meshes in the off/ folder of " + data.describe());
-    const std::vector<int> models = psb::select_models(selection, available);
-    if (models.empty()) throw std::runtime_error("the selection '" + selection + "' matches no model in " + data.describe());
-
-    // Per model: one load of the mesh and human segmentations, scores for every method.
-    struct PerModel {
-      std::optional<psb::ModelScores> human;
-      std::vector<std::optional<psb::ModelScores>> folders;
-      std::vector<std::string> warnings;
-      std::vector<std::optional<psb::CutDiscrepancyParts>> parts;  // Human, then the folders
-    };
-    const auto per_model = psb::for_each_model(
-        models,
-        [&](int id) {
-          PerModel r;
-          const psb::ModelData d = psb::load_model(data, id);
-          if (d.humans.empty()) r.warnings.push_back("model " + std::to_string(id) + ": no human segmentation");
-          if (human) r.human = psb::score_humans(d);
-          if (cut_distances && human) r.parts.push_back(humans_parts(d, points));
-          for (const auto& f : folders) {
-            const std::string path = (std::filesystem::path(f.dir) / (std::to_string(id) + ".seg")).string();
-            if (!std::filesystem::exists(path)) {
-              r.warnings.push_back(f.name + ": no " + path);
-              r.folders.emplace_back();
-              if (cut_distances) r.parts.emplace_back();
-              if (oracle) r.folders.emplace_back();
-              for (std::size_t w = 0; w < weighted.size(); ++w) r.folders.emplace_back();
-              continue;
-            }
-            const std::vector<int> labels = psb::read_seg(path, d.context.num_faces);
-            r.folders.emplace_back(psb::score_against_humans(d, labels));
-            if (cut_distances)
-              r.parts.push_back(model_parts(d, psb::prepare(d.context, labels), std::size_t(-1), points));
-            if (oracle) {
-              if (d.humans.empty())
-                r.folders.emplace_back();
-              else
-                r.folders.emplace_back(psb::score_against_humans(d, psb::oracle_merge(d.context, labels, d.humans).labels));
-            }
-            for (const auto& w : weighted) {
-              if (d.humans.empty())
-                r.folders.emplace_back();
-              else
-                r.folders.emplace_back(
-                    psb::score_against_humans(d, psb::oracle_merge(d.context, labels, d.humans, w.weights).labels));
-            }
-          }
-          return r;
-        },
-        threads);
-
-    std::vector<psb::MethodResults> methods;
-    if (human) methods.push_back({"Human", {}});
-    for (const auto& f : folders) {
-      methods.push_back({f.name, {}});
-      if (oracle) methods.push_back({f.name + "+oracle_merge", {}});
-      for (const auto& w : weighted) methods.push_back({f.name + w.suffix, {}});
-    }
-    std::size_t warnings = 0;
-    for (const auto& r : per_model) {
-      std::size_t k = 0;
-      if (human) methods[k++].models.push_back(*r.human);
-      for (const auto& s : r.folders) {
-        if (s) methods[k].models.push_back(*s);
-        ++k;
-      }
-      for (const auto& w : r.warnings) {
-        std::cerr << "psb_score: warning: " << w << "\n";
-        ++warnings;
-      }
-    }
-
-    std::filesystem::create_directories(out_dir);
-    const std::string csv = (std::filesystem::path(out_dir) / "per_model.csv").string();
-    const std::string md = (std::filesystem::path(out_dir) / "summary.md").string();
-    psb::write_csv(csv, methods);
-    psb::write_markdown(md, methods);
-    if (cut_distances) {
-      std::vector<std::string> names;
-      if (human) names.push_back("Human");
-      for (const auto& f : folders) names.push_back(f.name);
-      std::vector<std::vector<std::optional<psb::CutDiscrepancyParts>>> parts;
-      for (const auto& r : per_model) parts.push_back(r.parts);
-      const std::string path = (std::filesystem::path(out_dir) / "cut_distances.md").string();
-      write_cut_distances(path, names, parts, points);
-      std::printf("wrote %s\n", path.c_str());
-    }
-
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%zu models scored in %.2f s (%zu warnings); wrote %s and %s\n", models.size(), seconds, warnings,
-                csv.c_str(), md.c_str());
-    std::printf("%-10s", "All");
-    for (const auto& m : methods) {
-      const auto ri = psb::category_mean(m.models, "All", psb::Metric::RI);
-      std::printf("  %s 1-RI %.4f", m.name.c_str(), ri ? *ri : -1.0);
-    }
-    std::printf("\n");
+    const std::vector<int> available = o.data.models();
+    if (available.empty()) throw std::runtime_error("no meshes in the off/ folder of " + o.data.describe());
+    const std::vector<int> models = psb::select_models(o.selection, available);
+    if (models.empty())
+      throw std::runtime_error("the selection '" + o.selection + "' matches no model in " + o.data.describe());
+    // Per model: one load of the mesh and human segmentations, scores for every column.
+    const auto per_model = psb::for_each_model(models, [&](int id) { return score_model(o, id); }, o.threads);
+    write_outputs(o, per_model, models.size(),
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   } catch (const std::exception& e) {
     std::cerr << "psb_score: error: " << e.what() << "\n";
     return 1;
