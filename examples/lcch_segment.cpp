@@ -369,7 +369,8 @@ void print_report(const LS::Segmentation_report& report, const LS::Segmentation_
   std::cout << "noise: " << report.noise_level << " of the point spacing (RMS distance to local planes; "
             << report.lower_quartile_noise_level << " at the lower quartile)";
   if(report.smoothed)
-    std::cout << ", smoothed in " << report.smoothing_passes << (report.smoothing_passes > 1 ? " passes" : " pass");
+    std::cout << ", smoothed in " << report.smoothing_passes << (report.smoothing_passes > 1 ? " passes" : " pass")
+              << " to " << report.smoothed_noise_level;
   std::cout << "\n";
   if(report.distinct_points < report.input_points)
     std::cout << "exact duplicates: " << report.input_points - report.distinct_points

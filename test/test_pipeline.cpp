@@ -278,16 +278,21 @@ std::vector<Point> noisy_sphere(std::size_t n, double sigma)
 
 } // namespace
 
-TEST_CASE("Smoothing repeats while the noise measured on the smoothed points exceeds the level, at most three "
-          "passes; a clean cloud is not smoothed",
+TEST_CASE("Smoothing repeats until the noise measured on the smoothed points is at most half the level, what "
+          "clean samples read, at most three passes; a clean cloud is not smoothed",
           "[pipeline][noise]")
 {
+  const LS::Segmentation_options defaults;
+  const double level = *defaults.smoothing_noise_level;
   const auto passes = [&](double sigma, const LS::Segmentation_options& options) {
     const Result r = segment(noisy_sphere(8000, sigma), 2, options);
     CHECK(r.report.smoothed == (r.report.smoothing_passes > 0));
+    if(!r.report.smoothed)
+      CHECK(r.report.smoothed_noise_level == r.report.noise_level);
+    else if(r.report.smoothing_passes < 3)
+      CHECK(r.report.smoothed_noise_level <= level / 2.);
     return r.report.smoothing_passes;
   };
-  const LS::Segmentation_options defaults;
   CHECK(passes(0., defaults) == 0);
   std::size_t last = 0;
   for(double sigma : {0.25, 0.5, 1.})

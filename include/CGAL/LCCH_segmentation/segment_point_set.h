@@ -84,8 +84,11 @@ struct Segmentation_report
   bool smoothed = false;
   /// The passes of smoothing: none unless `lower_quartile_noise_level` exceeded
   /// `Segmentation_options::smoothing_noise_level`, then each while the noise measured on the
-  /// points, smoothed or not, still exceeded it; at most 3.
+  /// points, smoothed or not, exceeded half of it; at most 3.
   std::size_t smoothing_passes = 0;
+  /// The same reading as `noise_level` on the points the stages ran on: after the last pass of
+  /// smoothing, `noise_level` itself when there was none.
+  double smoothed_noise_level = 0.;
   /// The neighbors of the jets the normals were estimated from, 0 when the input had normals:
   /// `Segmentation_options::number_of_normal_neighbors`, widened on a smoothed cloud.
   std::size_t normal_neighbors = 0;
@@ -405,21 +408,25 @@ inline Noise_readings measured_noise(const Neighborhood_graph& graph)
 // Smooths the points of `graph` when they are noisy: it projects them onto their local jets
 // (CGAL::jet_smooth_point_set() with `k_normals` neighbors) and rebuilds the graph on the
 // projections when the reading at the lower quartile exceeds `level`, and again while the
-// median reading still does. Noise moves every point, so it raises the quiet quarter of the
-// neighborhoods as well; relief, or both sides of a thin part in one neighborhood where the
-// sampling is sparse, raises only some, and smoothing would wear such a shape away. A pass
-// roughly halves the reading, so noise of half a spacing mostly needs one pass and noise of a
-// spacing two or three; the bound stops a reading that does not fall. Returns the number of
-// passes.
+// median reading exceeds half of it. Noise moves every point, so it raises the quiet quarter
+// of the neighborhoods as well; relief, or both sides of a thin part in one neighborhood where
+// the sampling is sparse, raises only some, and smoothing would wear such a shape away. The
+// level lies above what clean samples read, so that they are left alone; half of it is what a
+// clean sample typically reads, and stopping at the level itself would leave a noisy cloud
+// noisier than most clean ones. A pass roughly halves the reading; the bound stops a reading
+// that does not fall. Returns the number of passes; `reading` receives the median reading of
+// the points left.
 template <typename ConcurrencyTag>
 std::size_t smooth_while_noisy(Neighborhood_graph& graph, std::size_t k, std::size_t k_normals, double level,
-                               const Noise_readings& input)
+                               const Noise_readings& input, double& reading)
 {
+  reading = input.median;
   if(!(input.lower_quartile > level))
     return 0;
   const std::size_t maximum_passes = 3;
+  const double clean_reading = level / 2.;
   std::size_t passes = 0;
-  for(double noise = input.median; passes < maximum_passes && noise > level; ++passes)
+  for(; passes < maximum_passes && reading > clean_reading; ++passes)
   {
     check_point_count(graph.points(), k_normals);
     const std::vector<Point>& before = graph.points();
@@ -430,7 +437,7 @@ std::size_t smooth_while_noisy(Neighborhood_graph& graph, std::size_t k, std::si
       if(!(std::isfinite(smoothed[i].x()) && std::isfinite(smoothed[i].y()) && std::isfinite(smoothed[i].z())))
         smoothed[i] = before[i];
     graph = build_neighborhood_graph<ConcurrencyTag>(std::move(smoothed), k);
-    noise = measured_noise(graph).median;
+    reading = measured_noise(graph).median;
   }
   return passes;
 }
@@ -475,10 +482,12 @@ Stages_0_to_4 run_stages_0_to_4(const Working_cloud& cloud, std::size_t k, const
   const Noise_readings noise = measured_noise(r.graph);
   report.noise_level = noise.median;
   report.lower_quartile_noise_level = noise.lower_quartile;
+  report.smoothed_noise_level = noise.median;
   const std::size_t k_jets = number_of_normal_neighbors(options.number_of_normal_neighbors, k);
   if(options.smoothing_noise_level)
     report.smoothing_passes =
-      smooth_while_noisy<ConcurrencyTag>(r.graph, k, k_jets, *options.smoothing_noise_level, noise);
+      smooth_while_noisy<ConcurrencyTag>(r.graph, k, k_jets, *options.smoothing_noise_level, noise,
+                                         report.smoothed_noise_level);
   report.smoothed = report.smoothing_passes > 0;
   r.normals = cloud.normals;
   if(r.normals.empty())

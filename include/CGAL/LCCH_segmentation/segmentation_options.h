@@ -119,7 +119,8 @@ struct Segmentation_options
   /// (`Segmentation_report::lower_quartile_noise_level`) exceeds this, stage 0 projects the
   /// working points onto their local jets (`CGAL::jet_smooth_point_set()`, with the jet
   /// neighbors), and projects the projections again while the median noise measured on them
-  /// (`Segmentation_report::noise_level`) still exceeds it, at most three passes
+  /// (`Segmentation_report::noise_level`) exceeds half of it, what clean samples typically
+  /// read, at most three passes
   /// (`Segmentation_report::smoothing_passes`); every stage runs on the last projections, and
   /// the labels go to the input points as they are. Default 0.1: Gaussian noise of about an
   /// eighth of the spacing reads that, and clean samples of the Princeton meshes, even sampled
