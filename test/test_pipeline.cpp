@@ -18,6 +18,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Point_set_3.h>
+#include <CGAL/compute_average_spacing.h>
+#include <CGAL/remove_outliers.h>
 
 #include <algorithm>
 #include <array>
@@ -469,6 +471,68 @@ TEST_CASE("Stray points far from the surface are set apart and take their neares
   CHECK(LS::rand_index(surface, clean.labels) >= 0.99);
   // The same labels whatever the thread count.
   CHECK(segment(points, 5, setting).labels == with_strays.labels);
+}
+
+// A stray point a few spacings off the surface has its k neighbors near enough for
+// CGAL::remove_outliers(), but it is none of its neighbors' k nearest: it lies beyond the reach
+// of their neighborhoods, which no sample of the surface does.
+TEST_CASE("Stray points near the surface, beyond the reach of their neighbors' neighborhoods, are set apart "
+          "too and take their nearest point's label",
+          "[pipeline][scan]")
+{
+  const auto cloud = LS::generate_sample_shape<K>(LS::Sample_shape::table, 6000, 1);
+  const std::size_t n = cloud.points.size();
+  const double spacing = LS::build_neighborhood_graph(cloud.points).mean_spacing();
+  LS::Segmentation_options keep_all;
+  keep_all.stray_distance.reset();
+  const Result clean = segment(cloud.points, 5, keep_all);
+
+  // Stray points twice the mean spacing above the table's top, 10 spacings or more apart: well
+  // within the distance of stray_distance (5 mean spacings, RMS over the neighbors).
+  std::vector<Point> points = cloud.points;
+  double top = -std::numeric_limits<double>::infinity();
+  for(const Point& p : cloud.points)
+    top = (std::max)(top, p.z());
+  std::vector<std::size_t> below;
+  for(std::size_t i = 0; i < n && below.size() < 5; ++i)
+  {
+    if(cloud.points[i].z() < top - 0.1 * spacing)
+      continue;
+    const Point p = cloud.points[i] + Vector(0., 0., 2. * spacing);
+    bool apart = true;
+    for(std::size_t s = n; s < points.size(); ++s)
+      apart = apart && CGAL::squared_distance(p, points[s]) > CGAL::square(10. * spacing);
+    if(apart)
+    {
+      points.push_back(p);
+      below.push_back(i);
+    }
+  }
+  REQUIRE(below.size() == 5);
+  // CGAL::remove_outliers() alone keeps them all.
+  {
+    std::vector<Point> copy = points;
+    const double average = CGAL::compute_average_spacing<CGAL::Sequential_tag>(copy, 16);
+    const auto first_removed = CGAL::remove_outliers<CGAL::Sequential_tag>(
+      copy, 16, CGAL::parameters::threshold_percent(10.).threshold_distance(5. * average));
+    CHECK(first_removed == copy.end());
+  }
+
+  const Result with_strays = segment(points);
+  check_segments(points, with_strays);
+  CHECK(with_strays.report.stray_points == below.size());
+  CHECK(with_strays.report.working_points == n);
+  for(std::size_t s = 0; s < below.size(); ++s)
+  {
+    // The nearest surface point of a stray point is the one it was raised from, or as near.
+    std::size_t nearest = 0;
+    for(std::size_t i = 1; i < n; ++i)
+      if(CGAL::squared_distance(points[n + s], points[i]) < CGAL::squared_distance(points[n + s], points[nearest]))
+        nearest = i;
+    CHECK(with_strays.labels[n + s] == with_strays.labels[nearest]);
+  }
+  const std::vector<int> surface(with_strays.labels.begin(), with_strays.labels.begin() + std::ptrdiff_t(n));
+  CHECK(surface == clean.labels);
 }
 
 TEST_CASE("Scans: one-sided views, large empty regions and viewpoints inside the shape are labelled; "

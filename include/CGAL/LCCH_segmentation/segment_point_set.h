@@ -33,6 +33,7 @@
 #include <cstddef>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -62,7 +63,8 @@ struct Segmentation_report
   std::array<std::size_t, 6> regions{};     ///< number of regions (segments) after each stage (0 for 0-1)
   std::size_t input_points = 0;             ///< points of the input
   std::size_t distinct_points = 0;          ///< points left after merging exact duplicates
-  /// points set apart as stray after the simplification (`Segmentation_options::stray_distance`);
+  /// points set apart as stray after the simplification, far from the surface or beyond the reach
+  /// of their neighbors (`Segmentation_options::stray_distance`);
   /// each takes the label of its nearest point that is not
   std::size_t stray_points = 0;
   std::size_t working_points = 0;           ///< points the stages ran on (after strays and simplification)
@@ -299,15 +301,70 @@ struct Working_cloud
   std::optional<Point> viewpoint; // of a scan, in the points' frame
 };
 
-// Removes the stray points from `cloud.points` (and `kept`, the input point of each), and makes
-// each one's representative its nearest point that is not stray; returns how many there were.
-// Nothing is removed when fewer than k + 1 points would remain.
-template <typename ConcurrencyTag>
-std::size_t set_apart_stray_points(Working_cloud& cloud, std::vector<std::size_t>& kept, std::size_t k, double factor)
+// The noise of the points of `graph` in spacings, read at the median of the local plane
+// residuals (Segmentation_report::noise_level) and at their lower quartile.
+struct Noise_readings
 {
-  if(cloud.points.size() <= k + 1)
-    return 0;
-  const std::vector<std::size_t> ok = not_stray<ConcurrencyTag>(cloud.points, k, factor);
+  double median = 0.;
+  double lower_quartile = 0.;
+};
+
+inline Noise_readings measured_noise(const Neighborhood_graph& graph)
+{
+  const double spacing = graph.mean_spacing();
+  std::vector<double> residuals = local_plane_residuals(graph.points(), graph);
+  if(!(spacing > 0.) || residuals.empty())
+    return {};
+  const double squared_median = median(residuals);
+  const auto quartile = residuals.begin() + std::ptrdiff_t(residuals.size() / 4);
+  std::nth_element(residuals.begin(), quartile, residuals.end());
+  return {std::sqrt(squared_median) / spacing, std::sqrt(*quartile) / spacing};
+}
+
+// The points within reach of their neighbors, in order (`knn`: the k nearest neighbors of each
+// point). A point is within reach when its nearest neighbor is no farther than the median, over
+// its k neighbors, of the distance from each to its own k-th nearest. A sample of a surface
+// almost always is, however uneven the sampling, as its neighbors' neighborhoods cover the
+// surface round it. A point beyond that reach lies off the surface, even when
+// CGAL::remove_outliers() keeps it for having its k neighbors near enough (a stray point a few
+// spacings off a wall, or inside a cup near its rim), and its relations to the surface would
+// read as creases.
+inline std::vector<std::size_t> within_reach(const std::vector<Point>& points,
+                                             const std::vector<Neighborhood_graph::Index>& knn, std::size_t k)
+{
+  const std::size_t n = points.size();
+  std::vector<double> reach(n, 0.), nearest(n, std::numeric_limits<double>::infinity());
+  for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t a = i * k; a < (i + 1) * k; ++a)
+      if(knn[a] != i)
+      {
+        const double d = CGAL::squared_distance(points[i], points[knn[a]]);
+        reach[i] = (std::max)(reach[i], d);
+        nearest[i] = (std::min)(nearest[i], d);
+      }
+  std::vector<std::size_t> indices;
+  std::vector<double> around;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    around.clear();
+    for(std::size_t a = i * k; a < (i + 1) * k; ++a)
+      if(knn[a] != i)
+        around.push_back(reach[knn[a]]);
+    const auto middle = around.begin() + std::ptrdiff_t(around.size() / 2);
+    std::nth_element(around.begin(), middle, around.end());
+    if(around.empty() || !(nearest[i] > *middle))
+      indices.push_back(i);
+  }
+  return indices;
+}
+
+// Removes from `cloud.points` (and `kept`, the input point of each) the points not in `ok`
+// (sorted indices), and makes each one's representative its nearest point in `ok`; returns how
+// many were removed. Nothing is removed when k or fewer points would remain.
+template <typename ConcurrencyTag>
+std::size_t set_apart(Working_cloud& cloud, std::vector<std::size_t>& kept, const std::vector<std::size_t>& ok,
+                      std::size_t k)
+{
   if(ok.size() == cloud.points.size() || ok.size() <= k)
     return 0;
   const std::vector<std::size_t> nearest = nearest_kept<ConcurrencyTag>(cloud.points, ok);
@@ -320,10 +377,33 @@ std::size_t set_apart_stray_points(Working_cloud& cloud, std::vector<std::size_t
     points[a] = cloud.points[ok[a]];
     kept_ok[a] = kept[ok[a]];
   }
-  const std::size_t stray = cloud.points.size() - ok.size();
+  const std::size_t removed = cloud.points.size() - ok.size();
   cloud.points.swap(points);
   kept.swap(kept_ok);
-  return stray;
+  return removed;
+}
+
+// Sets apart the stray points of `cloud` (Segmentation_options::stray_distance): those far from
+// the surface, then those beyond the reach of their neighbors; returns how many there were.
+// Nothing is removed from a cloud of k + 1 points or fewer. The reach is not tested on a cloud
+// that stage 0 will smooth (its reading at the lower quartile above `smoothing_level`, see
+// smooth_while_noisy()): there noise, not stray sampling, puts a point beyond reach now and then,
+// and the jet projections take the stray points near the surface onto it.
+template <typename ConcurrencyTag>
+std::size_t set_apart_stray_points(Working_cloud& cloud, std::vector<std::size_t>& kept, std::size_t k, double factor,
+                                   const std::optional<double>& smoothing_level)
+{
+  if(cloud.points.size() <= k + 1)
+    return 0;
+  std::size_t stray = set_apart<ConcurrencyTag>(cloud, kept, not_stray<ConcurrencyTag>(cloud.points, k, factor), k);
+  if(cloud.points.size() <= k + 1)
+    return stray;
+  std::vector<Neighborhood_graph::Index> knn;
+  std::vector<double> spacing;
+  k_nearest_neighbors<ConcurrencyTag>(cloud.points, k, knn, spacing);
+  if(smoothing_level && measured_noise(symmetrize(cloud.points, knn, spacing, k)).lower_quartile > *smoothing_level)
+    return stray;
+  return stray + set_apart<ConcurrencyTag>(cloud, kept, within_reach(cloud.points, knn, k), k);
 }
 
 template <typename ConcurrencyTag>
@@ -364,7 +444,8 @@ Working_cloud working_cloud(const std::vector<Point>& all_points, const std::vec
   // After the simplification, which keeps the density the stray test is relative to, at a
   // fraction of the cost on large clouds.
   if(options.stray_distance)
-    report.stray_points = set_apart_stray_points<ConcurrencyTag>(cloud, kept, k, *options.stray_distance);
+    report.stray_points = set_apart_stray_points<ConcurrencyTag>(cloud, kept, k, *options.stray_distance,
+                                                                 options.smoothing_noise_level);
   report.working_points = cloud.points.size();
   if(!all_normals.empty())
   {
@@ -384,26 +465,6 @@ struct Stages_0_to_4
   Regions regions;
   std::vector<double> sdf; // empty unless stage 4 ran
 };
-
-// The noise of the points of `graph` in spacings, read at the median of the local plane
-// residuals (Segmentation_report::noise_level) and at their lower quartile.
-struct Noise_readings
-{
-  double median = 0.;
-  double lower_quartile = 0.;
-};
-
-inline Noise_readings measured_noise(const Neighborhood_graph& graph)
-{
-  const double spacing = graph.mean_spacing();
-  std::vector<double> residuals = local_plane_residuals(graph.points(), graph);
-  if(!(spacing > 0.) || residuals.empty())
-    return {};
-  const double squared_median = median(residuals);
-  const auto quartile = residuals.begin() + std::ptrdiff_t(residuals.size() / 4);
-  std::nth_element(residuals.begin(), quartile, residuals.end());
-  return {std::sqrt(squared_median) / spacing, std::sqrt(*quartile) / spacing};
-}
 
 // Smooths the points of `graph` when they are noisy: it projects them onto their local jets
 // (CGAL::jet_smooth_point_set() with `k_normals` neighbors) and rebuilds the graph on the

@@ -132,7 +132,12 @@ struct Segmentation_options
   /// apart, at most 10 % of the points (CGAL's default), before any stage, and each takes the
   /// label of its nearest point that is not stray. Default 5: every point of clean or noisy samples of the Princeton meshes stays below
   /// 4.4, and only a few on isolated slivers of unevenly dense, holed or one-sided ones exceed
-  /// it; none: every point is kept.
+  /// it; none: every point is kept. The points left are then tested for stray points near the
+  /// surface, which the distance misses: a point whose nearest neighbor is farther than the
+  /// median, over its k neighbors, of their distance to their own k-th nearest lies beyond the
+  /// reach of the surface's neighborhoods, and is set apart the same way, except on a cloud that
+  /// stage 0 smooths (`smoothing_noise_level`), where noise puts points there now and then (this
+  /// test has no setting; it is off when this is none).
   std::optional<double> stray_distance = 5.;
   /// Stage 1.
   Concave_convex_options features;
