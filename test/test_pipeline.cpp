@@ -474,8 +474,9 @@ TEST_CASE("Stray points far from the surface are set apart and take their neares
 }
 
 // A stray point a few spacings off the surface has its k neighbors near enough for
-// CGAL::remove_outliers(), but it is none of its neighbors' k nearest: it lies beyond the reach
-// of their neighborhoods, which no sample of the surface does.
+// CGAL::remove_outliers(), but its nearest neighbor is farther than its neighbors' own k-th
+// nearest typically are: it lies beyond the reach of their neighborhoods, which a sample of the
+// surface almost never does.
 TEST_CASE("Stray points near the surface, beyond the reach of their neighbors' neighborhoods, are set apart "
           "too and take their nearest point's label",
           "[pipeline][scan]")
