@@ -289,24 +289,28 @@ std::vector<std::size_t> not_stray(const std::vector<Point>& points, std::size_t
   return indices;
 }
 
-// The points the stages run on: the distinct input points (duplicates collapsed), simplified
-// when there are more than `simplification_size`, but the stray ones, normalized in position;
-// `representative[i]` is the working point of input point `i`; `normals` is empty when the input
-// has none.
-struct Working_cloud
-{
-  std::vector<Point> points;
-  std::vector<Vector> normals;
-  std::vector<std::size_t> representative;
-  std::optional<Point> viewpoint; // of a scan, in the points' frame
-};
-
 // The noise of the points of `graph` in spacings, read at the median of the local plane
 // residuals (Segmentation_report::noise_level) and at their lower quartile.
 struct Noise_readings
 {
   double median = 0.;
   double lower_quartile = 0.;
+};
+
+// The points the stages run on: the distinct input points (duplicates collapsed), simplified
+// when there are more than `simplification_size`, but the stray ones, normalized in position;
+// `representative[i]` is the working point of input point `i`; `normals` is empty when the input
+// has none. `graph` and `noise`, when there is a graph, are the neighborhood graph of `points`
+// and its readings, which the stray test built on the points as they are left: stage 0 takes
+// them instead of building them again.
+struct Working_cloud
+{
+  std::vector<Point> points;
+  std::vector<Vector> normals;
+  std::vector<std::size_t> representative;
+  std::optional<Point> viewpoint; // of a scan, in the points' frame
+  std::optional<Neighborhood_graph> graph;
+  Noise_readings noise;
 };
 
 inline Noise_readings measured_noise(const Neighborhood_graph& graph)
@@ -388,22 +392,33 @@ std::size_t set_apart(Working_cloud& cloud, std::vector<std::size_t>& kept, cons
 // Nothing is removed from a cloud of k + 1 points or fewer. The reach is not tested on a cloud
 // that stage 0 will smooth (its reading at the lower quartile above `smoothing_level`, see
 // smooth_while_noisy()): there noise, not stray sampling, puts a point beyond reach now and then,
-// and the jet projections take the stray points near the surface onto it.
+// and the jet projections take the stray points near the surface onto it. When the reach test
+// leaves every point, its graph is the one stage 0 would build (build_neighborhood_graph() on
+// points already in their frame) and goes to `cloud.graph`.
 template <typename ConcurrencyTag>
 std::size_t set_apart_stray_points(Working_cloud& cloud, std::vector<std::size_t>& kept, std::size_t k, double factor,
                                    const std::optional<double>& smoothing_level)
 {
   if(cloud.points.size() <= k + 1)
     return 0;
-  std::size_t stray = set_apart<ConcurrencyTag>(cloud, kept, not_stray<ConcurrencyTag>(cloud.points, k, factor), k);
+  const std::size_t stray =
+    set_apart<ConcurrencyTag>(cloud, kept, not_stray<ConcurrencyTag>(cloud.points, k, factor), k);
   if(cloud.points.size() <= k + 1)
     return stray;
   std::vector<Neighborhood_graph::Index> knn;
   std::vector<double> spacing;
   k_nearest_neighbors<ConcurrencyTag>(cloud.points, k, knn, spacing);
-  if(smoothing_level && measured_noise(symmetrize(cloud.points, knn, spacing, k)).lower_quartile > *smoothing_level)
-    return stray;
-  return stray + set_apart<ConcurrencyTag>(cloud, kept, within_reach(cloud.points, knn, k), k);
+  Neighborhood_graph graph = symmetrize(cloud.points, knn, std::move(spacing), k);
+  const Noise_readings noise = measured_noise(graph);
+  std::size_t beyond = 0;
+  if(!(smoothing_level && noise.lower_quartile > *smoothing_level))
+    beyond = set_apart<ConcurrencyTag>(cloud, kept, within_reach(cloud.points, knn, k), k);
+  if(beyond == 0 && position_frame(cloud.points).identity)
+  {
+    cloud.graph = std::move(graph);
+    cloud.noise = noise;
+  }
+  return stray + beyond;
 }
 
 template <typename ConcurrencyTag>
@@ -522,10 +537,10 @@ inline std::size_t widened_normal_neighbors(const Segmentation_options& options,
   return std::size_t((std::max)(double(k_jets), (std::min)(widened, double(points - 1))));
 }
 
-// Stages 0 to min(4, last_stage) on the working cloud. Throws Cancelled when the callback asks
-// to stop.
+// Stages 0 to min(4, last_stage) on the working cloud, whose graph, if it has one, they take.
+// Throws Cancelled when the callback asks to stop.
 template <typename ConcurrencyTag>
-Stages_0_to_4 run_stages_0_to_4(const Working_cloud& cloud, std::size_t k, const Segmentation_options& options,
+Stages_0_to_4 run_stages_0_to_4(Working_cloud& cloud, std::size_t k, const Segmentation_options& options,
                                 int last_stage, const Progress& progress, Segmentation_report& report)
 {
   const std::vector<Point>& pts = cloud.points;
@@ -539,8 +554,17 @@ Stages_0_to_4 run_stages_0_to_4(const Working_cloud& cloud, std::size_t k, const
     timer.reset();
   };
   timer.start();
-  r.graph = build_neighborhood_graph<ConcurrencyTag>(pts, k, progress.window(0., 0.1));
-  const Noise_readings noise = measured_noise(r.graph);
+  Noise_readings noise = cloud.noise;
+  if(cloud.graph)
+  {
+    r.graph = std::move(*cloud.graph);
+    cloud.graph.reset();
+  }
+  else
+  {
+    r.graph = build_neighborhood_graph<ConcurrencyTag>(pts, k, progress.window(0., 0.1));
+    noise = measured_noise(r.graph);
+  }
   report.noise_level = noise.median;
   report.lower_quartile_noise_level = noise.lower_quartile;
   report.smoothed_noise_level = noise.median;
@@ -579,7 +603,7 @@ Stages_0_to_4 run_stages_0_to_4(const Working_cloud& cloud, std::size_t k, const
 // Stages 0 to `last_stage` on the working cloud: the segment of every working point. Throws
 // Cancelled when the callback asks to stop.
 template <typename ConcurrencyTag>
-std::vector<std::size_t> run_stages(const Working_cloud& cloud, std::size_t k, const Segmentation_options& options,
+std::vector<std::size_t> run_stages(Working_cloud& cloud, std::size_t k, const Segmentation_options& options,
                                     int last_stage, const Progress& progress, Segmentation_report& report)
 {
   Stages_0_to_4 r = run_stages_0_to_4<ConcurrencyTag>(cloud, k, options, last_stage, progress, report);
