@@ -311,6 +311,7 @@ struct Working_cloud
   std::optional<Point> viewpoint; // of a scan, in the points' frame
   std::optional<Neighborhood_graph> graph;
   Noise_readings noise;
+  double graph_seconds = 0.; // the time `graph` and `noise` took: stage 0's, reported with it
 };
 
 inline Noise_readings measured_noise(const Neighborhood_graph& graph)
@@ -405,11 +406,14 @@ std::size_t set_apart_stray_points(Working_cloud& cloud, std::vector<std::size_t
     set_apart<ConcurrencyTag>(cloud, kept, not_stray<ConcurrencyTag>(cloud.points, k, factor), k);
   if(cloud.points.size() <= k + 1)
     return stray;
+  CGAL::Real_timer timer;
+  timer.start();
   std::vector<Neighborhood_graph::Index> knn;
   std::vector<double> spacing;
   k_nearest_neighbors<ConcurrencyTag>(cloud.points, k, knn, spacing);
   Neighborhood_graph graph = symmetrize(cloud.points, knn, std::move(spacing), k);
   const Noise_readings noise = measured_noise(graph);
+  const double graph_seconds = timer.time();
   std::size_t beyond = 0;
   if(!(smoothing_level && noise.lower_quartile > *smoothing_level))
     beyond = set_apart<ConcurrencyTag>(cloud, kept, within_reach(cloud.points, knn, k), k);
@@ -417,6 +421,7 @@ std::size_t set_apart_stray_points(Working_cloud& cloud, std::vector<std::size_t
   {
     cloud.graph = std::move(graph);
     cloud.noise = noise;
+    cloud.graph_seconds = graph_seconds;
   }
   return stray + beyond;
 }
@@ -546,8 +551,9 @@ Stages_0_to_4 run_stages_0_to_4(Working_cloud& cloud, std::size_t k, const Segme
   const std::vector<Point>& pts = cloud.points;
   Stages_0_to_4 r;
   CGAL::Real_timer timer;
+  const double reused_seconds = cloud.graph ? cloud.graph_seconds : 0.;
   const auto end_stage = [&](int stage, std::size_t regions, double advancement) {
-    report.seconds[std::size_t(stage)] = timer.time();
+    report.seconds[std::size_t(stage)] = timer.time() + (stage == 0 ? reused_seconds : 0.);
     report.regions[std::size_t(stage)] = regions;
     if(!progress.report(advancement))
       throw Cancelled();
