@@ -20,6 +20,8 @@ if(LCCH_SANITIZE)
   # Any finding stops the program: UBSan does not recover, ASan's leak checker runs at exit.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  # The tests shorten their slowest loops under the sanitizers (g++ and clang++ alike).
+  add_compile_definitions(LCCH_SANITIZED)
 endif()
 
 find_package(CGAL 5.5 REQUIRED)

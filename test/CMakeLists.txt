@@ -2,6 +2,10 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
+# clang++ (optional): the libFuzzer harness needs it, and the sanitized tests and the header
+# check are built with it when it is there, in about half of g++'s time.
+find_program(LCCH_CLANGXX NAMES clang++ clang++-14)
+
 add_library(lcch_catch_main OBJECT test_main.cpp)
 target_link_libraries(lcch_catch_main PUBLIC Catch2::Catch2)
 if(LCCH_SANITIZE)
@@ -28,7 +32,9 @@ set(LCCH_PSB_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/psb" CACHE PATH
 # (test_pipeline: 6 min to compile and 7.6 min to run on a 2-core CI machine).
 set(LCCH_SANITIZED_TEST_GROUPS stage01 robustness CACHE STRING
     "Test groups of the sanitized build (LCCH_SANITIZE)")
-foreach(group IN ITEMS sample_shapes stage01 stage23 stage4 stage5 pipeline mesh robustness psb_metrics psb_runner)
+# The longest to compile first: make -j2 starts targets in this order, and the runner's tests
+# (three minutes alone) left last kept one core idle while they compiled.
+foreach(group IN ITEMS psb_runner pipeline robustness mesh stage01 stage4 sample_shapes stage23 psb_metrics stage5)
   if(LCCH_SANITIZE AND NOT group IN_LIST LCCH_SANITIZED_TEST_GROUPS)
     continue()
   endif()
@@ -82,8 +88,13 @@ add_test(NAME readme_snippet
 set_tests_properties(readme_snippet PROPERTIES TIMEOUT 600)
 
 # Every header compiles alone: it includes what it uses.
+if(LCCH_CLANGXX)
+  set(header_cxx ${LCCH_CLANGXX})
+else()
+  set(header_cxx ${CMAKE_CXX_COMPILER})
+endif()
 add_test(NAME headers_self_contained
-         COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+         COMMAND ${CMAKE_COMMAND} -DCXX=${header_cxx} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
                  "-DEIGEN_DIRS=$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/headers
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/headers/check_headers.cmake)
@@ -106,27 +117,39 @@ endforeach()
 
 if(NOT LCCH_SANITIZE)
   # The tests of LCCH_SANITIZED_TEST_GROUPS (stage 0-1 entry points, robustness: bad input,
-  # duplicates, outliers, cancellation, hostile files), built again with
-  # -fsanitize=address,undefined in a sub-build of their own (Debian's g++, -O1 -g1, CGAL
-  # assertions on) and run clean: any ASan, UBSan or leak report fails.
+  # duplicates, outliers, cancellation, hostile files) and the libFuzzer harness, built again
+  # with -fsanitize=address,undefined in a sub-build of their own (-O1 -g1, CGAL assertions on;
+  # clang++ when installed, which the fuzzer needs, else the main build's compiler): the test
+  # sanitized_build. sanitized_tests runs the tests clean: any ASan, UBSan or leak report fails.
+  if(LCCH_CLANGXX)
+    set(sanitizer_cxx ${LCCH_CLANGXX})
+    set(with_fuzzer ON)
+  else()
+    set(sanitizer_cxx ${CMAKE_CXX_COMPILER})
+    set(with_fuzzer OFF)
+  endif()
   string(REPLACE ";" "," sanitized_groups "${LCCH_SANITIZED_TEST_GROUPS}")
-  add_test(NAME sanitized_tests
+  set(sanitized_dir ${CMAKE_CURRENT_BINARY_DIR}/sanitized)
+  add_test(NAME sanitized_build
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGROUPS=${sanitized_groups}
-                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sanitized
-                   -DCXX=${CMAKE_CXX_COMPILER}
+                   -DWORK_DIR=${sanitized_dir} -DCXX=${sanitizer_cxx} -DFUZZER=${with_fuzzer}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/build_sanitized.cmake)
+  # High costs: ctest -j2 starts the long sub-build first, beside the unit tests.
+  set_tests_properties(sanitized_build PROPERTIES TIMEOUT 2400 COST 10000 FIXTURES_SETUP lcch_sanitized)
+  add_test(NAME sanitized_tests
+           COMMAND ${CMAKE_COMMAND} -DWORK_DIR=${sanitized_dir}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized_tests.cmake)
-  # High costs: ctest -j2 starts the two long sub-builds first, beside the unit tests.
-  set_tests_properties(sanitized_tests PROPERTIES TIMEOUT 2400 COST 10000)
+  set_tests_properties(sanitized_tests PROPERTIES TIMEOUT 1800 COST 9000 FIXTURES_REQUIRED lcch_sanitized)
 
-  # A bounded libFuzzer run (60 s) over read_point_set and segment_point_set, built with clang
-  # in a sub-build; a crash, a sanitizer report or a broken contract fails the test. Skipped,
-  # with a message, when clang++ is missing.
-  find_program(LCCH_CLANGXX NAMES clang++ clang++-14)
+  # A bounded libFuzzer run (60 s) over read_point_set and segment_point_set; a crash, a
+  # sanitizer report or a broken contract fails the test. Skipped, with a message, when clang++
+  # is missing.
   set(LCCH_FUZZ_SECONDS 60 CACHE STRING "Duration of the fuzz_read_and_segment test, in seconds")
   add_test(NAME fuzz_read_and_segment
-           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${sanitized_dir}/build
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz
                    -DCLANGXX=${LCCH_CLANGXX} -DSECONDS=${LCCH_FUZZ_SECONDS}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.cmake)
-  set_tests_properties(fuzz_read_and_segment PROPERTIES TIMEOUT 1200 COST 5000 SKIP_REGULAR_EXPRESSION "fuzz: skipped")
+  set_tests_properties(fuzz_read_and_segment PROPERTIES TIMEOUT 1200 COST 8000 FIXTURES_REQUIRED lcch_sanitized
+                       SKIP_REGULAR_EXPRESSION "fuzz: skipped")
 endif()

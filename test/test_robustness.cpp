@@ -555,15 +555,15 @@ void check_cancellation(const Point_set& ps)
     if(!in.empty())
     {
       stops.insert(in[in.size() / 2]);
-#ifndef __SANITIZE_ADDRESS__
-      // Under AddressSanitizer (the sanitized_tests sub-build) one stop per stage is enough to
+#ifndef LCCH_SANITIZED
+      // Under the sanitizers (the sanitized_tests sub-build) one stop per stage is enough to
       // check for leaks, and three took 455 s of the CI budget.
       stops.insert(in.front());
       stops.insert(in.back());
 #endif
     }
   }
-#ifndef __SANITIZE_ADDRESS__
+#ifndef LCCH_SANITIZED
   if(calls.size() <= 40)
 #else
   if(false)
