@@ -376,13 +376,41 @@ TEST_CASE("On a smoothed cloud the normals take neighbors in proportion to the n
   CHECK(std::count(r.labels.begin(), r.labels.end(), -1) == 0);
 }
 
+TEST_CASE("On a smoothed cloud a convex border of stage 4 may hold twice the concave relations", "[pipeline][noise]")
+{
+  const auto sphere = [](double sigma) { return noisy_sphere(8000, sigma); };
+  const double tolerance = LS::Sdf_merging_options().maximum_concave_per_convex;
+  REQUIRE(tolerance > 0.);
+  // Clean, stage 4 takes the setting as it is; smoothed, twice it.
+  const Result clean = segment(sphere(0.), 4);
+  REQUIRE_FALSE(clean.report.smoothed);
+  CHECK(clean.report.concave_per_convex == tolerance);
+  const Result noisy = segment(sphere(0.5), 4);
+  REQUIRE(noisy.report.smoothed);
+  CHECK(noisy.report.concave_per_convex == 2. * tolerance);
+  // A setting of its own is doubled too, up to every relation, and not when smoothing is off.
+  LS::Segmentation_options given;
+  given.sdf_merging.maximum_concave_per_convex = 0.3;
+  CHECK(segment(sphere(0.5), 4, given).report.concave_per_convex == 0.6);
+  given.sdf_merging.maximum_concave_per_convex = 0.7;
+  CHECK(segment(sphere(0.5), 4, given).report.concave_per_convex == 1.);
+  LS::Segmentation_options never;
+  never.smoothing_noise_level.reset();
+  CHECK(segment(sphere(0.5), 4, never).report.concave_per_convex == tolerance);
+}
+
 TEST_CASE("Noise does not read as relief: with the widened normals the noisy table and C shape keep their parts",
           "[pipeline][noise]")
 {
   // Normals fitted over the graph's 16 neighbors on noisy points tilt from neighbor to
   // neighbor, and the tilts read as concave and convex relations that cut smooth parts into
-  // patches. Noise of 1 % of the diagonal, 6,000 points.
-  LS::Segmentation_options fixed;
+  // patches. Noise of 1 % of the diagonal, 6,000 points. On a smoothed cloud stage 4 also
+  // joins patches across convex creases with twice the concave relations of a clean cloud's
+  // (on the table, most of those that 16 neighbors cut); at a clean cloud's tolerance the
+  // comparison shows what the normals alone do.
+  LS::Segmentation_options clean_tolerance;
+  clean_tolerance.sdf_merging.maximum_concave_per_convex = LS::Sdf_merging_options().maximum_concave_per_convex / 2.;
+  LS::Segmentation_options fixed = clean_tolerance;
   fixed.number_of_normal_neighbors = 16;
   const auto noisy = [](LS::Sample_shape shape) { return LS::generate_sample_shape<K>(shape, 6000, 1, 0.01); };
   for(LS::Sample_shape shape : {LS::Sample_shape::table, LS::Sample_shape::c_shape})
@@ -390,14 +418,15 @@ TEST_CASE("Noise does not read as relief: with the widened normals the noisy tab
     INFO(LS::to_string(shape));
     const auto cloud = noisy(shape);
     const Result widened = segment(cloud.points);
-    const Result narrow = segment(cloud.points, 5, fixed);
     CHECK(widened.report.normal_neighbors > 16);
-    CHECK(narrow.report.normal_neighbors == 16);
     check_segments(cloud.points, widened);
-    const double ri = LS::rand_index(widened.labels, cloud.labels);
-    CHECK(ri >= 0.85);
-    CHECK(ri > LS::rand_index(narrow.labels, cloud.labels) + 0.1);
-    CHECK(widened.segments < narrow.segments);
+    CHECK(LS::rand_index(widened.labels, cloud.labels) >= 0.85);
+    const Result widened_alone = segment(cloud.points, 5, clean_tolerance);
+    const Result narrow = segment(cloud.points, 5, fixed);
+    REQUIRE(narrow.report.concave_per_convex == LS::Sdf_merging_options().maximum_concave_per_convex);
+    CHECK(narrow.report.normal_neighbors == 16);
+    CHECK(LS::rand_index(widened_alone.labels, cloud.labels) > LS::rand_index(narrow.labels, cloud.labels) + 0.1);
+    CHECK(widened_alone.segments < narrow.segments);
   }
   // Shapes that 16 neighbors already keep whole are kept whole. (The noisy cup falls into
   // patches with 16 neighbors and with the widened ones alike. Neighbors growing as the square

@@ -13,10 +13,12 @@
 #include <CGAL/Point_set_3.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <map>
 #include <random>
 #include <set>
 #include <utility>
@@ -703,6 +705,23 @@ struct Merging_fixture
   }
 };
 
+// The regions of the table's parts, its top (part 0) cut into its six faces by the dominant
+// axis of the normal: regions 5..10.
+std::vector<std::size_t> top_faces(const Merging_fixture& f)
+{
+  std::vector<std::size_t> faces = f.labels;
+  for(std::size_t i = 0; i < faces.size(); ++i)
+    if(f.labels[i] == 0)
+    {
+      const LI::Vector n = LI::to_internal_vector(f.cloud.normals[i]);
+      const double a[3] = {std::abs(n.x()), std::abs(n.y()), std::abs(n.z())};
+      const int axis = int(std::max_element(a, a + 3) - a);
+      const double s = axis == 0 ? n.x() : (axis == 1 ? n.y() : n.z());
+      faces[i] = 5 + std::size_t(2 * axis + (s > 0. ? 1 : 0));
+    }
+  return faces;
+}
+
 } // namespace
 
 TEST_CASE("earth mover's distance of SDF histograms", "[stage4][merging]")
@@ -859,17 +878,7 @@ TEST_CASE("SDF merging joins regions across a convex crease, whatever their thic
   // crease and stay apart.
   Merging_fixture f(LS::Sample_shape::table, 6000);
   const LS::Concave_convex_features features = f.features();
-  // The top (part 0) cut into its six faces by the dominant axis of the normal: regions 5..10.
-  std::vector<std::size_t> faces = f.labels;
-  for(std::size_t i = 0; i < faces.size(); ++i)
-    if(f.labels[i] == 0)
-    {
-      const LI::Vector n = LI::to_internal_vector(f.cloud.normals[i]);
-      const double a[3] = {std::abs(n.x()), std::abs(n.y()), std::abs(n.z())};
-      const int axis = int(std::max_element(a, a + 3) - a);
-      const double s = axis == 0 ? n.x() : (axis == 1 ? n.y() : n.z());
-      faces[i] = 5 + std::size_t(2 * axis + (s > 0. ? 1 : 0));
-    }
+  const std::vector<std::size_t> faces = top_faces(f);
   REQUIRE(check_contiguous(LI::relabel_by_first_appearance(faces, 11)) == 10);
   const std::vector<char> mergeable(11, 1);
   LS::Sdf_merging_options options;
@@ -902,6 +911,75 @@ TEST_CASE("SDF merging joins regions across a convex crease, whatever their thic
   frozen[5] = 0;
   const auto partly = LI::merge_regions_by_sdf(faces, 11, frozen, f.graph, f.sdf, options, &features);
   CHECK(check_contiguous(partly) == 6);
+}
+
+TEST_CASE("SDF merging: a convex crease holds at most maximum_concave_per_convex concave relations per convex one",
+          "[stage4][merging]")
+{
+  // The table's top cut into its faces, whose creases are convex, with one convex relation in
+  // seven across each crease turned concave, as noise leaves some: a sixth as many concave as
+  // convex ones, more than the default tolerance of a tenth and less than twice it.
+  Merging_fixture f(LS::Sample_shape::table, 6000);
+  const LS::Concave_convex_features exact = f.features();
+  const std::vector<std::size_t> faces = top_faces(f);
+  const double planar = exact.thresholds().planar;
+  std::vector<float> relations(f.graph.number_of_entries());
+  std::vector<LS::Relation_class> classes(relations.size());
+  std::vector<LS::Concave_convex_features::Histogram> histograms;
+  std::map<std::pair<std::size_t, std::size_t>, std::array<std::size_t, 2>> crease; // convex, concave
+  for(std::size_t i = 0; i < f.graph.number_of_points(); ++i)
+  {
+    histograms.push_back(exact.histogram(i));
+    std::size_t e = f.graph.entry_begin(i);
+    for(const auto j : f.graph.neighbors(i))
+    {
+      relations[e] = float(exact.relation(e));
+      classes[e] = exact.relation_class(e);
+      const std::size_t a = faces[i], b = faces[std::size_t(j)];
+      if(a >= 5 && b >= 5 && a != b && exact.relation(e) >= planar)
+      {
+        std::array<std::size_t, 2>& count = crease[std::minmax(a, b)];
+        if((count[0] + count[1]) % 7 == 0)
+        {
+          relations[e] = float(-2. * planar);
+          ++count[1];
+        }
+        else
+          ++count[0];
+      }
+      ++e;
+    }
+  }
+  const LS::Concave_convex_features noisy(relations, classes, histograms, exact.thresholds());
+  const LS::Sdf_merging_options defaults;
+  for(const auto& [pair, count] : crease)
+    if(count[0] >= 60) // the creases between faces that meet along an edge
+    {
+      INFO("faces " << pair.first << " and " << pair.second);
+      CHECK(double(count[1]) > defaults.maximum_concave_per_convex * double(count[0]));
+      CHECK(double(count[1]) <= 2. * defaults.maximum_concave_per_convex * double(count[0]));
+    }
+  const std::vector<char> mergeable(11, 1);
+  LS::Sdf_merging_options options;
+  options.threshold = 0.; // no merging by thickness: only the convex creases join regions
+  REQUIRE(check_contiguous(LI::merge_regions_by_sdf(faces, 11, mergeable, f.graph, f.sdf, options, &exact)) == 5);
+  // At the default tolerance the faces stay apart; at twice it they join, and the legs, across
+  // their concave creases, do not.
+  CHECK(check_contiguous(LI::merge_regions_by_sdf(faces, 11, mergeable, f.graph, f.sdf, options, &noisy)) == 10);
+  options.maximum_concave_per_convex = 2. * defaults.maximum_concave_per_convex;
+  const auto joined = LI::merge_regions_by_sdf(faces, 11, mergeable, f.graph, f.sdf, options, &noisy);
+  CHECK(check_contiguous(joined) == 5);
+  CHECK(same_partition(joined, f.labels));
+  // A bad tolerance names the parameter, and the name reaches the options.
+  options.maximum_concave_per_convex = 1.5;
+  CHECK_THROWS_WITH(LI::merge_regions_by_sdf(faces, 11, mergeable, f.graph, f.sdf, options, &noisy),
+                    Catch::Matchers::Contains("sdf_merging.maximum_concave_per_convex"));
+  options.maximum_concave_per_convex = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(LI::merge_regions_by_sdf(faces, 11, mergeable, f.graph, f.sdf, options, &noisy),
+                    Catch::Matchers::Contains("sdf_merging.maximum_concave_per_convex"));
+  LS::Segmentation_options all;
+  LS::set_option(all, "sdf_merging.maximum_concave_per_convex", "0.25");
+  CHECK(all.sdf_merging.maximum_concave_per_convex == 0.25);
 }
 
 TEST_CASE("SDF merging: a narrow neck keeps two parts of equal thickness apart", "[stage4][merging]")

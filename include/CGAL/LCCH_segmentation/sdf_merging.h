@@ -125,7 +125,7 @@ struct Sdf_merging_options
   double maximum_concave_border_share = 0.5;
 
   /// Pairs whose common border has at least this share of convex relations (values at or above
-  /// the planar threshold) and at most a tenth of it concave merge whatever their SDF (unless
+  /// the planar threshold) and few concave ones (`maximum_concave_per_convex`) merge whatever their SDF (unless
   /// `maximum_convex_thickness_ratio` says otherwise), before any other pair: by the minima
   /// rule a convex crease lies inside a part, not between two
   /// (the top and the side faces of a table's slab, the cap and the wall of a tube, the rim and
@@ -133,6 +133,13 @@ struct Sdf_merging_options
   /// on one face and along it on the other. A value above 1 turns this off. Used only when the
   /// features are given to the merging.
   double minimum_convex_border_share = 0.3;
+
+  /// A convex border holds at most this many concave relations per convex one, in [0, 1].
+  /// Default 0.1: noise and the points where a crease meets a concave corner put a few concave
+  /// relations on a convex crease, while along a border that mixes convex and concave stretches
+  /// neither rule applies. On a cloud that stage 0 smoothed the noise left tilts more of a
+  /// crease's relations, and `segment_point_set()` doubles this (see the manual).
+  double maximum_concave_per_convex = 0.1;
 
   /// The convex-border rule waives the thickness test, not the neck: a pair whose median SDFs
   /// differ by more than this factor merges along a convex border only if it also meets
@@ -179,6 +186,9 @@ inline void check_sdf_merging_options(const Sdf_merging_options& o)
     throw Invalid_input_error("sdf_merging.maximum_concave_border_share must be non-negative");
   if(!(o.minimum_convex_border_share >= 0.))
     throw Invalid_input_error("sdf_merging.minimum_convex_border_share must be non-negative");
+  if(!(o.maximum_concave_per_convex >= 0. && o.maximum_concave_per_convex <= 1.))
+    throw Invalid_input_error("sdf_merging.maximum_concave_per_convex must lie in [0, 1], got " +
+                              std::to_string(o.maximum_concave_per_convex));
   if(!(o.minimum_neck >= 0.))
     throw Invalid_input_error("sdf_merging.minimum_neck must be non-negative");
   if(!(o.maximum_convex_thickness_ratio >= 1.))
@@ -360,11 +370,13 @@ public:
     const Sdf_border_side c = both_sides(a, b);
     return c.total > 0 && double(c.concave) >= share * double(c.total);
   }
-  // At least `share` of the border entries are convex, and ten times more than concave ones.
-  bool convex(std::size_t a, std::size_t b, double share) const
+  // At least `share` of the border entries are convex, and at most `concave_per_convex` concave
+  // ones per convex one.
+  bool convex(std::size_t a, std::size_t b, double share, double concave_per_convex) const
   {
     const Sdf_border_side c = both_sides(a, b);
-    return c.total > 0 && double(c.convex) >= share * double(c.total) && 10. * double(c.concave) <= double(c.convex);
+    return c.total > 0 && double(c.convex) >= share * double(c.total) &&
+           double(c.concave) <= concave_per_convex * double(c.convex);
   }
   // The border has fewer points on its smaller side than `minimum_neck` times the square root of
   // the smaller region's size (never without the features or with `minimum_neck` 0).
@@ -447,7 +459,8 @@ inline std::vector<std::size_t> merge_regions_by_sdf(const std::vector<std::size
     // is not a narrow neck.
     const bool narrow = borders.narrow_neck(a, b, options.minimum_neck);
     const bool thicknesses = histograms.has_values(a) && histograms.has_values(b);
-    const bool convex = borders.convex(a, b, options.minimum_convex_border_share) &&
+    const bool convex = borders.convex(a, b, options.minimum_convex_border_share,
+                                       options.maximum_concave_per_convex) &&
                         !(narrow && thicknesses && histograms.unlike(a, b, options.maximum_convex_thickness_ratio));
     if(!convex && !thicknesses)
       return;

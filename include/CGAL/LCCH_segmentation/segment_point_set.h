@@ -94,6 +94,9 @@ struct Segmentation_report
   /// The neighbors of the jets the normals were estimated from, 0 when the input had normals:
   /// `Segmentation_options::number_of_normal_neighbors`, widened on a smoothed cloud.
   std::size_t normal_neighbors = 0;
+  /// The concave relations a convex border of stage 4 may hold per convex one:
+  /// `Sdf_merging_options::maximum_concave_per_convex`, doubled (at most 1) on a smoothed cloud.
+  double concave_per_convex = 0.;
   std::size_t number_of_segments = 0;       ///< segments of the output
 };
 
@@ -601,7 +604,12 @@ Stages_0_to_4 run_stages_0_to_4(Working_cloud& cloud, std::size_t k, const Segme
   if(last_stage < 4)
     return r;
   shape_diameter_function<ConcurrencyTag>(r.graph, r.normals, options.sdf, r.sdf, progress.window(0.5, 0.85));
-  LCCH_segmentation::merge_regions_by_sdf(r.graph, r.features, r.sdf, r.regions, options.sdf_merging);
+  // The noise that smoothing leaves tilts some relations of a convex crease concave.
+  Sdf_merging_options sdf_merging = options.sdf_merging;
+  if(report.smoothed)
+    sdf_merging.maximum_concave_per_convex = (std::min)(1., 2. * sdf_merging.maximum_concave_per_convex);
+  report.concave_per_convex = sdf_merging.maximum_concave_per_convex;
+  LCCH_segmentation::merge_regions_by_sdf(r.graph, r.features, r.sdf, r.regions, sdf_merging);
   end_stage(4, r.regions.number_of_regions(), 0.9);
   return r;
 }

@@ -333,6 +333,7 @@ inline const std::vector<Option_entry>& option_entries()
     CGAL_LCCH_OPTION("sdf_merging.threshold", sdf_merging.threshold),
     CGAL_LCCH_OPTION("sdf_merging.maximum_concave_border_share", sdf_merging.maximum_concave_border_share),
     CGAL_LCCH_OPTION("sdf_merging.minimum_convex_border_share", sdf_merging.minimum_convex_border_share),
+    CGAL_LCCH_OPTION("sdf_merging.maximum_concave_per_convex", sdf_merging.maximum_concave_per_convex),
     CGAL_LCCH_OPTION("sdf_merging.maximum_convex_thickness_ratio", sdf_merging.maximum_convex_thickness_ratio),
     CGAL_LCCH_OPTION("sdf_merging.minimum_neck", sdf_merging.minimum_neck),
     CGAL_LCCH_OPTION("splitting.enabled", splitting.enabled),
