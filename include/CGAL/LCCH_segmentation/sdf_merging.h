@@ -125,13 +125,13 @@ struct Sdf_merging_options
   double maximum_concave_border_share = 0.5;
 
   /// Pairs whose common border has at least this share of convex relations (values at or above
-  /// the planar threshold) and few concave ones (`maximum_concave_per_convex`) merge whatever their SDF (unless
-  /// `maximum_convex_thickness_ratio` says otherwise), before any other pair: by the minima
-  /// rule a convex crease lies inside a part, not between two
-  /// (the top and the side faces of a table's slab, the cap and the wall of a tube, the rim and
-  /// the wall of a cup), and their thicknesses differ because the SDF measures across the slab
-  /// on one face and along it on the other. A value above 1 turns this off. Used only when the
-  /// features are given to the merging.
+  /// the planar threshold) and few concave ones (`maximum_concave_per_convex`) merge whatever
+  /// their SDF (unless `maximum_convex_thickness_ratio` says otherwise), before any other pair:
+  /// by the minima rule a convex crease lies inside a part, not between two (the top and the
+  /// side faces of a table's slab, the cap and the wall of a tube, the rim and the wall of a
+  /// cup), and their thicknesses differ because the SDF measures across the slab on one face and
+  /// along it on the other. A value above 1 turns this off. Used only when the features are
+  /// given to the merging.
   double minimum_convex_border_share = 0.3;
 
   /// A convex border holds at most this many concave relations per convex one, in [0, 1].
