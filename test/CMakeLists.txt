@@ -5,6 +5,11 @@ include(Catch)
 # clang++ (optional): the libFuzzer harness needs it, and the sanitized tests and the header
 # check are built with it when it is there, in about half of g++'s time.
 find_program(LCCH_CLANGXX NAMES clang++ clang++-14)
+if(LCCH_CLANGXX)
+  set(lcch_check_cxx ${LCCH_CLANGXX})
+else()
+  set(lcch_check_cxx ${CMAKE_CXX_COMPILER})
+endif()
 
 add_library(lcch_catch_main OBJECT test_main.cpp)
 target_link_libraries(lcch_catch_main PUBLIC Catch2::Catch2)
@@ -88,13 +93,8 @@ add_test(NAME readme_snippet
 set_tests_properties(readme_snippet PROPERTIES TIMEOUT 600)
 
 # Every header compiles alone: it includes what it uses.
-if(LCCH_CLANGXX)
-  set(header_cxx ${LCCH_CLANGXX})
-else()
-  set(header_cxx ${CMAKE_CXX_COMPILER})
-endif()
 add_test(NAME headers_self_contained
-         COMMAND ${CMAKE_COMMAND} -DCXX=${header_cxx} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+         COMMAND ${CMAKE_COMMAND} -DCXX=${lcch_check_cxx} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
                  "-DEIGEN_DIRS=$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/headers
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/headers/check_headers.cmake)
@@ -122,17 +122,15 @@ if(NOT LCCH_SANITIZE)
   # clang++ when installed, which the fuzzer needs, else the main build's compiler): the test
   # sanitized_build. sanitized_tests runs the tests clean: any ASan, UBSan or leak report fails.
   if(LCCH_CLANGXX)
-    set(sanitizer_cxx ${LCCH_CLANGXX})
     set(with_fuzzer ON)
   else()
-    set(sanitizer_cxx ${CMAKE_CXX_COMPILER})
     set(with_fuzzer OFF)
   endif()
   string(REPLACE ";" "," sanitized_groups "${LCCH_SANITIZED_TEST_GROUPS}")
   set(sanitized_dir ${CMAKE_CURRENT_BINARY_DIR}/sanitized)
   add_test(NAME sanitized_build
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGROUPS=${sanitized_groups}
-                   -DWORK_DIR=${sanitized_dir} -DCXX=${sanitizer_cxx} -DFUZZER=${with_fuzzer}
+                   -DWORK_DIR=${sanitized_dir} -DCXX=${lcch_check_cxx} -DFUZZER=${with_fuzzer}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/build_sanitized.cmake)
   # High costs: ctest -j2 starts the long sub-build first, beside the unit tests.
   set_tests_properties(sanitized_build PROPERTIES TIMEOUT 2400 COST 10000 FIXTURES_SETUP lcch_sanitized)

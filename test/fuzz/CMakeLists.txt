@@ -5,8 +5,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 add_executable(fuzz_read_and_segment fuzz_read_and_segment.cpp)
 target_link_libraries(fuzz_read_and_segment PRIVATE CGAL::LCCH_segmentation)
-# Line tables are all a report's stack trace needs; full debug information took 43 % more time
-# to compile.
+# Line tables are all a report's stack trace needs, and full debug information makes this
+# translation unit markedly slower to compile.
 target_compile_options(fuzz_read_and_segment PRIVATE -fsanitize=fuzzer,address,undefined
                        -fno-sanitize-recover=all -fno-omit-frame-pointer -gline-tables-only -O1)
 target_link_options(fuzz_read_and_segment PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)

@@ -1,7 +1,8 @@
-# Fuzzes test/fuzz/fuzz_read_and_segment.cpp, built with clang in the sanitized sub-build BUILD_DIR
-# (the test sanitized_build), for SECONDS seconds starting from the corpus kept in test/fuzz/corpus (new inputs go to
-# WORK_DIR/corpus, not into the repository). Any crash, sanitizer report, leak, timeout or
-# out-of-memory fails, and the reproducer is left in WORK_DIR/artifacts/.
+# Fuzzes test/fuzz/fuzz_read_and_segment.cpp, built with clang in the sanitized sub-build
+# BUILD_DIR (the test sanitized_build), for SECONDS seconds starting from the corpus kept in
+# test/fuzz/corpus (new inputs go to WORK_DIR/corpus, not into the repository). Any crash,
+# sanitizer report, leak, timeout or out-of-memory fails, and the reproducer is left in
+# WORK_DIR/artifacts/.
 if(NOT CLANGXX OR NOT EXISTS "${CLANGXX}")
   message("fuzz: skipped, no clang++ (install clang and libclang-rt-14-dev)")
   return()

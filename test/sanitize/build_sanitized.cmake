@@ -9,7 +9,6 @@ set(build "${WORK_DIR}/build")
 # GROUPS: the main build's LCCH_SANITIZED_TEST_GROUPS, comma-separated.
 string(REPLACE "," ";" groups "${GROUPS}")
 string(TIMESTAMP start "%s")
-file(REMOVE_RECURSE "${build}")
 execute_process(COMMAND "${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${build}"
                         -DCMAKE_CXX_COMPILER=${CXX}
                         -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"

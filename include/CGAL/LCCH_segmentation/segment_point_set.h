@@ -95,7 +95,8 @@ struct Segmentation_report
   /// `Segmentation_options::number_of_normal_neighbors`, widened on a smoothed cloud.
   std::size_t normal_neighbors = 0;
   /// The concave relations a convex border of stage 4 may hold per convex one:
-  /// `Sdf_merging_options::maximum_concave_per_convex`, doubled (at most 1) on a smoothed cloud.
+  /// `Sdf_merging_options::maximum_concave_per_convex`, doubled (at most 1) on a smoothed cloud;
+  /// 0 when stage 4 did not run.
   double concave_per_convex = 0.;
   std::size_t number_of_segments = 0;       ///< segments of the output
 };
