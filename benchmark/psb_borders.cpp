@@ -18,6 +18,7 @@
 // cross-validated over 5 folds of models (fold k: the k-th model of each category).
 
 #include "psb/border_analysis.h"
+#include "psb/command_line.h"
 #include "psb/dataset.h"
 #include "psb/evaluate.h"
 #include "psb/mesh.h"
@@ -76,13 +77,10 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   unsigned threads = 0;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      const auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument("missing value after " + a);
-        return argv[++i];
-      };
-      const auto whole = [&](const std::string& v) { return psb::parse_count_option(a, v); };
+    psb::Arguments args(argc, argv);
+    while (args.next()) {
+      const std::string& a = args.option();
+      const auto value = [&] { return args.value(); };
       if (a == "-h" || a == "--help") {
         usage(std::cout);
         return 0;
@@ -95,11 +93,11 @@ int main(int argc, char** argv) {
       } else if (a == "--models") {
         selection = value();
       } else if (a == "--points") {
-        count = std::size_t(whole(value()));
+        count = std::size_t(args.count());
       } else if (a == "--seed") {
-        seed = whole(value());
+        seed = args.count();
       } else if (a == "--threads") {
-        threads = unsigned(whole(value()));
+        threads = unsigned(args.count());
       } else {
         throw std::invalid_argument("unknown argument '" + a + "'");
       }

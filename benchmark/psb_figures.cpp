@@ -262,12 +262,10 @@ void benchmark_figures(const Options& o) {
 int main(int argc, char** argv) {
   Options o;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      const auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument("missing value after " + a);
-        return argv[++i];
-      };
+    psb::Arguments args(argc, argv);
+    while (args.next()) {
+      const std::string& a = args.option();
+      const auto value = [&] { return args.value(); };
       if (a == "-h" || a == "--help") {
         usage(std::cout);
         return 0;

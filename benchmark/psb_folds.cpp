@@ -11,6 +11,7 @@
 // held-out score. Prints a Markdown table: per variant its mean per seed and over the seeds,
 // then the held-out score and gain per seed and their mean, and which variant each fold chose.
 
+#include "psb/command_line.h"
 #include "psb/folds.h"
 #include "psb/report.h"
 #include "psb/results.h"
@@ -96,12 +97,10 @@ int main(int argc, char** argv) {
   std::string reference, method = "lcch", metric_column = "1-RI", out_path;
   std::vector<std::string> conditions = {"clean"};
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      const auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument("missing value after " + a);
-        return argv[++i];
-      };
+    psb::Arguments args(argc, argv);
+    while (args.next()) {
+      const std::string& a = args.option();
+      const auto value = [&] { return args.value(); };
       if (a == "-h" || a == "--help") {
         usage(std::cout);
         return 0;

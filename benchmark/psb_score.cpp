@@ -20,6 +20,7 @@
 // With --cut-distances, OUT/cut_distances.md splits each column's CD by how far its cut vertices,
 // and the humans', lie from the other cut, in sample spacings sqrt(area / N) (N: --points): the
 // near bins are where the cuts run, the far ones cuts that only one side draws.
+#include "psb/command_line.h"
 #include "psb/dataset.h"
 #include "psb/evaluate.h"
 #include "psb/mesh.h"
@@ -200,12 +201,10 @@ struct Score_options {
 // Throws std::invalid_argument, naming the argument, on a bad command line.
 Score_options parse_arguments(int argc, char** argv) {
   Score_options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument("missing value after " + a);
-      return argv[++i];
-    };
+  psb::Arguments args(argc, argv);
+  while (args.next()) {
+    const std::string& a = args.option();
+    const auto value = [&] { return args.value(); };
     if (a == "-h" || a == "--help") {
       o.help = true;
       return o;
@@ -220,7 +219,7 @@ Score_options parse_arguments(int argc, char** argv) {
     } else if (a == "--cut-distances") {
       o.cut_distances = true;
     } else if (a == "--points") {
-      o.points = static_cast<std::size_t>(std::stoul(value()));
+      o.points = static_cast<std::size_t>(args.count());
       if (o.points == 0) throw std::invalid_argument("--points must be positive");
     } else if (a == "--oracle-merge") {
       o.oracle = true;
@@ -240,7 +239,7 @@ Score_options parse_arguments(int argc, char** argv) {
       if (o.folders.empty()) throw std::invalid_argument("--method must follow a --seg-folder");
       o.folders.back().name = n;
     } else if (a == "--threads") {
-      o.threads = static_cast<unsigned>(std::stoul(value()));
+      o.threads = static_cast<unsigned>(args.count());
     } else {
       throw std::invalid_argument("unknown argument '" + a + "'");
     }

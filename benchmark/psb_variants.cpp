@@ -12,6 +12,7 @@
 // stages per variant. ROOT/<name>/results.csv holds the rows of method lcch and of Human, in
 // psb_benchmark's format (no .seg files, no times), for psb_folds.
 
+#include "psb/command_line.h"
 #include "psb/dataset.h"
 #include "psb/evaluate.h"
 #include "psb/label_transfer.h"
@@ -123,19 +124,17 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   unsigned threads = 1;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      const auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument("missing value after " + a);
-        return argv[++i];
-      };
+    psb::Arguments args(argc, argv);
+    while (args.next()) {
+      const std::string& a = args.option();
+      const auto value = [&] { return args.value(); };
       if (a == "--data") data.dirs.push_back(value());
       else if (a == "--variants") variants_path = value();
       else if (a == "--out") out_root = value();
       else if (a == "--models") selection = value();
-      else if (a == "--points") count = std::size_t(psb::parse_count_option(a, value()));
-      else if (a == "--seed") seed = psb::parse_count_option(a, value());
-      else if (a == "--threads") threads = unsigned(psb::parse_count_option(a, value()));
+      else if (a == "--points") count = std::size_t(args.count());
+      else if (a == "--seed") seed = args.count();
+      else if (a == "--threads") threads = unsigned(args.count());
       else throw std::invalid_argument("unknown argument '" + a + "'");
     }
     if (data.empty() || variants_path.empty() || out_root.empty())

@@ -26,6 +26,7 @@
 #define LCCH_PSB_RUNNER_H
 
 #include "psb/cgal_sdf_method.h"
+#include "psb/command_line.h"
 #include "psb/corruption.h"
 #include "psb/dataset.h"
 #include "psb/evaluate.h"
@@ -278,22 +279,19 @@ inline Runner_options parse_arguments(const std::vector<std::string>& args) {
   for (const auto& a : args) cmd << ' ' << a;
   o.command_line = cmd.str();
   bool methods_given = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw std::invalid_argument("missing value after " + a);
-      return args[++i];
-    };
-    const auto unsigned_value = [&](const std::string& v) { return parse_count_option(a, v); };
+  Arguments in(args);
+  while (in.next()) {
+    const std::string& a = in.option();
+    const auto value = [&] { return in.value(); };
     if (a == "--data") o.data.dirs.push_back(value());
     else if (a == "--out") o.out_dir = value();
     else if (a == "--models") o.models = value();
-    else if (a == "--points") o.points = static_cast<std::size_t>(unsigned_value(value()));
-    else if (a == "--seed") o.seed = unsigned_value(value());
+    else if (a == "--points") o.points = static_cast<std::size_t>(in.count());
+    else if (a == "--seed") o.seed = in.count();
     else if (a == "--methods") {
       o.methods = split_list(value());
       methods_given = true;
-    } else if (a == "--threads") o.threads = static_cast<unsigned>(unsigned_value(value()));
+    } else if (a == "--threads") o.threads = static_cast<unsigned>(in.count());
     else if (a == "--shard") o.shard = parse_shard(value());
     else if (a == "--face-normals") o.face_normals = true;
     else if (a == "--thumbnails") o.thumbnails = true;
@@ -311,7 +309,7 @@ inline Runner_options parse_arguments(const std::vector<std::string>& args) {
       }
     } else if (a == "--merge") {
       o.merge = true;
-      while (i + 1 < args.size() && args[i + 1].compare(0, 2, "--") != 0) o.merge_inputs.push_back(args[++i]);
+      while (in.value_follows()) o.merge_inputs.push_back(value());
     } else if (a == "--progress") {
       const std::string m = value();
       if (m == "auto") o.terminal = -1;
