@@ -370,6 +370,42 @@ TEST_CASE("command line", "[psb_runner][options]") {
 #endif
 }
 
+TEST_CASE("command line of every benchmark program: option by option, errors name the option", "[psb_runner][options]") {
+  const auto message = [](auto&& f) {
+    try {
+      f();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::vector<std::string> argv_text = {"psb_tool", "--points", "12", "--merge", "A", "B", "--out"};
+  std::vector<char*> argv;
+  for (std::string& s : argv_text) argv.push_back(&s[0]);
+  psb::Arguments args(int(argv.size()), argv.data());
+  REQUIRE(args.next());
+  CHECK(args.option() == "--points");
+  CHECK(args.count() == 12);
+  REQUIRE(args.next());
+  CHECK(args.option() == "--merge");
+  std::vector<std::string> inputs;
+  while (args.value_follows()) inputs.push_back(args.value());
+  CHECK(inputs == std::vector<std::string>{"A", "B"});
+  REQUIRE(args.next());
+  CHECK(args.option() == "--out");
+  CHECK_FALSE(args.value_follows());
+  CHECK(message([&] { args.value(); }) == "missing value after --out");
+  CHECK_FALSE(args.next());
+
+  for (const char* bad : {"-1", "", "3x", "x"}) {
+    psb::Arguments counts(std::vector<std::string>{"--seed", bad});
+    REQUIRE(counts.next());
+    CHECK(message([&] { counts.count(); }) == "--seed: expected a non-negative integer, got '" + std::string(bad) + "'");
+  }
+  psb::Arguments none(0, nullptr);
+  CHECK_FALSE(none.next());
+}
+
 TEST_CASE("lcch parameters: the options by their names, a bad name or value is reported with the key",
           "[psb_runner][options]") {
   psb::Method_instance m = psb::make_method("lcch");
