@@ -1414,6 +1414,28 @@ TEST_CASE("Pieces of like thickness, or of unknown thickness, merge when their b
   off = options;
   off.like_thickness_ratio = 0.;
   CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, one_unknown, off)) == 2);
+  // The SDF samples every 4th point (`Sdf_options::sample_stride`). A half on which most of the
+  // sampled points have no value (rays that escaped), and the few others an unlike thickness (rays
+  // that met a far wall), has no median thickness: it counts as alike, and the halves merge. When
+  // most of its sampled points have the unlike value, they stand for it, and the halves stay apart.
+  // Points the SDF did not sample count for nothing.
+  const auto sampled_unlike = [&](std::size_t every) {
+    std::vector<double> sdf(n, LS::no_sdf_value);
+    std::size_t sampled = 0;
+    for(std::size_t i = 0; i < n; i += 4)
+      sdf[i] = halves[i] == 0 ? 1. : (sampled++ % 3 < every ? 1.5 : LS::no_sdf_value);
+    return sdf;
+  };
+  const std::vector<double> few_known = sampled_unlike(1), most_known = sampled_unlike(2), all_known = sampled_unlike(3);
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, few_known, options)) == 1);
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, most_known, options)) == 2);
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, all_known, options)) == 2);
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, all_known, options, 4)) == 2);
+  CHECK(LS::Sdf_options().sample_stride == 4); // the default of merge_across_weak_cuts()'s stride
+  // Read as a value at every point, the unsampled points would be missing values: no median.
+  CHECK(count(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, all_known, options, 1)) == 1);
+  CHECK_THROWS_WITH(LS::merge_across_weak_cuts(c_shape.graph, c_shape.features, halves, all_known, options, 0),
+                    Catch::Contains("sample stride"));
   // Parts behind concave creases stay apart: the table's legs and the snowman's balls, with
   // one thickness everywhere, or none known on one of the parts.
   for(LS::Sample_shape shape : {LS::Sample_shape::table, LS::Sample_shape::snowman})

@@ -64,7 +64,7 @@ inline std::vector<std::size_t> refine_segments(const Neighborhood_graph& graph,
     }
     cut = boundary_graph_cut(graph, features, regions, cut_options, sdf);
     // Merging across weak cuts: the converse of the splitting, once the borders lie on the creases.
-    segment = merge_across_weak_cuts(graph, features, cut, options.weak_cut_merging, sdf);
+    segment = merge_across_weak_cuts(graph, features, cut, options.weak_cut_merging, sdf, options.sdf.sample_stride);
   }
   return segment;
 }

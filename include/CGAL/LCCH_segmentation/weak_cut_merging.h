@@ -50,8 +50,9 @@ struct Weak_cut_merging_options
   /// border measured against the segment it would cut off. Pieces of one body of one thickness
   /// (a noisy sphere cut into patches) meet along borders as long as the pieces are wide,
   /// while a part cut off along a concave crease or a neck scores low whatever its size. A
-  /// segment none of whose points has a shape diameter (a one-sided view, whose rays escape)
-  /// counts as alike to any. A ratio below 1 holds for no pair. Default 1.2.
+  /// segment most of whose sampled points have no shape diameter (a one-sided view, whose
+  /// rays escape) has no median thickness and counts as alike to any. A ratio below 1 holds
+  /// for no pair. Default 1.2.
   double like_thickness_ratio = 1.2;
   /// The bound of pairs of like thickness (see `like_thickness_ratio`). Default 0.5.
   double like_minimum_part_normalized_cut = 0.5;
@@ -146,24 +147,30 @@ private:
   Region_adjacency_graph<Border_weight> m_adjacency;
 };
 
-// The median shape diameter of every segment (over its points with a value), taken again when
-// segments merge. Without shape diameters no pair is alike.
+// The median shape diameter of every segment, taken again when segments merge. Without shape
+// diameters no pair is alike. The SDF sampled every `sample_stride`-th point (indices 0, s,
+// 2s, ...); when most of a segment's sampled points have no value, the median over its samples
+// is no value either, and the few that have one (rays that met a far wall through the open
+// side of a scan) do not stand for the segment.
 class Segment_thickness
 {
 public:
-  Segment_thickness(const std::vector<double>* sdf, const std::vector<std::size_t>& labels, std::size_t K)
-    : m_values(sdf != nullptr ? K : 0), m_median(K, 0.)
+  Segment_thickness(const std::vector<double>* sdf, const std::vector<std::size_t>& labels, std::size_t K,
+                    std::size_t sample_stride)
+    : m_values(sdf != nullptr ? K : 0), m_without(K, 0), m_median(K, 0.)
   {
     if(sdf == nullptr)
       return;
     for(std::size_t i = 0; i < labels.size(); ++i)
       if(is_shape_diameter((*sdf)[i]))
         m_values[labels[i]].push_back((*sdf)[i]);
+      else if(i % sample_stride == 0)
+        ++m_without[labels[i]];
     for(std::size_t a = 0; a < K; ++a)
-      m_median[a] = median(m_values[a]);
+      m_median[a] = known_median(a);
   }
 
-  // Whether the medians of a and b differ by at most `ratio`. A segment without a shape
+  // Whether the medians of a and b differ by at most `ratio`. A segment without a median shape
   // diameter (the rays of its points escaped through the open side of a scan) has no thickness
   // to tell it apart, so it is alike to any.
   bool alike(std::size_t a, std::size_t b, double ratio) const
@@ -183,11 +190,20 @@ public:
       return;
     m_values[a].insert(m_values[a].end(), m_values[b].begin(), m_values[b].end());
     std::vector<double>().swap(m_values[b]);
-    m_median[a] = median(m_values[a]);
+    m_without[a] += m_without[b];
+    m_without[b] = 0;
+    m_median[a] = known_median(a);
   }
 
 private:
+  // 0 (no value) when the sampled points without a value outnumber those with one.
+  double known_median(std::size_t a) const
+  {
+    return m_without[a] > m_values[a].size() ? 0. : median(m_values[a]);
+  }
+
   std::vector<std::vector<double> > m_values;
+  std::vector<std::size_t> m_without; // sampled points without a value
   std::vector<double> m_median;
 };
 
@@ -196,13 +212,15 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
                                                        const Concave_convex_features& features,
                                                        std::vector<std::size_t> labels,
                                                        const Weak_cut_merging_options& options,
-                                                       const std::vector<double>* sdf)
+                                                       const std::vector<double>* sdf, std::size_t sdf_sample_stride)
 {
   internal::check_weak_cut_merging_options(options);
   const std::size_t n = graph.number_of_points();
   if(sdf != nullptr && sdf->size() != n)
     throw Invalid_input_error("merge_across_weak_cuts: " + std::to_string(sdf->size()) + " shape diameters for " +
                               std::to_string(n) + " points");
+  if(sdf_sample_stride < 1)
+    throw Invalid_input_error("merge_across_weak_cuts: the sample stride of the shape diameters must be at least 1");
   const std::size_t K = internal::number_of_ids(labels);
   if(!options.enabled || n == 0 || K < 2)
     return internal::relabel_by_first_appearance(labels, K);
@@ -211,7 +229,7 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
   });
   const bool use_sdf = sdf != nullptr && options.like_thickness_ratio >= 1. &&
                        std::isfinite(options.like_minimum_part_normalized_cut);
-  internal::Segment_thickness thickness(use_sdf ? sdf : nullptr, labels, K);
+  internal::Segment_thickness thickness(use_sdf ? sdf : nullptr, labels, K, sdf_sample_stride);
   const double root_n = std::sqrt(double(n));
   // How far the pair exceeds its bounds: merged while at least 1.
   const auto priority = [&](std::size_t a, std::size_t b) {
@@ -270,7 +288,8 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
   or a patch cut off along a line that is hardly concave, joins its neighbor; parts separated
   by a concave crease or a neck stay apart. When `sdf` is given, a pair whose median shape
   diameters (over the points with a value; the medians of merged segments are taken again)
-  differ by at most `like_thickness_ratio`, or one of which has no point with a value, also
+  differ by at most `like_thickness_ratio`, or one of which has no median (most of the points
+  the SDF sampled, every `sdf_sample_stride`-th one, have no value), also
   qualifies when `sqrt(m)` times its normalized cut is at least
   `like_minimum_part_normalized_cut`, `m` the points of the smaller segment.
 
@@ -283,14 +302,19 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
   \param sdf one shape diameter per point (`no_sdf_value`, or any value that is not finite and
          positive, where there is none), as `compute_shape_diameter_function()` computes it
   \param options the parameters
-  \throws Invalid_input_error if the size of `sdf` is not the number of points
+  \param sdf_sample_stride the `Sdf_options::sample_stride` that `sdf` was computed with (the
+         default is its default): only the points it sampled count toward a segment's points
+         without a value
+  \throws Invalid_input_error if the size of `sdf` is not the number of points, or
+          `sdf_sample_stride` is 0
 */
 inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph& graph,
                                                        const Concave_convex_features& features,
                                                        std::vector<std::size_t> labels, const std::vector<double>& sdf,
-                                                       const Weak_cut_merging_options& options = Weak_cut_merging_options())
+                                                       const Weak_cut_merging_options& options = Weak_cut_merging_options(),
+                                                       std::size_t sdf_sample_stride = 4)
 {
-  return internal::merge_across_weak_cuts(graph, features, std::move(labels), options, &sdf);
+  return internal::merge_across_weak_cuts(graph, features, std::move(labels), options, &sdf, sdf_sample_stride);
 }
 
 /*!
@@ -302,7 +326,7 @@ inline std::vector<std::size_t> merge_across_weak_cuts(const Neighborhood_graph&
                                                        std::vector<std::size_t> labels,
                                                        const Weak_cut_merging_options& options = Weak_cut_merging_options())
 {
-  return internal::merge_across_weak_cuts(graph, features, std::move(labels), options, nullptr);
+  return internal::merge_across_weak_cuts(graph, features, std::move(labels), options, nullptr, 1);
 }
 
 } // namespace LCCH_segmentation
