@@ -80,18 +80,17 @@ int main(int argc, char** argv) {
     psb::Arguments args(argc, argv);
     while (args.next()) {
       const std::string& a = args.option();
-      const auto value = [&] { return args.value(); };
       if (a == "-h" || a == "--help") {
         usage(std::cout);
         return 0;
       } else if (a == "--data") {
-        data.dirs.push_back(value());
+        data.dirs.push_back(args.value());
       } else if (a == "--seg-folder") {
-        seg_dir = value();
+        seg_dir = args.value();
       } else if (a == "--out") {
-        out_dir = value();
+        out_dir = args.value();
       } else if (a == "--models") {
-        selection = value();
+        selection = args.value();
       } else if (a == "--points") {
         count = std::size_t(args.count());
       } else if (a == "--seed") {

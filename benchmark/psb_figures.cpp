@@ -265,21 +265,20 @@ int main(int argc, char** argv) {
     psb::Arguments args(argc, argv);
     while (args.next()) {
       const std::string& a = args.option();
-      const auto value = [&] { return args.value(); };
       if (a == "-h" || a == "--help") {
         usage(std::cout);
         return 0;
-      } else if (a == "--data") o.data = value();
-      else if (a == "--out") o.out = value();
-      else if (a == "--work") o.work = value();
-      else if (a == "--models") o.models = value();
-      else if (a == "--snowman") o.snowman = value();
+      } else if (a == "--data") o.data = args.value();
+      else if (a == "--out") o.out = args.value();
+      else if (a == "--work") o.work = args.value();
+      else if (a == "--models") o.models = args.value();
+      else if (a == "--snowman") o.snowman = args.value();
       else if (a == "--skip-benchmark") o.benchmark = false;
-      else if (a == "--stages-model") o.stages_model = std::stoi(value());
-      else if (a == "--threads") o.threads = static_cast<unsigned>(std::stoul(value()));
+      else if (a == "--stages-model") o.stages_model = std::stoi(args.value());
+      else if (a == "--threads") o.threads = static_cast<unsigned>(std::stoul(args.value()));
       else if (a == "--thumbnail-models") {
         o.thumbnail_models.clear();
-        for (const auto& t : psb::split_list(value())) o.thumbnail_models.push_back(std::stoi(t));
+        for (const auto& t : psb::split_list(args.value())) o.thumbnail_models.push_back(std::stoi(t));
       } else throw std::invalid_argument("unknown argument '" + a + "'");
     }
   } catch (const std::exception& e) {

@@ -100,27 +100,26 @@ int main(int argc, char** argv) {
     psb::Arguments args(argc, argv);
     while (args.next()) {
       const std::string& a = args.option();
-      const auto value = [&] { return args.value(); };
       if (a == "-h" || a == "--help") {
         usage(std::cout);
         return 0;
       } else if (a == "--variant") {
-        const std::string v = value();
+        const std::string v = args.value();
         const std::size_t eq = v.find('=');
         if (eq == std::string::npos || eq == 0 || eq + 1 == v.size())
           throw std::invalid_argument("--variant: expected NAME=DIR[,DIR...], got '" + v + "'");
         specs.emplace_back(v.substr(0, eq), split(v.substr(eq + 1), ','));
       } else if (a == "--reference") {
-        reference = value();
+        reference = args.value();
       } else if (a == "--method") {
-        method = value();
+        method = args.value();
       } else if (a == "--metric") {
-        metric_column = value();
+        metric_column = args.value();
       } else if (a == "--corruption") {
-        conditions = split(value(), ',');
+        conditions = split(args.value(), ',');
         if (conditions.empty()) throw std::invalid_argument("--corruption: give at least one condition");
       } else if (a == "--out") {
-        out_path = value();
+        out_path = args.value();
       } else {
         throw std::invalid_argument("unknown argument '" + a + "'");
       }

@@ -204,16 +204,15 @@ Score_options parse_arguments(int argc, char** argv) {
   psb::Arguments args(argc, argv);
   while (args.next()) {
     const std::string& a = args.option();
-    const auto value = [&] { return args.value(); };
     if (a == "-h" || a == "--help") {
       o.help = true;
       return o;
     } else if (a == "--data") {
-      o.data.dirs.push_back(value());
+      o.data.dirs.push_back(args.value());
     } else if (a == "--out") {
-      o.out_dir = value();
+      o.out_dir = args.value();
     } else if (a == "--models") {
-      o.selection = value();
+      o.selection = args.value();
     } else if (a == "--human") {
       o.human = true;
     } else if (a == "--cut-distances") {
@@ -224,18 +223,18 @@ Score_options parse_arguments(int argc, char** argv) {
     } else if (a == "--oracle-merge") {
       o.oracle = true;
     } else if (a == "--oracle-weights") {
-      Weighted_oracle w = parse_oracle_weights(value());
+      Weighted_oracle w = parse_oracle_weights(args.value());
       for (const auto& x : o.weighted)
         if (x.weights.gce == w.weights.gce && x.weights.lce == w.weights.lce)
           throw std::invalid_argument("--oracle-weights " + w.suffix.substr(w.suffix.find('[')) + " given twice");
       o.weighted.push_back(std::move(w));
     } else if (a == "--seg-folder") {
-      const std::string d = value();
+      const std::string d = args.value();
       o.folders.push_back({d, std::filesystem::path(d).lexically_normal().filename().string()});
       if (o.folders.back().name.empty() || o.folders.back().name == ".")
         o.folders.back().name = std::filesystem::path(d).lexically_normal().parent_path().filename().string();
     } else if (a == "--method") {
-      const std::string n = value();
+      const std::string n = args.value();
       if (o.folders.empty()) throw std::invalid_argument("--method must follow a --seg-folder");
       o.folders.back().name = n;
     } else if (a == "--threads") {

@@ -127,11 +127,10 @@ int main(int argc, char** argv) {
     psb::Arguments args(argc, argv);
     while (args.next()) {
       const std::string& a = args.option();
-      const auto value = [&] { return args.value(); };
-      if (a == "--data") data.dirs.push_back(value());
-      else if (a == "--variants") variants_path = value();
-      else if (a == "--out") out_root = value();
-      else if (a == "--models") selection = value();
+      if (a == "--data") data.dirs.push_back(args.value());
+      else if (a == "--variants") variants_path = args.value();
+      else if (a == "--out") out_root = args.value();
+      else if (a == "--models") selection = args.value();
       else if (a == "--points") count = std::size_t(args.count());
       else if (a == "--seed") seed = args.count();
       else if (a == "--threads") threads = unsigned(args.count());

@@ -8,7 +8,8 @@
 //   score       sqrt(n) (W / (vol(A) + W) + W / (vol(B) + W)), as merge_across_weak_cuts();
 //   part score  the same with sqrt(m), m the points of the smaller segment;
 //   mean weight W over the number of border edges;
-//   SDF ratio   larger over smaller median shape diameter of the two;
+//   SDF ratio   larger over smaller median shape diameter of the two, 1 when one has none (as
+//               stage 5 takes them: most of its sampled points have no value);
 //   linearity   1 - sqrt(l2 / l1) of each segment's points (l1 >= l2 the two largest eigenvalues
 //               of their covariance): 0 for a disc or a ball, towards 1 for a rod;
 //   alignment   |cos| of the angle between the two segments' principal axes.
@@ -45,7 +46,9 @@ struct Border_pair {
   double score = 0.;          ///< sqrt(n) times the normalized cut of the pair
   double part_score = 0.;     ///< sqrt(smaller) times the normalized cut
   double mean_weight = 0.;    ///< mean stage-5 weight of the border edges
-  double sdf_ratio = std::numeric_limits<double>::quiet_NaN();  ///< >= 1; NaN when a side has no SDF
+  /// >= 1; 1 when a side has no median shape diameter (alike to any, as in stage 5); NaN without
+  /// shape diameters
+  double sdf_ratio = std::numeric_limits<double>::quiet_NaN();
   double linearity_smaller = 0., linearity_larger = 0.;
   double axis_alignment = 0.;
   double separated = std::numeric_limits<double>::quiet_NaN();  ///< share of the humans that separate a and b
@@ -80,30 +83,30 @@ struct Moments {
 
 /// The borders between adjacent segments of `labels` (one per point, any ids) with at least
 /// `minimum_edges` kNN edges, in order of (a, b). `sdf` is empty or one value per point
-/// (`CGAL::LCCH_segmentation::internal::is_shape_diameter()` marks the valid ones).
+/// (`CGAL::LCCH_segmentation::internal::is_shape_diameter()` marks the valid ones), computed with
+/// `sdf_sample_stride` (`Sdf_options::sample_stride`).
 inline std::vector<Border_pair> border_pairs(const std::vector<CGAL::LCCH_segmentation::internal::Point>& points,
                                              const CGAL::LCCH_segmentation::Neighborhood_graph& graph,
                                              const CGAL::LCCH_segmentation::Concave_convex_features& features,
                                              const std::vector<double>& sdf, const std::vector<std::size_t>& labels,
                                              const CGAL::LCCH_segmentation::Weak_cut_merging_options& options,
-                                             double minimum_edges = 10.) {
+                                             std::size_t sdf_sample_stride, double minimum_edges = 10.) {
   namespace LI = CGAL::LCCH_segmentation::internal;
   const std::size_t n = points.size();
   if (graph.number_of_points() != n || labels.size() != n || (!sdf.empty() && sdf.size() != n))
     throw std::invalid_argument("border_pairs: points, graph, labels and SDF differ in size");
+  if (sdf_sample_stride < 1) throw std::invalid_argument("border_pairs: the SDF's sample stride must be at least 1");
   std::size_t k = 0;
   for (std::size_t l : labels) k = std::max(k, l + 1);
   std::vector<double> inside(k, 0.);
   std::vector<std::size_t> size(k, 0);
   std::vector<detail::Moments> moments(k);
-  std::vector<std::vector<double>> thickness(k);
   // (a, b) -> summed weight and entries of both directions.
   std::map<std::pair<std::size_t, std::size_t>, std::pair<double, double>> across;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t a = labels[i];
     ++size[a];
     moments[a].add(points[i].x(), points[i].y(), points[i].z());
-    if (!sdf.empty() && LI::is_shape_diameter(sdf[i])) thickness[a].push_back(sdf[i]);
     for (std::size_t e = graph.entry_begin(i); e < graph.entry_end(i); ++e) {
       const std::size_t j = graph.target(e);
       if (j == i) continue;
@@ -118,9 +121,8 @@ inline std::vector<Border_pair> border_pairs(const std::vector<CGAL::LCCH_segmen
       }
     }
   }
-  std::vector<double> median(k, 0.);
-  for (std::size_t a = 0; a < k; ++a)
-    if (!thickness[a].empty()) median[a] = LI::median(thickness[a]);
+  // Stage 5's own medians: a segment most of whose sampled points have no value has none.
+  const LI::Segment_thickness thickness(sdf.empty() ? nullptr : &sdf, labels, k, sdf_sample_stride);
   std::vector<Border_pair> out;
   for (const auto& [ab, x] : across) {
     Border_pair p;
@@ -136,8 +138,8 @@ inline std::vector<Border_pair> border_pairs(const std::vector<CGAL::LCCH_segmen
     p.score = std::sqrt(double(n)) * cut;
     p.part_score = std::sqrt(double(p.smaller)) * cut;
     p.mean_weight = w / p.edges;
-    if (median[p.a] > 0. && median[p.b] > 0.)
-      p.sdf_ratio = std::max(median[p.a], median[p.b]) / std::min(median[p.a], median[p.b]);
+    const double ma = thickness.median_of(p.a), mb = thickness.median_of(p.b);
+    if (!sdf.empty()) p.sdf_ratio = ma > 0. && mb > 0. ? std::max(ma, mb) / std::min(ma, mb) : 1.;
     const auto la = moments[p.a].linearity(), lb = moments[p.b].linearity();
     p.linearity_smaller = a_smaller ? la.first : lb.first;
     p.linearity_larger = a_smaller ? lb.first : la.first;
@@ -341,7 +343,8 @@ inline Model_borders model_borders(const std::string& data_dir, const std::strin
   }
   const Border_inputs in = border_inputs(std::move(points));
   out.pairs = border_pairs(in.points, in.graph, in.features, in.sdf, labels,
-                           CGAL::LCCH_segmentation::Weak_cut_merging_options());
+                           CGAL::LCCH_segmentation::Weak_cut_merging_options(),
+                           CGAL::LCCH_segmentation::Segmentation_options().sdf.sample_stride);
   set_separation(out.pairs, labels, humans);
   return out;
 }

@@ -282,26 +282,25 @@ inline Runner_options parse_arguments(const std::vector<std::string>& args) {
   Arguments in(args);
   while (in.next()) {
     const std::string& a = in.option();
-    const auto value = [&] { return in.value(); };
-    if (a == "--data") o.data.dirs.push_back(value());
-    else if (a == "--out") o.out_dir = value();
-    else if (a == "--models") o.models = value();
+    if (a == "--data") o.data.dirs.push_back(in.value());
+    else if (a == "--out") o.out_dir = in.value();
+    else if (a == "--models") o.models = in.value();
     else if (a == "--points") o.points = static_cast<std::size_t>(in.count());
     else if (a == "--seed") o.seed = in.count();
     else if (a == "--methods") {
-      o.methods = split_list(value());
+      o.methods = split_list(in.value());
       methods_given = true;
     } else if (a == "--threads") o.threads = static_cast<unsigned>(in.count());
-    else if (a == "--shard") o.shard = parse_shard(value());
+    else if (a == "--shard") o.shard = parse_shard(in.value());
     else if (a == "--face-normals") o.face_normals = true;
     else if (a == "--thumbnails") o.thumbnails = true;
     else if (a == "--param") {
-      const std::string kv = value();
+      const std::string kv = in.value();
       const std::size_t eq = kv.find('=');
       if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--param: expected key=value, got '" + kv + "'");
       o.params[kv.substr(0, eq)] = kv.substr(eq + 1);
     } else if (a == "--corrupt") {
-      for (Corruption& c : parse_corruption_list(value())) {
+      for (Corruption& c : parse_corruption_list(in.value())) {
         const std::string name = corruption_name(c);
         for (const Corruption& seen : o.corruptions)
           if (corruption_name(seen) == name) throw std::invalid_argument("--corrupt: '" + name + "' given twice");
@@ -309,9 +308,9 @@ inline Runner_options parse_arguments(const std::vector<std::string>& args) {
       }
     } else if (a == "--merge") {
       o.merge = true;
-      while (in.value_follows()) o.merge_inputs.push_back(value());
+      while (in.value_follows()) o.merge_inputs.push_back(in.value());
     } else if (a == "--progress") {
-      const std::string m = value();
+      const std::string m = in.value();
       if (m == "auto") o.terminal = -1;
       else if (m == "lines") o.terminal = 0;
       else if (m == "none") o.quiet = true;
