@@ -838,19 +838,16 @@ TEST_CASE("borders: the measures of a pair are stage 5's, and its rule decides a
   const LS::Weak_cut_merging_options defaults;
   int merged = 0, kept = 0;
   const std::size_t stride = LS::Sdf_options().sample_stride;
-  // With `escaped`, the rays of every point of the first segment escape, as on a one-sided view.
-  const auto check_pair = [&](LS::Sample_shape shape, auto in_first, bool escaped) {
-    const LS::Labeled_point_cloud<K> cloud = LS::generate_sample_shape<K>(shape, 4000, 5);
-    std::vector<CGAL::LCCH_segmentation::internal::Point> points;
-    for (const auto& p : cloud.points) points.emplace_back(p.x(), p.y(), p.z());
-    std::vector<std::size_t> labels(points.size());
-    for (std::size_t i = 0; i < labels.size(); ++i) labels[i] = in_first(cloud, i) ? 0 : 1;
-    psb::Border_inputs in = psb::border_inputs(points);
+  // One pair, as sampled or, with `escaped`, with the rays of every point of its first segment
+  // escaped, as on a one-sided view; `check` takes each pair both ways.
+  const auto check_pair = [&](const psb::Border_inputs& in, const std::vector<std::size_t>& labels, int shape,
+                              bool escaped) {
+    std::vector<double> sdf = in.sdf;
     if (escaped)
       for (std::size_t i = 0; i < labels.size(); ++i)
-        if (labels[i] == 0) in.sdf[i] = LS::no_sdf_value;
+        if (labels[i] == 0) sdf[i] = LS::no_sdf_value;
     const std::vector<psb::Border_pair> pairs =
-        psb::border_pairs(in.points, in.graph, in.features, in.sdf, labels, defaults, stride);
+        psb::border_pairs(in.points, in.graph, in.features, sdf, labels, defaults, stride);
     REQUIRE(pairs.size() == 1);
     const psb::Border_pair& p = pairs[0];
     const std::size_t first = std::size_t(std::count(labels.begin(), labels.end(), std::size_t(0)));
@@ -862,16 +859,22 @@ TEST_CASE("borders: the measures of a pair are stage 5's, and its rule decides a
     // A segment without a median thickness is alike to any.
     if (escaped) CHECK(p.sdf_ratio == 1.);
     const std::vector<std::size_t> after =
-        LS::merge_across_weak_cuts(in.graph, in.features, labels, in.sdf, defaults, stride);
+        LS::merge_across_weak_cuts(in.graph, in.features, labels, sdf, defaults, stride);
     const bool one = std::set<std::size_t>(after.begin(), after.end()).size() == 1;
-    INFO("shape " << int(shape) << (escaped ? ", rays escaped" : "") << ": score " << p.score << ", part score "
+    INFO("shape " << shape << (escaped ? ", rays escaped" : "") << ": score " << p.score << ", part score "
                   << p.part_score << ", mean weight " << p.mean_weight << ", SDF ratio " << p.sdf_ratio);
     CHECK(psb::merges_as_a_pair(p, defaults) == one);
     (one ? merged : kept) += 1;
   };
   const auto check = [&](LS::Sample_shape shape, auto in_first) {
-    check_pair(shape, in_first, false);
-    check_pair(shape, in_first, true);
+    const LS::Labeled_point_cloud<K> cloud = LS::generate_sample_shape<K>(shape, 4000, 5);
+    std::vector<CGAL::LCCH_segmentation::internal::Point> points;
+    for (const auto& p : cloud.points) points.emplace_back(p.x(), p.y(), p.z());
+    std::vector<std::size_t> labels(points.size());
+    for (std::size_t i = 0; i < labels.size(); ++i) labels[i] = in_first(cloud, i) ? 0 : 1;
+    const psb::Border_inputs in = psb::border_inputs(points);
+    check_pair(in, labels, int(shape), false);
+    check_pair(in, labels, int(shape), true);
   };
   // A snowman's head against the rest: a concave crease. A sphere's cap: a smooth border.
   check(LS::Sample_shape::snowman, [](const auto& c, std::size_t i) { return c.labels[i] == 2; });

@@ -171,7 +171,7 @@ public:
   }
 
   // The median shape diameter of a, 0 when it has none (or without shape diameters).
-  double median_of(std::size_t a) const { return m_values.empty() ? 0. : m_median[a]; }
+  double median_of(std::size_t a) const { return m_median[a]; }
 
   // Whether the medians of a and b differ by at most `ratio`. A segment without a median shape
   // diameter (the rays of its points escaped through the open side of a scan) has no thickness
